@@ -1,0 +1,62 @@
+"""`franklin perf sim`: the simulator's speed figures, measured on one core."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+import cv2
+
+from franklin_bt.config import Config
+from franklin_bt.robot.generator import WorldGenerator
+from franklin_bt.robot.simulated import SimulatedTurtlebot
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    perf = sub.add_parser("perf", help="speed benchmarks, printed as figures")
+    psub = perf.add_subparsers(dest="perf_command", required=True)
+    sim = psub.add_parser("sim", help="frame render time and simulated-to-wall time ratio")
+    sim.add_argument("--worlds", type=int, default=10, help="variant-3 worlds to measure on")
+    sim.add_argument("--seconds", type=float, default=30.0,
+                     help="simulated seconds of driving per world")
+    sim.add_argument("--seed", type=int, default=2024)
+    sim.set_defaults(handler=bench_sim)
+
+
+def one_core() -> None:
+    """Measure on one core, as the targets are stated."""
+    if hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    cv2.setNumThreads(1)
+
+
+def bench_sim(args: argparse.Namespace, config: Config) -> int:
+    one_core()
+    generator = WorldGenerator(3, args.seed, config)
+    render_ms: list[float] = []
+    sim_s = wall_s = 0.0
+    for i in range(args.worlds):
+        sim = SimulatedTurtlebot(generator.generate(i), config)
+        for k in range(20):  # frames from poses around the start
+            pose = sim.pose.compose(type(sim.pose)(0.0, 0.0, k * 0.314))
+            t0 = time.perf_counter()
+            sim.renderer.render(pose, k + 1).cloud()
+            render_ms.append(1000.0 * (time.perf_counter() - t0))
+        # Drive in a wide arc, reading colour and cloud every 0.1 s, as a mission does.
+        t0 = time.perf_counter()
+        while sim.time < args.seconds:
+            sim.cmd_velocity(0.2, 0.25)
+            sim.get_rgb_image()
+            sim.get_point_cloud()
+            sim.get_odometry()
+            sim.clock.sleep(0.1)
+        wall_s += time.perf_counter() - t0
+        sim_s += sim.time
+    print(f"frames rendered:            {len(render_ms)} (colour + cloud, 640x480, one core)")
+    print(f"render time median:         {statistics.median(render_ms):.2f} ms  (target <= 10)")
+    print(f"render time 90th pct:       {sorted(render_ms)[int(0.9 * len(render_ms))]:.2f} ms")
+    print(f"simulated / wall time:      {sim_s / wall_s:.1f}x  (target >= 20x; "
+          f"{sim_s:.0f} s simulated in {wall_s:.1f} s, frame every 0.1 s)")
+    return 0

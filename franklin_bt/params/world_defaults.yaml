@@ -1,0 +1,21 @@
+# Defaults of the world format, version 1 (shared/spec/world-format.md). They belong to
+# the format, not to a user's config: the same world file must give the same run everywhere.
+garage:
+  outer_width: {value: 0.585, unit: m, why: "A3 document boxes, entrance side (task.md)"}
+  outer_depth: {value: 0.50, unit: m, why: "task.md"}
+  wall_thickness: {value: 0.05, unit: m, why: "task.md"}
+  height: {value: 0.35, unit: m, why: "task.md"}
+  pillar_depth: {value: 0.05, unit: m, why: "violet front faces of the side walls (task.md)"}
+obstacle:
+  radius: {value: 0.0265, unit: m, why: "task.md"}
+  height: {value: 0.35, unit: m, why: "task.md"}
+sensors:
+  depth_noise: {value: 0.005, unit: m, why: "D435 depth std at 1 m; grows with depth squared"}
+  depth_dropout: {value: 0.01, unit: ratio, why: "share of cloud pixels without depth"}
+  depth_max: {value: 6.0, unit: m, why: "no depth beyond this"}
+  registration_shift: {value: [2, 1], unit: px, why: "cloud offset from the colour image (u, v)"}
+  brightness: {value: 1.0, unit: ratio, why: "scales the colour image's value channel"}
+  colour_jitter: {value: 4, unit: hsv, why: "paint texture amplitude"}
+odometry:
+  scale_error: {value: 0.01, unit: ratio, why: "distance error; e is drawn once per run from [-scale_error, scale_error]"}
+  yaw_drift: {value: 0.5, unit: deg/m, why: "heading error per metre driven, its sign drawn once per run"}

@@ -1,0 +1,1 @@
+"""The robots a tree can drive: the interface, the simulated TurtleBot, the lab adapter."""

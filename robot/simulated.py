@@ -1,0 +1,259 @@
+"""The simulated TurtleBot: the lab robot's interface over a world file.
+
+Time advances only when the simulation steps (`clock.sleep`, `advance`), so a mission runs
+as fast as the computer allows. Odometry is published at its rate, camera frames exist
+at the camera's rate and are rendered only when read; callbacks fire inside the step
+where their event happens, as ROS would deliver them.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from franklin_bt.robot.contacts import ContactGeometry, bumper_for
+from franklin_bt.robot.dynamics import BaseDynamics, BaseLimits
+from franklin_bt.robot.interface import (
+    PRESSED,
+    RELEASED,
+    BumperEvent,
+    ButtonEvent,
+    Clock,
+    Turtlebot,
+)
+from franklin_bt.robot.odometry_model import OdometryModel
+from franklin_bt.robot.rendering import Frame, Renderer
+from franklin_bt.robot.scoring import garage_offset, is_parked
+from franklin_bt.robot.world import World
+
+from franklin_bt.config import Config, load_config
+from franklin_bt.geometry import Pose2D, wrap_angle
+
+
+@dataclass(frozen=True)
+class ContactRecord:
+    t: float
+    object: str  # kind, as result.json names it
+    name: str
+
+
+class SimClock(Clock):
+    def __init__(self, sim: SimulatedTurtlebot) -> None:
+        self._sim = sim
+
+    def now(self) -> float:
+        return self._sim.time
+
+    def sleep(self, seconds: float) -> None:
+        self._sim.advance(seconds)
+
+
+class SimulatedTurtlebot(Turtlebot):
+    """A TurtleBot 2 in a world; `seed` overrides the world's own seed."""
+
+    def __init__(self, world: World, config: Config | None = None, seed: int | None = None
+                 ) -> None:
+        self.config = config or load_config()
+        self.world = world
+        self.seed = seed if seed is not None else (world.seed if world.seed is not None else 0)
+        sim = self.config.simulator
+        self.dt = 1.0 / sim.physics_rate
+        self._steps_per_odometry = max(1, round(sim.physics_rate / self.config.robot.odometry_rate))
+        self._frame_rate = self.config.camera.frame_rate
+        self.radius = self.config.robot.radius
+        self.clock = SimClock(self)
+
+        self.step_index = 0
+        self.pose = world.robot_pose
+        self.distance = 0.0
+        self.dynamics = BaseDynamics(BaseLimits.from_config(self.config))
+        self.geometry = ContactGeometry(world, self.radius)
+        self.odometry_model = OdometryModel(world.odometry, np.random.default_rng([self.seed, 0]))
+        self.renderer = Renderer(world, self.config, self.seed)
+
+        self._odometry: np.ndarray | None = None
+        self._frame_index = 0
+        self._frame_pose = self.pose
+        self._frame: Frame | None = None
+        self._bumper_cbs: list[Callable[[BumperEvent], None]] = []
+        self._button_cbs: list[Callable[[ButtonEvent], None]] = []
+        self._touching: dict[str, int | None] = {}
+        self._pressed: dict[int, int] = {}
+        self._button_release_at: dict[int, int] = {}
+        self._shutting_down = False
+        self.contacts: list[ContactRecord] = []
+        self.sounds: list[tuple[float, int]] = []
+        self.commands: list[tuple[float, float, float]] = []
+        self.trajectory: list[tuple[float, float, float, float]] = [self._trajectory_row()]
+
+    # -- time ----------------------------------------------------------------------
+
+    @property
+    def time(self) -> float:
+        return self.step_index * self.dt
+
+    def advance(self, seconds: float) -> None:
+        target = self.step_index + max(0, round(seconds / self.dt))
+        while self.step_index < target:
+            self.step()
+
+    def step(self) -> None:
+        now = self.time
+        linear, angular = self.dynamics.step(now, self.dt)
+        self._move(linear, angular)
+        self.step_index += 1
+        self._update_contacts()
+        self._release_buttons()
+        if self.step_index % self._steps_per_odometry == 0:
+            self._odometry = self.odometry_model.sample()
+        frame_index = math.floor(self.time * self._frame_rate + 1e-9)
+        if frame_index != self._frame_index:
+            self._frame_index = frame_index
+            self._frame_pose = self.pose
+        if self.step_index % 5 == 0:
+            self.trajectory.append(self._trajectory_row())
+
+    def _trajectory_row(self) -> tuple[float, float, float, float]:
+        return (self.time, self.pose.x, self.pose.y, self.pose.yaw)
+
+    def _pose_after(self, fraction: float, linear: float, yaw: float) -> tuple[float, float]:
+        d = linear * self.dt * fraction
+        return self.pose.x + d * math.cos(yaw), self.pose.y + d * math.sin(yaw)
+
+    def _move(self, linear: float, angular: float) -> None:
+        mid_yaw = self.pose.yaw + angular * self.dt / 2.0
+        new_yaw = wrap_angle(self.pose.yaw + angular * self.dt)
+        fraction = 1.0
+        x, y = self._pose_after(1.0, linear, mid_yaw)
+        if linear != 0.0 and self.geometry.penetrates(x, y):
+            lo, hi = 0.0, 1.0
+            for _ in range(int(self.config.simulator.contact_bisections)):
+                mid = (lo + hi) / 2.0
+                if self.geometry.penetrates(*self._pose_after(mid, linear, mid_yaw)):
+                    hi = mid
+                else:
+                    lo = mid
+            fraction = lo
+            x, y = self._pose_after(lo, linear, mid_yaw)
+            self.dynamics.halt()
+        travelled = linear * self.dt * fraction
+        self.odometry_model.integrate(travelled, wrap_angle(new_yaw - self.pose.yaw))
+        self.distance += abs(travelled)
+        self.pose = Pose2D(x, y, new_yaw)
+
+    def _update_contacts(self) -> None:
+        tol = self.config.simulator.contact_tolerance
+        robot = self.config.robot
+        arc, centre = math.radians(robot.bumper_arc), math.radians(robot.bumper_centre_arc)
+        now_touching: dict[str, int | None] = {}
+        for touch in self.geometry.touches(self.pose.x, self.pose.y, tol):
+            if touch.name in self._touching:
+                now_touching[touch.name] = self._touching[touch.name]
+                continue
+            bumper = bumper_for(self.pose.x, self.pose.y, self.pose.yaw, touch.point, arc, centre)
+            now_touching[touch.name] = bumper
+            self.contacts.append(ContactRecord(self.time, touch.kind, touch.name))
+            if bumper is not None:
+                self._pressed[bumper] = self._pressed.get(bumper, 0) + 1
+                if self._pressed[bumper] == 1:
+                    self._emit_bumper(bumper, PRESSED)
+        for name, bumper in self._touching.items():
+            if name not in now_touching and bumper is not None:
+                self._pressed[bumper] -= 1
+                if self._pressed[bumper] == 0:
+                    self._emit_bumper(bumper, RELEASED)
+        self._touching = now_touching
+
+    def _emit_bumper(self, bumper: int, state: int) -> None:
+        event = BumperEvent(bumper, state)
+        for cb in list(self._bumper_cbs):
+            cb(event)
+
+    def _release_buttons(self) -> None:
+        for button, step in list(self._button_release_at.items()):
+            if self.step_index >= step:
+                del self._button_release_at[button]
+                for cb in list(self._button_cbs):
+                    cb(ButtonEvent(button, RELEASED))
+
+    # -- the lab robot's interface -------------------------------------------------
+
+    def cmd_velocity(self, linear: float = 0.0, angular: float = 0.0) -> None:
+        self.dynamics.command(float(linear), float(angular), self.time)
+        self.commands.append((self.time, float(linear), float(angular)))
+
+    def get_odometry(self) -> np.ndarray | None:
+        return None if self._odometry is None else self._odometry.copy()
+
+    def reset_odometry(self) -> None:
+        self.odometry_model.request_reset()
+
+    def current_frame(self) -> Frame | None:
+        """The newest camera frame (rendered on first read), None before the first."""
+        if self._frame_index == 0:
+            return None
+        if self._frame is None or self._frame.index != self._frame_index:
+            self._frame = self.renderer.render(self._frame_pose, self._frame_index,
+                                               self._frame_index / self._frame_rate)
+        return self._frame
+
+    # Frame arrays are shared between reads of the same frame and read-only: writing into
+    # one raises at once instead of corrupting what the next reader sees.
+    def get_rgb_image(self) -> np.ndarray | None:
+        frame = self.current_frame()
+        return None if frame is None else frame.bgr
+
+    def get_point_cloud(self) -> np.ndarray | None:
+        frame = self.current_frame()
+        return None if frame is None else frame.cloud()
+
+    def get_depth_image(self) -> np.ndarray | None:
+        frame = self.current_frame()
+        return None if frame is None else frame.depth_image()
+
+    def get_rgb_K(self) -> np.ndarray:
+        return self.renderer.camera.K
+
+    def get_depth_K(self) -> np.ndarray:
+        return self.renderer.camera.K
+
+    def register_bumper_event_cb(self, cb: Callable[[BumperEvent], None]) -> None:
+        self._bumper_cbs.append(cb)
+
+    def register_button_event_cb(self, cb: Callable[[ButtonEvent], None]) -> None:
+        self._button_cbs.append(cb)
+
+    def play_sound(self, sound_id: int = 0) -> None:
+        if not 0 <= int(sound_id) <= 6:
+            raise ValueError(f"sound_id must be 0..6, got {sound_id}")
+        self.sounds.append((self.time, int(sound_id)))
+
+    def is_shutting_down(self) -> bool:
+        return self._shutting_down
+
+    # -- what only a simulator offers ----------------------------------------------
+
+    def press_button(self, button: int = 0, hold: float = 0.1) -> None:
+        """Press a button now; it is released `hold` seconds later."""
+        for cb in list(self._button_cbs):
+            cb(ButtonEvent(button, PRESSED))
+        self._button_release_at[button] = self.step_index + max(1, round(hold / self.dt))
+
+    def shutdown(self) -> None:
+        self._shutting_down = True
+
+    @property
+    def speed(self) -> float:
+        return self.dynamics.linear
+
+    def is_parked(self) -> bool:
+        sim = self.config.simulator
+        moving = max(abs(self.dynamics.linear),
+                     abs(self.dynamics.angular) * self.radius)
+        return is_parked(self.world, self.pose, moving, (c.object for c in self.contacts),
+                         self.radius, sim.parked_speed, sim.back_wall_tolerance)
+
+    def garage_offset(self):
+        return garage_offset(self.world, self.pose)

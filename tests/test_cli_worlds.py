@@ -1,0 +1,61 @@
+"""`franklin worlds ...` and the command's error contract."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import cv2
+from franklin_bt.robot.world import load_world
+
+from franklin_bt.cli import main
+
+
+def test_generate_writes_loadable_worlds(tmp_path, capsys):
+    assert main(["worlds", "generate", "--variant", "3", "--count", "3", "--seed", "9",
+                 "--out", str(tmp_path)]) == 0
+    files = sorted(tmp_path.glob("*.yaml"))
+    assert len(files) == 3
+    assert all(2 <= len(load_world(f).obstacles) <= 6 for f in files)
+
+
+def test_show_writes_arena_beside_camera_view(tmp_path):
+    assert main(["worlds", "generate", "--variant", "1", "--count", "1", "--seed", "2",
+                 "--out", str(tmp_path)]) == 0
+    world = next(tmp_path.glob("*.yaml"))
+    out = tmp_path / "view.png"
+    assert main(["worlds", "show", str(world), "-o", str(out)]) == 0
+    image = cv2.imread(str(out))
+    assert image.shape[0] == 480 and image.shape[1] > 640 + 300
+    camera = image[:, -640:]
+    hsv = cv2.cvtColor(camera, cv2.COLOR_BGR2HSV)
+    yellow = cv2.inRange(hsv, (22, 120, 85), (35, 255, 255))
+    assert (yellow > 0).sum() > 2000  # variant 1: the garage is in the first view
+
+
+def test_bad_world_exits_2_with_one_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [2, 0, 0]}\nwind: 3\n")
+    result = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "worlds", "show",
+                             str(bad)], capture_output=True, text=True)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "bad.yaml:4: wind: unknown key" in lines[0]
+    assert result.stdout == ""
+
+
+def test_bad_arguments_exit_2_with_one_line():
+    result = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "worlds", "generate",
+                             "--variant", "4", "--count", "1", "--seed", "1", "--out", "x"],
+                            capture_output=True, text=True)
+    assert result.returncode == 2
+    assert len(result.stderr.strip().splitlines()) == 1 and "variant" in result.stderr
+
+
+def test_bad_config_file_names_key_and_line(tmp_path):
+    cfg = tmp_path / "my.yaml"
+    cfg.write_text("robot:\n  radius: 0.2\n  wheels: 2\n")
+    result = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "--config", str(cfg),
+                             "config"], capture_output=True, text=True)
+    assert result.returncode == 2
+    assert "my.yaml:3: robot.wheels: unknown parameter" in result.stderr

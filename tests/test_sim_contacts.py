@@ -1,0 +1,89 @@
+"""Contacts: the robot stops against what it hits, bumpers fire by side, contacts are logged."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from franklin_bt.robot.interface import BUMPER_CENTRE, BUMPER_LEFT, BUMPER_RIGHT, PRESSED, RELEASED
+
+from tests.conftest import NOISELESS
+
+
+def arena(obstacle_xy=None, robot_yaw=0.0, garage="[3, 3, 0]", room=None):
+    text = f"version: 1\nrobot: {{pose: [0, 0, {robot_yaw}]}}\ngarage: {{pose: {garage}}}\n"
+    if obstacle_xy is not None:
+        text += f"obstacles:\n  - {{position: [{obstacle_xy[0]}, {obstacle_xy[1]}], colour: red}}\n"
+    if room:
+        text += f"room: {{size: {room}, centre: [0, 0]}}\n"
+    return text + NOISELESS
+
+
+def drive_until(sim, linear, seconds, angular=0.0):
+    gaps = []
+    for _ in range(round(seconds / 0.1)):
+        sim.cmd_velocity(linear, angular)
+        for _ in range(10):
+            sim.step()
+            gaps.append(min((t.gap for t in sim.geometry.touches(sim.pose.x, sim.pose.y, 1.0)),
+                            default=1.0))
+    return gaps
+
+
+def test_driving_into_an_obstacle_stops_at_contact_and_presses_centre(make_sim, config):
+    sim = make_sim(arena((0.8, 0.0)))
+    events = []
+    sim.register_bumper_event_cb(lambda m: events.append((m.bumper, m.state)))
+    gaps = drive_until(sim, 0.3, 5.0)
+    assert min(gaps) >= -1e-9  # never inside the obstacle
+    expected_x = 0.8 - 0.0265 - config.robot.radius
+    assert sim.pose.x == pytest.approx(expected_x, abs=0.002)
+    assert events == [(BUMPER_CENTRE, PRESSED)]
+    assert [c.object for c in sim.contacts] == ["obstacle"]
+    drive_until(sim, -0.2, 1.0)
+    assert events[-1] == (BUMPER_CENTRE, RELEASED)
+
+
+@pytest.mark.parametrize(("side_y", "bumper"), [(0.15, BUMPER_LEFT), (-0.15, BUMPER_RIGHT)])
+def test_contact_to_one_side_presses_that_bumper(make_sim, side_y, bumper):
+    sim = make_sim(arena((0.6, side_y)))
+    events = []
+    sim.register_bumper_event_cb(lambda m: events.append((m.bumper, m.state)))
+    drive_until(sim, 0.3, 4.0)
+    assert events[0] == (bumper, PRESSED)
+
+
+def test_contact_behind_blocks_but_presses_no_bumper(make_sim):
+    sim = make_sim(arena((-0.6, 0.0)))
+    events = []
+    sim.register_bumper_event_cb(lambda m: events.append(m))
+    gaps = drive_until(sim, -0.2, 5.0)
+    assert min(gaps) >= -1e-9
+    assert events == []
+    assert [c.object for c in sim.contacts] == ["obstacle"]
+
+
+def test_room_wall_and_garage_parts_are_logged_by_kind(make_sim):
+    sim = make_sim(arena(room="[2.0, 2.0]", garage="[-0.5, 0.6, 0]").replace(
+        "robot: {pose: [0, 0, 0]}", "robot: {pose: [0, -0.5, 0]}"))
+    drive_until(sim, 0.3, 5.0)
+    assert [c.object for c in sim.contacts] == ["room_wall"]
+
+    # Facing the garage's right side wall from outside: it is a side_wall contact.
+    sim = make_sim(arena(garage="[0, 0.6, 0]", robot_yaw=90.0))
+    drive_until(sim, 0.2, 4.0)
+    assert sim.contacts[0].object == "side_wall"
+
+    # Into the front of the left pillar: a pillar contact.
+    sim = make_sim(arena(garage="[0.45, -0.27, 180]"))
+    drive_until(sim, 0.2, 4.0)
+    assert sim.contacts[0].object == "pillar"
+
+
+def test_turning_while_touching_is_allowed(make_sim):
+    sim = make_sim(arena((0.6, 0.0)))
+    drive_until(sim, 0.3, 4.0)
+    yaw = sim.pose.yaw
+    drive_until(sim, 0.0, 1.0, angular=1.0)
+    assert abs(sim.pose.yaw - yaw) > 0.5
+    assert math.hypot(sim.pose.x - 0.6, sim.pose.y) >= 0.0265 + 0.177 - 1e-9
