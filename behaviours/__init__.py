@@ -1,0 +1,1 @@
+"""Behaviour-tree leaves and decorators that call the skills library."""
