@@ -23,6 +23,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="simulated seconds of driving per world")
     sim.add_argument("--seed", type=int, default=2024)
     sim.set_defaults(handler=bench_sim)
+    skills = psub.add_parser("skills", help="perception time and accuracy, A* time and ratio")
+    skills.add_argument("--views", type=int, default=300, help="simulated views to measure on")
+    skills.add_argument("--maps", type=int, default=30, help="planning maps")
+    skills.add_argument("--reference-maps", type=int, default=5,
+                        help="maps also planned by the plain-Python A* (slow)")
+    skills.add_argument("--seed", type=int, default=77)
+    skills.set_defaults(handler=bench_skills)
 
 
 def one_core() -> None:
@@ -59,4 +66,27 @@ def bench_sim(args: argparse.Namespace, config: Config) -> int:
     print(f"render time 90th pct:       {sorted(render_ms)[int(0.9 * len(render_ms))]:.2f} ms")
     print(f"simulated / wall time:      {sim_s / wall_s:.1f}x  (target >= 20x; "
           f"{sim_s:.0f} s simulated in {wall_s:.1f} s, frame every 0.1 s)")
+    return 0
+
+
+def bench_skills(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.skill_benchmark import perception_accuracy, planning_figures
+
+    one_core()
+    acc = perception_accuracy(config, args.views, args.seed)
+    print(f"perception views:           {acc.views} (generated variant-3 worlds)")
+    print(f"perception time median:     {statistics.median(acc.times_ms):.2f} ms per frame "
+          "with its cloud  (target <= 10)")
+    for band, target in (("<= 2 m", 0.03), ("2-3.5 m", 0.06)):
+        errs = acc.errors[band]
+        med = statistics.median(errs) * 100 if errs else float("nan")
+        print(f"floor position error {band:8s} median {med:.1f} cm over {len(errs)} objects  "
+              f"(target <= {target * 100:.0f} cm)")
+    fast, slow, found, ratio, shape = planning_figures(config, args.maps, args.reference_maps,
+                                                       args.seed)
+    print(f"planning maps:              {len(fast)} of {shape[1]}x{shape[0]} cells (1 cm), "
+          f"{found} with a path")
+    print(f"A* time median:             {statistics.median(fast):.2f} ms  (target <= 20)")
+    print(f"plain-Python A* median:     {statistics.median(slow):.0f} ms on "
+          f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
     return 0

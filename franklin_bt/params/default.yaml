@@ -79,3 +79,93 @@ generator:
   obstacles_on_route: {value: 0.4, unit: ratio, why: "share of variant-3 obstacles placed near the straight route to the entrance"}
   route_band: {value: 0.25, unit: m, why: "half-width of the band around the straight route where route obstacles go"}
   attempts: {value: 2000, unit: count, why: "draws per world before the generator gives up and says so"}
+
+# Perception (franklin_bt/perception.py). HSV in OpenCV's scale (H 0-179); each colour is
+# one or more [lower, upper] bands.
+perception:
+  yellow: {value: [[22, 120, 85, 35, 255, 255]], unit: hsv, why: "garage paint band of the write-up; holds the real frames' 5-95 % range"}
+  violet: {value: [[118, 70, 65, 140, 255, 135]], unit: hsv, why: "pillar paint band of the write-up; real violet sits at V 77-106"}
+  red: {value: [[0, 150, 80, 8, 255, 255], [172, 150, 80, 179, 255, 255]], unit: hsv, why: "both ends of the hue circle (the write-up missed H 172-179); S and V lowered to the real cylinder's 5th percentiles"}
+  green: {value: [[45, 85, 75, 80, 255, 255]], unit: hsv, why: "write-up band; real green H51-62 S92-130"}
+  blue: {value: [[92, 114, 81, 103, 255, 255]], unit: hsv, why: "write-up band"}
+  min_area: {value: 300, unit: px, why: "smaller blobs are reflections or objects too far to place (write-up)"}
+  shrink_width: {value: 0.7, unit: ratio, why: "the min-area rectangle is narrowed so the colour/cloud misregistration cannot pull in background points"}
+  shrink_height: {value: 0.9, unit: ratio, why: "as shrink_width, vertically"}
+  min_points: {value: 150, unit: count, why: "fewer valid cloud points than this give no position (write-up)"}
+  max_points: {value: 1200, unit: count, why: "larger samples are thinned evenly: the median moves by well under a millimetre, the cost stays bounded"}
+  max_range: {value: 4.0, unit: m, why: "objects placed farther than this are too noisy to use (depth noise grows with range squared)"}
+  garage_stride: {value: 3, unit: px, why: "every 3rd yellow pixel per row and column is projected: the garage points keep 1 cm detail at a ninth of the cost"}
+  garage_cell: {value: 0.01, unit: m, why: "garage points are reduced to unique cells of this size (write-up)"}
+  garage_outlier: {value: 0.5, unit: m, why: "garage points farther than this from their centroid are dropped (write-up)"}
+  pillar_half_depth: {value: 0.025, unit: m, why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
+  obstacle_radius: {value: 0.0265, unit: m, why: "obstacle cylinder radius (task.md): the visible surface lies this far in front of the axis"}
+  floor_band: {value: [0.02, 0.40], unit: m, why: "heights of cloud points that belong to an object, not the floor or beyond the garage height"}
+
+# Odometry filter (franklin_bt/estimation.py): state x, y, yaw, speed, turn rate.
+estimation:
+  velocity_lag: {value: 0.15, unit: s, why: "time constant by which the base follows a velocity command under the 1 m/s^2 smoother"}
+  process_position: {value: 0.002, unit: m/sqrt(s), why: "wheel slip and model error in position per sqrt second"}
+  process_yaw: {value: 0.01, unit: rad/sqrt(s), why: "model error in heading per sqrt second"}
+  process_speed: {value: 0.3, unit: m/s/sqrt(s), why: "the base does not follow commands exactly (contacts, smoothing)"}
+  process_turn: {value: 0.6, unit: rad/s/sqrt(s), why: "as process_speed, for the turn rate"}
+  odometry_position: {value: 0.003, unit: m, why: "odometry quantisation and jitter per reading"}
+  odometry_yaw: {value: 0.005, unit: rad, why: "gyro-fused heading jitter per reading"}
+  reset_jump: {value: 0.25, unit: m, why: "a reading this far from the prediction is an odometry reset, absorbed without moving the estimate"}
+
+# Path following and turning (franklin_bt/control.py).
+control:
+  heading_p: {value: 2.0, unit: 1/s, why: "write-up's P on the heading error"}
+  heading_i: {value: 0.05, unit: 1/s^2, why: "write-up's I on the heading error"}
+  integral_limit: {value: 20.0, unit: rad*s, why: "the write-up reset its integral past 20; here it is reset the same way"}
+  subgoal_step: {value: 7, unit: points, why: "every 7th path point is a sub-goal (write-up)"}
+  switch_radius: {value: 0.07, unit: m, why: "a sub-goal within this distance is passed to the next (write-up)"}
+  goal_tolerance: {value: 0.01, unit: m, why: "the last point counts as reached within this distance (write-up)"}
+  cruise_speed: {value: 0.2, unit: m/s, why: "default travel speed: four times the write-up's 0.05, still stops within 2 cm"}
+  fast_speed: {value: 0.35, unit: m/s, why: "on straight clear stretches; at most 0.5, the lab library's named maximum"}
+  final_speed: {value: 0.05, unit: m/s, why: "slow final approach into the garage, where clearance is 6 cm a side"}
+  straight_lookahead: {value: 0.6, unit: m, why: "path length checked for straightness before speeding up"}
+  straight_tolerance: {value: 0.02, unit: m, why: "a path that strays less than this from its chord counts as straight"}
+  decel: {value: 0.5, unit: m/s^2, why: "speed is capped by sqrt(2 a d) to the goal, so the robot arrives slowly"}
+  min_speed: {value: 0.03, unit: m/s, why: "never crawl slower than this before the goal: the base ignores tinier commands"}
+  turn_first: {value: 60.0, unit: deg, why: "with a larger heading error the robot turns in place before driving"}
+  max_turn_rate: {value: 1.2, unit: rad/s, why: "turn-rate cap while following: sharp enough for sub-goals, gentle on the camera"}
+  turn_p: {value: 2.5, unit: 1/s, why: "turn-in-place gain"}
+  turn_min_rate: {value: 0.15, unit: rad/s, why: "turning slower than this stalls the Kobuki"}
+  turn_max_rate: {value: 1.5, unit: rad/s, why: "turn-in-place speed limit, a third below the base's maximum to keep frames sharp"}
+  turn_tolerance: {value: 1.5, unit: deg, why: "heading error accepted at the end of a turn"}
+
+# The mission's map (franklin_bt/mapping.py): landmarks in the odometry frame, rasterised.
+mapping:
+  resolution: {value: 0.01, unit: m, why: "1 cm cells, as the write-up's map"}
+  border: {value: 1.0, unit: m, why: "the grid covers everything known plus this much, and grows with it"}
+  association_gate: {value: 0.15, unit: m, why: "a detection this close to a known obstacle of its colour is the same obstacle (obstacles stand >= 0.35 m apart)"}
+  clear_after: {value: 3, unit: views, why: "an obstacle expected in view but missed this many times in a row is cleared"}
+  clear_range: {value: 2.5, unit: m, why: "only obstacles nearer than this can be cleared by not being seen: farther ones are too small to trust a miss"}
+  clear_fov_margin: {value: 6.0, unit: deg, why: "the expected-in-view test keeps this far inside the image edges"}
+  obstacle_margin: {value: 0.05, unit: m, why: "clearance kept from obstacles beyond the robot radius: odometry drift plus tracking error (the write-up's 0.13 made 0.5 m gaps impassable)"}
+  garage_margin: {value: 0.06, unit: m, why: "clearance kept from the garage's outside while driving to or around it"}
+  goal_search: {value: 0.6, unit: m, why: "a goal inside a forbidden area moves to the nearest free cell within this distance"}
+
+# Garage model (franklin_bt/garage_estimation.py).
+garage_model:
+  pillar_gap_tolerance: {value: 0.08, unit: m, why: "two pillars are the gate only if their spacing is the gate's within this"}
+  ransac_iterations: {value: 300, unit: count, why: "write-up"}
+  ransac_band: {value: 0.05, unit: m, why: "inlier band of a wall line: the wall's thickness (write-up)"}
+  ransac_min_inliers: {value: 20, unit: points, why: "write-up"}
+  perpendicular_tolerance: {value: 15.0, unit: deg, why: "two wall lines form a corner only this close to 90 deg (write-up)"}
+  back_wall_min_length: {value: 0.53, unit: m, why: "a visible wall longer than a side wall (0.50) must be the back wall"}
+  pillar_sigma: {value: [0.02, 4.0], unit: "m, deg", why: "uncertainty of a gate-from-pillars estimate"}
+  walls_sigma: {value: [0.05, 8.0], unit: "m, deg", why: "uncertainty of a corner-from-walls estimate"}
+  wall_sigma: {value: [0.15, 30.0], unit: "m, deg", why: "uncertainty of a one-wall estimate"}
+  fusion_gate: {value: [0.35, 40.0], unit: "m, deg", why: "an estimate farther than this from the fused one replaces it when it is more certain, else is ignored"}
+
+# Goals (franklin_bt/goals.py), by the task's rules.
+goals:
+  staging_distance: {value: 0.45, unit: m, why: "point on the garage axis in front of the entrance: the robot's front is 27 cm from the gate, room to align (the write-up's 0.25 x gate width left 13 cm)"}
+  short_of_pillar: {value: 0.40, unit: m, why: "with one pillar seen, stop this far short of it on the line from the robot (write-up)"}
+  short_of_garage: {value: 0.40, unit: m, why: "with no pillar, stop this far short of the nearest garage point (write-up)"}
+  approach_points: {value: 5, unit: count, why: "points interpolated from the staging point to the garage centre for the final approach (write-up)"}
+
+# Planner (franklin_bt/planning.py).
+planning:
+  heuristic: {value: euclidean, unit: name, why: "admissible with sqrt(2) diagonals, so paths are shortest; one of none, euclidean, manhattan, chebyshev, octile"}

@@ -1,0 +1,131 @@
+"""Controllers as step functions `(pose, time) -> (linear, angular, done)`: nothing blocks.
+
+PathFollower is the write-up's PI heading controller (every n-th path point a sub-goal)
+with the angle error wrapped, a finish that cannot circle the goal, and a speed profile.
+TurnInPlace turns to a heading within a tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from franklin_bt.config import Config
+from franklin_bt.geometry import Pose2D, wrap_angle
+
+
+@dataclass(frozen=True)
+class Command:
+    linear: float
+    angular: float
+    done: bool
+
+
+STOP_DONE = Command(0.0, 0.0, True)
+
+
+class PathFollower:
+    """Follows a path of world points; `final_approach` drives it all at the slow speed."""
+
+    def __init__(self, path: np.ndarray, config: Config, final_approach: bool = False) -> None:
+        self.c = config.control
+        self.path = np.asarray(path, dtype=float)
+        step = max(1, int(self.c.subgoal_step))
+        picks = [*list(range(step, len(self.path) - 1, step)), len(self.path) - 1]
+        self.subgoals = self.path[picks] if len(self.path) > 1 else self.path[-1:]
+        self.index = 0
+        self.final_approach = final_approach
+        self._integral = 0.0
+        self._last_time: float | None = None
+
+    @property
+    def goal(self) -> np.ndarray:
+        return self.path[-1]
+
+    def step(self, pose: Pose2D, time: float) -> Command:
+        c = self.c
+        dt = 0.0 if self._last_time is None else max(0.0, time - self._last_time)
+        self._last_time = time
+        if self._finished(pose):
+            return STOP_DONE
+        last = len(self.subgoals) - 1
+        while self.index < last and self._distance(pose, self.subgoals[self.index]) < \
+                c.switch_radius:
+            self.index += 1
+        target = self.subgoals[self.index]
+        error = wrap_angle(math.atan2(target[1] - pose.y, target[0] - pose.x) - pose.yaw)
+        self._integral += error * dt
+        if abs(self._integral) > c.integral_limit:
+            self._integral = 0.0
+        angular = c.heading_p * error + c.heading_i * self._integral
+        angular = max(-c.max_turn_rate, min(c.max_turn_rate, angular))
+        if abs(error) > math.radians(c.turn_first):
+            return Command(0.0, angular, False)
+        return Command(self._speed(pose, error), angular, False)
+
+    def _distance(self, pose: Pose2D, point: np.ndarray) -> float:
+        return math.hypot(point[0] - pose.x, point[1] - pose.y)
+
+    def _finished(self, pose: Pose2D) -> bool:
+        """Within tolerance of the goal, or past it along the last path segment."""
+        goal = self.goal
+        if self._distance(pose, goal) <= self.c.goal_tolerance:
+            return True
+        if len(self.path) < 2 or self.index < len(self.subgoals) - 1:
+            return False
+        before = self.path[max(0, len(self.path) - 1 - int(self.c.subgoal_step))]
+        direction = goal - before
+        norm = float(np.hypot(*direction))
+        if norm < 1e-9:
+            return False
+        along = ((pose.x - goal[0]) * direction[0] + (pose.y - goal[1]) * direction[1]) / norm
+        return along >= 0.0
+
+    def _speed(self, pose: Pose2D, error: float) -> float:
+        c = self.c
+        if self.final_approach:
+            return c.final_speed * max(0.0, math.cos(error))
+        speed = c.fast_speed if self._straight_ahead(pose) else c.cruise_speed
+        remaining = self._distance(pose, self.goal)
+        speed = min(speed, max(c.min_speed, math.sqrt(2.0 * c.decel * remaining)))
+        return speed * max(0.0, math.cos(error)) ** 2
+
+    def _straight_ahead(self, pose: Pose2D) -> bool:
+        """The path over the lookahead stays within tolerance of its chord."""
+        d = np.hypot(self.path[:, 0] - pose.x, self.path[:, 1] - pose.y)
+        start = int(np.argmin(d))
+        seg = np.cumsum(np.r_[0.0, np.hypot(*np.diff(self.path[start:], axis=0).T)])
+        ahead = self.path[start:][seg <= self.c.straight_lookahead]
+        if len(ahead) < 2 or seg[-1] < self.c.straight_lookahead:
+            return False
+        a, b = ahead[0], ahead[-1]
+        chord = b - a
+        length = float(np.hypot(*chord))
+        if length < 1e-9:
+            return False
+        off = np.abs(chord[0] * (ahead[:, 1] - a[1]) - chord[1] * (ahead[:, 0] - a[0])) / length
+        return float(off.max()) <= self.c.straight_tolerance
+
+
+class TurnInPlace:
+    """Turns to an absolute heading (radians) in the pose's frame."""
+
+    def __init__(self, heading: float, config: Config, tolerance: float | None = None) -> None:
+        self.c = config.control
+        self.max_accel = config.robot.max_angular_accel
+        self.heading = heading
+        self.tolerance = math.radians(self.c.turn_tolerance) if tolerance is None else tolerance
+
+    def error(self, pose: Pose2D) -> float:
+        return wrap_angle(self.heading - pose.yaw)
+
+    def step(self, pose: Pose2D, time: float) -> Command:
+        error = self.error(pose)
+        if abs(error) <= self.tolerance:
+            return STOP_DONE
+        rate = min(self.c.turn_max_rate, self.c.turn_p * abs(error),
+                   math.sqrt(self.max_accel * abs(error)))  # stoppable within the error
+        rate = max(self.c.turn_min_rate, rate)
+        return Command(0.0, math.copysign(rate, error), False)

@@ -1,0 +1,193 @@
+"""Where the garage is, in the odometry frame, refined by every view.
+
+Three ways to see it (task.md): the gate from two pillars plus the known size; a corner
+from two perpendicular wall lines (RANSAC); a rough guess from one wall. Each gives a pose
+with an uncertainty; the fused estimate is their inverse-variance mean.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from franklin_bt.config import Config
+from franklin_bt.garage_model import GarageShape
+from franklin_bt.geometry import Pose2D, wrap_angle
+
+
+@dataclass(frozen=True)
+class GarageEstimate:
+    pose: Pose2D  # garage frame: centre of the footprint, yaw out of the entrance
+    sigma_xy: float  # metres
+    sigma_yaw: float  # radians
+    source: str  # "pillars", "walls", "wall", or "fused"
+    views: int = 1
+
+
+@dataclass(frozen=True)
+class Line:
+    point: np.ndarray  # a point on the line
+    direction: np.ndarray  # unit
+    inliers: np.ndarray  # the points it explains
+
+    def extent(self) -> tuple[float, float]:
+        s = (self.inliers - self.point) @ self.direction
+        return float(s.min()), float(s.max())
+
+
+def fit_line_ransac(points: np.ndarray, iterations: int, band: float, min_inliers: int,
+                    rng: np.random.Generator) -> Line | None:
+    """The line with the most points within `band`, refined by least squares."""
+    if len(points) < max(2, min_inliers):
+        return None
+    best: np.ndarray | None = None
+    pairs = rng.integers(0, len(points), size=(iterations, 2))
+    for a, b in pairs:
+        if a == b:
+            continue
+        d = points[b] - points[a]
+        norm = math.hypot(d[0], d[1])
+        if norm < 1e-6:
+            continue
+        normal = np.array([-d[1], d[0]]) / norm
+        inside = np.abs((points - points[a]) @ normal) <= band / 2
+        if best is None or inside.sum() > best.sum():
+            best = inside
+    if best is None or best.sum() < min_inliers:
+        return None
+    inliers = points[best]
+    centre = inliers.mean(axis=0)
+    _, _, vt = np.linalg.svd(inliers - centre)
+    return Line(centre, vt[0], inliers)
+
+
+class GarageEstimator:
+    def __init__(self, config: Config, shape: GarageShape | None = None, seed: int = 0) -> None:
+        self.g = config.garage_model
+        self.shape = shape or GarageShape()
+        self.estimate: GarageEstimate | None = None
+        self.rng = np.random.default_rng(seed)
+
+    # -- single views ----------------------------------------------------------------
+
+    def from_pillars(self, a: tuple[float, float], b: tuple[float, float],
+                     robot: Pose2D, garage_points: np.ndarray) -> GarageEstimate | None:
+        """Gate from two pillar centres; the garage lies on the side of its yellow points,
+        or, without them, away from the robot."""
+        pa, pb = np.asarray(a, float), np.asarray(b, float)
+        gap = float(np.hypot(*(pb - pa)))
+        expected = self.shape.outer_width - self.shape.wall_thickness
+        if abs(gap - expected) > self.g.pillar_gap_tolerance:
+            return None
+        mid = (pa + pb) / 2
+        normal = np.array([-(pb - pa)[1], (pb - pa)[0]]) / gap
+        inside = np.mean(garage_points, axis=0) - mid if len(garage_points) >= 10 else \
+            mid - np.array([robot.x, robot.y])
+        if inside @ normal > 0:
+            normal = -normal  # the outward normal points away from the interior
+        centre = mid - normal * (self.shape.outer_depth / 2 - self.shape.pillar_depth / 2)
+        sigma = self.g.pillar_sigma
+        return GarageEstimate(Pose2D(float(centre[0]), float(centre[1]),
+                                     math.atan2(normal[1], normal[0])),
+                              sigma[0], math.radians(sigma[1]), "pillars")
+
+    def from_walls(self, points: np.ndarray, robot: Pose2D) -> GarageEstimate | None:
+        """A corner from two perpendicular wall lines, or a guess from one."""
+        g = self.g
+        first = fit_line_ransac(points, int(g.ransac_iterations), g.ransac_band,
+                                int(g.ransac_min_inliers), self.rng)
+        if first is None:
+            return None
+        rest = points[np.abs((points - first.point) @ np.array([-first.direction[1],
+                                                                 first.direction[0]]))
+                      > g.ransac_band / 2]
+        second = fit_line_ransac(rest, int(g.ransac_iterations), g.ransac_band,
+                                 int(g.ransac_min_inliers), self.rng)
+        if second is not None:
+            cosine = min(1.0, abs(float(first.direction @ second.direction)))
+            angle = math.degrees(math.acos(cosine))
+            if abs(angle - 90.0) <= g.perpendicular_tolerance:
+                return self._from_corner(first, second, points, robot)
+        return self._from_one_wall(first, robot)
+
+    def _from_corner(self, l1: Line, l2: Line, points: np.ndarray,
+                     robot: Pose2D) -> GarageEstimate | None:
+        # Intersection of the two lines.
+        m = np.column_stack((l1.direction, -l2.direction))
+        if abs(np.linalg.det(m)) < 1e-6:
+            return None
+        s, _ = np.linalg.solve(m, l2.point - l1.point)
+        corner = l1.point + s * l1.direction
+        # Each wall runs from the corner toward the side its points lie on.
+        axes = []
+        for line in (l1, l2):
+            side = float(np.mean((line.inliers - corner) @ line.direction))
+            axes.append(line.direction * (1.0 if side >= 0 else -1.0))
+        lengths = [float(np.ptp((ln.inliers - corner) @ ax)) for ln, ax in zip((l1, l2), axes,
+                                                                             strict=True)]
+        back = int(np.argmax(lengths))
+        if lengths[back] < self.g.back_wall_min_length:
+            # The lengths do not decide: the write-up's rule, the back wall is the one more
+            # across the line of sight ("more horizontal" in the image).
+            to_robot = np.array([robot.x, robot.y]) - corner
+            back = int(np.argmin([abs(float(ax @ to_robot)) for ax in axes]))
+        side_axis = axes[1 - back]  # from the back wall's corner along a side wall: outward
+        back_axis = axes[back]
+        d, w = self.shape.outer_depth, self.shape.outer_width
+        centre = corner + side_axis * d / 2 + back_axis * w / 2
+        sigma = self.g.walls_sigma
+        return GarageEstimate(Pose2D(float(centre[0]), float(centre[1]),
+                                     math.atan2(side_axis[1], side_axis[0])),
+                              sigma[0], math.radians(sigma[1]), "walls")
+
+    def _from_one_wall(self, line: Line, robot: Pose2D) -> GarageEstimate:
+        lo, hi = line.extent()
+        mid = line.point + line.direction * (lo + hi) / 2
+        normal = np.array([-line.direction[1], line.direction[0]])
+        if normal @ (mid - np.array([robot.x, robot.y])) < 0:
+            normal = -normal  # away from the robot: the garage is behind the wall it shows
+        centre = mid + normal * self.shape.outer_depth / 2
+        sigma = self.g.wall_sigma
+        # Seen from outside, the entrance is unknown: assume the wall shown is the back.
+        return GarageEstimate(Pose2D(float(centre[0]), float(centre[1]),
+                                     math.atan2(normal[1], normal[0])),
+                              sigma[0], math.radians(sigma[1]), "wall")
+
+    # -- fusion ----------------------------------------------------------------------
+
+    def add(self, new: GarageEstimate | None) -> GarageEstimate | None:
+        if new is None:
+            return self.estimate
+        old = self.estimate
+        if old is None:
+            self.estimate = new
+            return new
+        gate_xy, gate_yaw = self.g.fusion_gate
+        dxy = math.hypot(new.pose.x - old.pose.x, new.pose.y - old.pose.y)
+        dyaw = abs(wrap_angle(new.pose.yaw - old.pose.yaw))
+        if dxy > gate_xy or dyaw > math.radians(gate_yaw):
+            if new.sigma_xy < old.sigma_xy:
+                self.estimate = new
+            return self.estimate
+        wo, wn = 1 / old.sigma_xy ** 2, 1 / new.sigma_xy ** 2
+        yo, yn = 1 / old.sigma_yaw ** 2, 1 / new.sigma_yaw ** 2
+        x = (wo * old.pose.x + wn * new.pose.x) / (wo + wn)
+        y = (wo * old.pose.y + wn * new.pose.y) / (wo + wn)
+        yaw = old.pose.yaw + yn / (yo + yn) * wrap_angle(new.pose.yaw - old.pose.yaw)
+        self.estimate = GarageEstimate(Pose2D(x, y, wrap_angle(yaw)),
+                                       math.sqrt(1 / (wo + wn)), math.sqrt(1 / (yo + yn)),
+                                       "fused", old.views + 1)
+        return self.estimate
+
+    def add_view(self, pillars_world: list[tuple[float, float]], garage_points_world: np.ndarray,
+                 robot: Pose2D) -> GarageEstimate | None:
+        """Fold one view in: pillars when both are placed, else the walls."""
+        estimate = None
+        if len(pillars_world) == 2:
+            estimate = self.from_pillars(pillars_world[0], pillars_world[1], robot,
+                                         garage_points_world)
+        if estimate is None and len(garage_points_world) >= self.g.ransac_min_inliers:
+            estimate = self.from_walls(garage_points_world, robot)
+        return self.add(estimate)

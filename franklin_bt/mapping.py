@@ -1,0 +1,164 @@
+"""One map for the whole mission, in the odometry frame.
+
+The write-up rebuilt its map from each single view and so forgot what it had seen. Here
+detections are fused into landmarks that persist when out of view; an obstacle is cleared
+only when it should be in view, close, and is missed several times running. The planning
+grid is rasterised from the landmarks and the garage estimate, inflated by the robot's
+radius plus a margin, over an extent that grows with what is known.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from franklin_bt.config import Config
+from franklin_bt.garage_model import GarageShape
+from franklin_bt.geometry import Pose2D
+from franklin_bt.perception import Detections
+
+
+@dataclass
+class Landmark:
+    colour: str
+    x: float
+    y: float
+    seen: int = 1
+    missed: int = 0
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A boolean free-space grid: cell (i, j) has its centre at (x0 + j r, y0 + i r)."""
+
+    free: np.ndarray
+    x0: float
+    y0: float
+    resolution: float
+
+    def cell(self, x: float, y: float) -> tuple[int, int]:
+        return (int(round((y - self.y0) / self.resolution)),
+                int(round((x - self.x0) / self.resolution)))
+
+    def point(self, i: int, j: int) -> tuple[float, float]:
+        return self.x0 + j * self.resolution, self.y0 + i * self.resolution
+
+    def points(self, cells: np.ndarray) -> np.ndarray:
+        return np.column_stack((self.x0 + cells[:, 1] * self.resolution,
+                                self.y0 + cells[:, 0] * self.resolution))
+
+    def is_free(self, x: float, y: float) -> bool:
+        i, j = self.cell(x, y)
+        return 0 <= i < self.free.shape[0] and 0 <= j < self.free.shape[1] and \
+            bool(self.free[i, j])
+
+    def nearest_free(self, x: float, y: float, search: float) -> tuple[float, float] | None:
+        """The free cell nearest to (x, y) within `search` metres, or None."""
+        if self.is_free(x, y):
+            return x, y
+        i, j = self.cell(x, y)
+        k = int(math.ceil(search / self.resolution))
+        i0, j0 = max(0, i - k), max(0, j - k)
+        window = self.free[i0:i + k + 1, j0:j + k + 1]
+        ii, jj = np.nonzero(window)
+        if ii.size == 0:
+            return None
+        d = (ii + i0 - i) ** 2 + (jj + j0 - j) ** 2
+        best = int(np.argmin(d))
+        if d[best] > k * k:
+            return None
+        return self.point(int(ii[best] + i0), int(jj[best] + j0))
+
+
+class WorldMap:
+    """Obstacles remembered across views; the garage estimate is kept beside it."""
+
+    def __init__(self, config: Config, garage: GarageShape | None = None) -> None:
+        self.config = config
+        self.m = config.mapping
+        self.robot_radius = config.robot.radius
+        self.obstacle_radius = config.perception.obstacle_radius
+        self.garage_shape = garage or GarageShape()
+        self.obstacles: list[Landmark] = []
+        self.version = 0  # bumped whenever the grid would change
+        c = config.camera
+        self.half_fov = math.atan2(c.width / 2, c.fx)
+
+    def add_view(self, detections: Detections, pose: Pose2D) -> None:
+        """Fuse one view's placed obstacles, seen from the robot at `pose`."""
+        matched: set[int] = set()
+        for ob in detections.obstacles:
+            if not ob.placed:
+                continue
+            x, y = pose.transform(ob.x, ob.y)
+            best, best_d = None, self.m.association_gate
+            for k, lm in enumerate(self.obstacles):
+                d = math.hypot(lm.x - x, lm.y - y)
+                if lm.colour == ob.colour and d < best_d and k not in matched:
+                    best, best_d = k, d
+            if best is None:
+                self.obstacles.append(Landmark(ob.colour, x, y))
+                matched.add(len(self.obstacles) - 1)
+                self.version += 1
+                continue
+            lm = self.obstacles[best]
+            weight = 1.0 / min(lm.seen + 1, 20)  # a running mean that stays responsive
+            lm.x += weight * (x - lm.x)
+            lm.y += weight * (y - lm.y)
+            lm.seen += 1
+            lm.missed = 0
+            matched.add(best)
+            if best_d > self.m.resolution:
+                self.version += 1
+        self._clear_missed(pose, matched)
+
+    def _clear_missed(self, pose: Pose2D, matched: set[int]) -> None:
+        keep = []
+        margin = math.radians(self.m.clear_fov_margin)
+        for k, lm in enumerate(self.obstacles):
+            if k not in matched:
+                lx, ly = pose.inverse_transform(lm.x, lm.y)
+                expected = lx > 0.5 and math.hypot(lx, ly) < self.m.clear_range and \
+                    abs(math.atan2(ly, lx)) < self.half_fov - margin
+                lm.missed = lm.missed + 1 if expected else lm.missed
+            if lm.missed < self.m.clear_after:
+                keep.append(lm)
+            else:
+                self.version += 1
+        self.obstacles = keep
+
+    def grid(self, pose: Pose2D, garage_pose: Pose2D | None,
+             extra_points: tuple[tuple[float, float], ...] = (),
+             garage_margin: float | None = None) -> Grid:
+        """Free space for the robot's centre over everything known plus a border."""
+        res, border = self.m.resolution, self.m.border
+        xs = [pose.x, *(lm.x for lm in self.obstacles), *(p[0] for p in extra_points)]
+        ys = [pose.y, *(lm.y for lm in self.obstacles), *(p[1] for p in extra_points)]
+        if garage_pose is not None:
+            xs.append(garage_pose.x)
+            ys.append(garage_pose.y)
+        x0, y0 = min(xs) - border, min(ys) - border
+        w = int(math.ceil((max(xs) + border - x0) / res)) + 1
+        h = int(math.ceil((max(ys) + border - y0) / res)) + 1
+        blocked = np.zeros((h, w), dtype=np.uint8)
+        reach = self.obstacle_radius + self.robot_radius + self.m.obstacle_margin
+        for lm in self.obstacles:
+            centre = (int(round((lm.x - x0) / res)), int(round((lm.y - y0) / res)))
+            cv2.circle(blocked, centre, int(math.ceil(reach / res)), 1, -1)
+        if garage_pose is not None:
+            margin = self.m.garage_margin if garage_margin is None else garage_margin
+            self._draw_garage(blocked, garage_pose, x0, y0, res, self.robot_radius + margin)
+        return Grid(blocked == 0, x0, y0, res)
+
+    def _draw_garage(self, blocked, garage_pose, x0, y0, res, inflate) -> None:
+        """Each wall piece grown by `inflate` (rounded corners), so the interior stays open
+        when the inflation is smaller than the interior's half width."""
+        for rect in self.garage_shape.parts(garage_pose).values():
+            corners = rect.corners()
+            pts = np.round((corners - [x0, y0]) / res).astype(np.int32)
+            cv2.fillConvexPoly(blocked, pts, 1)
+            thickness = 2 * int(math.ceil(inflate / res)) + 1
+            cv2.polylines(blocked, [pts], True, 1, thickness)

@@ -1,0 +1,185 @@
+"""From one colour frame and its cloud to obstacles, pillars and garage points.
+
+The write-up's pipeline (task.md): HSV bands, contours above a minimum area, the min-area
+rectangle shrunk to sample the cloud, the median point on the floor. Positions are in
+the robot frame on the floor (x forward, y left, metres). Fixed here: red uses both ends
+of the hue circle; a cylinder's or pillar's centre is found behind its visible surface,
+not on it; NaN, missing or misregistered clouds degrade to "seen, not placed".
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from franklin_bt.config import Config
+from franklin_bt.robot.camera_model import CameraModel
+
+OBSTACLE_COLOURS = ("red", "green", "blue")
+
+
+@dataclass(frozen=True)
+class Blob:
+    """A colour region: centroid pixel, area and bounding box (u0, v0, u1, v1)."""
+
+    u: float
+    v: float
+    area: float
+    box: tuple[int, int, int, int]
+
+
+@dataclass(frozen=True)
+class Placed:
+    """A detected object: where it is in the image and, with a cloud, on the floor."""
+
+    blob: Blob
+    x: float | None = None
+    y: float | None = None
+    colour: str = ""
+
+    @property
+    def placed(self) -> bool:
+        return self.x is not None
+
+
+@dataclass
+class Detections:
+    garage_seen: bool = False
+    yellow_area: float = 0.0
+    pillars: list[Placed] = field(default_factory=list)
+    obstacles: list[Placed] = field(default_factory=list)
+    garage_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
+
+    def to_json(self) -> dict:
+        def obj(p: Placed, with_colour: bool) -> dict:
+            out = {"u": round(p.blob.u, 1), "v": round(p.blob.v, 1), "area": p.blob.area}
+            if with_colour:
+                out = {"colour": p.colour, **out}
+            if p.placed:
+                out.update(x=round(p.x, 4), y=round(p.y, 4))
+            return out
+
+        return {"garage": self.garage_seen,
+                "pillars": [obj(p, False) for p in self.pillars],
+                "obstacles": [obj(p, True) for p in self.obstacles],
+                "garage_points": len(self.garage_points)}
+
+
+class Perception:
+    """Stateless per frame; built once from the config and the camera model."""
+
+    def __init__(self, config: Config, camera: CameraModel | None = None) -> None:
+        p = config.perception
+        self.p = p
+        self.camera = camera or CameraModel.from_config(config)
+        self.bands = {name: [np.array(b, dtype=np.uint8).reshape(2, 3) for b in getattr(p, name)]
+                      for name in ("yellow", "violet", *OBSTACLE_COLOURS)}
+
+    def mask(self, hsv: np.ndarray, colour: str) -> np.ndarray:
+        bands = self.bands[colour]
+        out = cv2.inRange(hsv, bands[0][0], bands[0][1])
+        for lower, upper in bands[1:]:
+            out |= cv2.inRange(hsv, lower, upper)
+        return out
+
+    def blobs(self, mask: np.ndarray) -> list[tuple[Blob, np.ndarray]]:
+        """Contours of at least the minimum area, largest first, with their contour."""
+        contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+        out = []
+        for contour in contours:
+            area = cv2.contourArea(contour)
+            if area < self.p.min_area:
+                continue
+            m = cv2.moments(contour)
+            x, y, w, h = cv2.boundingRect(contour)
+            out.append((Blob(m["m10"] / m["m00"], m["m01"] / m["m00"], float(area),
+                             (x, y, x + w, y + h)), contour))
+        out.sort(key=lambda item: -item[0].area)
+        return out
+
+    def detect(self, bgr: np.ndarray, cloud: np.ndarray | None = None) -> Detections:
+        hsv = cv2.cvtColor(np.ascontiguousarray(bgr), cv2.COLOR_BGR2HSV)
+        robot_cloud = self._robot_cloud(cloud)
+        result = Detections()
+        yellow = self.mask(hsv, "yellow")
+        yellow_blobs = self.blobs(yellow)
+        result.garage_seen = bool(yellow_blobs)
+        result.yellow_area = float(sum(b.area for b, _ in yellow_blobs))
+        for blob, contour in self.blobs(self.mask(hsv, "violet"))[:2]:
+            result.pillars.append(self._place(blob, contour, robot_cloud, "violet",
+                                              self.p.pillar_half_depth))
+        for colour in OBSTACLE_COLOURS:
+            for blob, contour in self.blobs(self.mask(hsv, colour)):
+                result.obstacles.append(self._place(blob, contour, robot_cloud, colour,
+                                                    self.p.obstacle_radius))
+        if robot_cloud is not None and yellow_blobs:
+            result.garage_points = self._garage_points(yellow, robot_cloud)
+        return result
+
+    # -- helpers -------------------------------------------------------------------
+
+    def _robot_cloud(self, cloud: np.ndarray | None) -> np.ndarray | None:
+        if cloud is None:
+            return None
+        cloud = np.asarray(cloud)
+        if cloud.ndim != 3 or cloud.shape[2] != 3 or cloud.shape[:2] != (self.camera.height,
+                                                                         self.camera.width):
+            return None
+        return cloud
+
+    def _place(self, blob: Blob, contour: np.ndarray, cloud: np.ndarray | None, colour: str,
+               behind_surface: float) -> Placed:
+        if cloud is None:
+            return Placed(blob, colour=colour)
+        (cx, cy), (w, h), angle = cv2.minAreaRect(contour)
+        box = cv2.boxPoints(((cx, cy), (w * self.p.shrink_width, h * self.p.shrink_height),
+                             angle)).astype(np.int32)
+        u0, v0 = np.maximum(box.min(axis=0), 0)
+        u1, v1 = np.minimum(box.max(axis=0) + 1, (self.camera.width, self.camera.height))
+        if u1 <= u0 or v1 <= v0:
+            return Placed(blob, colour=colour)
+        inside = np.zeros((v1 - v0, u1 - u0), dtype=np.uint8)
+        cv2.fillConvexPoly(inside, box - np.array([u0, v0], dtype=np.int32), 1)
+        pts = cloud[v0:v1, u0:u1][inside.astype(bool)]
+        pts = pts[np.isfinite(pts[:, 2])]
+        if len(pts) > self.p.max_points:  # an even subsample keeps the median's precision
+            pts = pts[:: len(pts) // int(self.p.max_points) + 1]
+        if len(pts) < min(self.p.min_points, self.p.max_points):
+            return Placed(blob, colour=colour)
+        robot = self.camera.optical_to_robot(pts.astype(np.float64))
+        low, high = self.p.floor_band
+        robot = robot[(robot[:, 2] > low) & (robot[:, 2] < high)]
+        if len(robot) < min(self.p.min_points, self.p.max_points) * 0.8:
+            return Placed(blob, colour=colour)
+        x, y = float(np.median(robot[:, 0])), float(np.median(robot[:, 1]))
+        # The surface faces the camera: the object's centre lies further along the ray.
+        cam_x, cam_y = self.camera.mount_x, self.camera.mount_y
+        rng = math.hypot(x - cam_x, y - cam_y)
+        if rng > self.p.max_range or rng == 0.0:
+            return Placed(blob, colour=colour)
+        k = (rng + behind_surface) / rng
+        return Placed(blob, cam_x + (x - cam_x) * k, cam_y + (y - cam_y) * k, colour)
+
+    def _garage_points(self, yellow: np.ndarray, cloud: np.ndarray) -> np.ndarray:
+        s = int(self.p.garage_stride)
+        picked = yellow[::s, ::s] > 0
+        pts = cloud[::s, ::s][picked]
+        pts = pts[np.isfinite(pts[:, 2])]
+        if len(pts) == 0:
+            return np.empty((0, 2))
+        robot = self.camera.optical_to_robot(pts.astype(np.float64))
+        low, high = self.p.floor_band
+        robot = robot[(robot[:, 2] > low) & (robot[:, 2] < high)]
+        robot = robot[np.hypot(robot[:, 0], robot[:, 1]) < self.p.max_range]
+        if len(robot) == 0:
+            return np.empty((0, 2))
+        cells = np.round(robot[:, :2] / self.p.garage_cell).astype(np.int64)
+        span = 1 << 20  # unique on one integer key per cell: far cheaper than rows
+        keys = np.unique((cells[:, 0] + span // 2) * span + (cells[:, 1] + span // 2))
+        cells = np.stack((keys // span - span // 2, keys % span - span // 2), axis=1)
+        points = cells * self.p.garage_cell
+        centroid = points.mean(axis=0)
+        return points[np.hypot(*(points - centroid).T) <= self.p.garage_outlier]

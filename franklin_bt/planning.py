@@ -1,0 +1,132 @@
+"""A* on the 8-connected occupancy grid: straight steps cost 1, diagonals sqrt(2).
+
+One readable implementation, compiled by numba; `astar_cells.py_func` is the same code run
+as plain Python with heapq, which the benchmark uses as the reference. With the
+euclidean, chebyshev, octile or no heuristic the path is optimal; manhattan overestimates
+diagonal moves and trades optimality for speed.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+HEURISTICS = {"none": 0, "euclidean": 1, "manhattan": 2, "chebyshev": 3, "octile": 4}
+ADMISSIBLE = ("none", "euclidean", "chebyshev", "octile")
+_SQRT2 = math.sqrt(2.0)
+
+
+@numba.njit(cache=True)
+def _heuristic(kind: int, di: int, dj: int) -> float:
+    di, dj = abs(di), abs(dj)
+    if kind == 1:
+        return math.sqrt(di * di + dj * dj)
+    if kind == 2:
+        return float(di + dj)
+    if kind == 3:
+        return float(max(di, dj))
+    if kind == 4:
+        return (_SQRT2 - 1.0) * min(di, dj) + max(di, dj)
+    return 0.0
+
+
+@numba.njit(cache=True)
+def astar_cells(free: np.ndarray, start_i: int, start_j: int, goal_i: int, goal_j: int,
+                heuristic: int) -> np.ndarray:
+    """Cells (k, 2) from start to goal through free cells; an empty array when none."""
+    h, w = free.shape
+    cost = np.full(h * w, np.inf)
+    parent = np.full(h * w, -1, dtype=np.int64)
+    closed = np.zeros(h * w, dtype=np.bool_)
+    start, goal = start_i * w + start_j, goal_i * w + goal_j
+    cost[start] = 0.0
+    frontier = [(_heuristic(heuristic, goal_i - start_i, goal_j - start_j), start)]
+    steps_i = (-1, -1, -1, 0, 0, 1, 1, 1)
+    steps_j = (-1, 0, 1, -1, 1, -1, 0, 1)
+    while frontier:
+        _, cell = heapq.heappop(frontier)
+        if closed[cell]:
+            continue
+        if cell == goal:
+            break
+        closed[cell] = True
+        ci, cj = cell // w, cell % w
+        for k in range(8):
+            ni, nj = ci + steps_i[k], cj + steps_j[k]
+            if ni < 0 or nj < 0 or ni >= h or nj >= w or not free[ni, nj]:
+                continue
+            nxt = ni * w + nj
+            if closed[nxt]:
+                continue
+            step = _SQRT2 if steps_i[k] != 0 and steps_j[k] != 0 else 1.0
+            new_cost = cost[cell] + step
+            if new_cost < cost[nxt]:
+                cost[nxt] = new_cost
+                parent[nxt] = cell
+                priority = new_cost + _heuristic(heuristic, goal_i - ni, goal_j - nj)
+                heapq.heappush(frontier, (priority, nxt))
+    if parent[goal] < 0 and goal != start:
+        return np.empty((0, 2), dtype=np.int64)
+    count = 1
+    cell = goal
+    while cell != start:
+        cell = parent[cell]
+        count += 1
+    path = np.empty((count, 2), dtype=np.int64)
+    cell = goal
+    for k in range(count - 1, -1, -1):
+        path[k, 0], path[k, 1] = cell // w, cell % w
+        if k > 0:
+            cell = parent[cell]
+    return path
+
+
+def path_cost(cells: np.ndarray) -> float:
+    """Length of a cell path in cells, by the planner's own step costs."""
+    if len(cells) < 2:
+        return 0.0
+    steps = np.abs(np.diff(cells, axis=0)).sum(axis=1)
+    return float(np.sum(np.where(steps == 2, _SQRT2, 1.0)))
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """A path in world coordinates, or why there is none."""
+
+    path: np.ndarray | None  # (k, 2) metres, start first
+    reason: str = ""  # "" when found, else "start blocked", "goal blocked", "no path"
+
+    @property
+    def found(self) -> bool:
+        return self.path is not None
+
+
+def plan_on_grid(free: np.ndarray, start: tuple[int, int], goal: tuple[int, int],
+                 heuristic: str = "euclidean") -> tuple[np.ndarray | None, str]:
+    """Cell path or None with the reason; never raises for an unreachable goal."""
+    if heuristic not in HEURISTICS:
+        raise ValueError(f"heuristic must be one of {', '.join(HEURISTICS)}, got {heuristic!r}")
+    h, w = free.shape
+    for name, (i, j) in (("start", start), ("goal", goal)):
+        if not (0 <= i < h and 0 <= j < w):
+            return None, f"{name} outside the map"
+        if not free[i, j]:
+            return None, f"{name} blocked"
+    cells = astar_cells(np.ascontiguousarray(free, dtype=np.bool_), start[0], start[1],
+                        goal[0], goal[1], HEURISTICS[heuristic])
+    if len(cells) == 0:
+        return None, "no path"
+    return cells, ""
+
+
+def plan(grid, start: tuple[float, float], goal: tuple[float, float],
+         heuristic: str = "euclidean") -> PlanResult:
+    """A path between two world points over a `mapping.Grid`, in world coordinates."""
+    cells, reason = plan_on_grid(grid.free, grid.cell(*start), grid.cell(*goal), heuristic)
+    if cells is None:
+        return PlanResult(None, reason)
+    return PlanResult(grid.points(cells))

@@ -1,0 +1,100 @@
+"""The garage model: from pillars, from wall lines, fused over views."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from franklin_bt.robot.simulated import SimulatedTurtlebot
+
+from franklin_bt.garage_estimation import GarageEstimator, fit_line_ransac
+from franklin_bt.garage_model import GarageShape
+from franklin_bt.geometry import Pose2D
+from franklin_bt.perception import Perception
+from tests.conftest import world_from
+
+TRUE = Pose2D(1.6, 0.3, math.radians(160))
+
+
+def wall_points(pose: Pose2D, parts=("back_wall", "side_wall_left"), step=0.01):
+    """Outer-face points of some walls, as the cloud shows them."""
+    pts = []
+    for name, rect in GarageShape().parts(pose).items():
+        if name not in parts:
+            continue
+        frame = Pose2D(rect.cx, rect.cy, rect.yaw)
+        along_x = rect.half_x > rect.half_y
+        faces = [(0, s * rect.half_y) if along_x else (s * rect.half_x, 0) for s in (-1, 1)]
+        # The outer face is the one farther from the garage's centre.
+        ox, oy = max(faces, key=lambda f: math.dist(frame.transform(*f), (pose.x, pose.y)))
+        for c in np.linspace(-1, 1, int(2 * max(rect.half_x, rect.half_y) / step)):
+            lx, ly = (c * rect.half_x, oy) if along_x else (ox, c * rect.half_y)
+            pts.append(frame.transform(lx, ly))
+    return np.array(pts)
+
+
+def test_pillars_give_the_pose(config):
+    est = GarageEstimator(config)
+    a, b = GarageShape().pillar_centres(TRUE)
+    e = est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2)))
+    assert (e.pose.x, e.pose.y) == pytest.approx((TRUE.x, TRUE.y), abs=1e-9)
+    assert e.pose.yaw == pytest.approx(TRUE.yaw)
+    assert est.from_pillars(a, (a[0] + 0.3, a[1]), Pose2D(0, 0, 0), np.empty((0, 2))) is None
+
+
+def test_yellow_points_decide_the_side_of_the_gate(config):
+    est = GarageEstimator(config)
+    a, b = GarageShape().pillar_centres(TRUE)
+    behind_robot = Pose2D(3.0, 0.3, math.pi)  # robot on the garage's far side
+    e = est.from_pillars(a, b, behind_robot, wall_points(TRUE, ("back_wall",)))
+    assert e.pose.yaw == pytest.approx(TRUE.yaw)
+
+
+def test_ransac_fits_a_line_in_clutter(config):
+    rng = np.random.default_rng(1)
+    t = np.linspace(0, 1, 60)
+    line = np.column_stack((t, 0.5 * t + 0.2)) + rng.normal(0, 0.005, (60, 2))
+    clutter = rng.uniform(-1, 2, (30, 2))
+    fit = fit_line_ransac(np.vstack((line, clutter)), 300, 0.05, 20, rng)
+    slope = fit.direction[1] / fit.direction[0]
+    assert slope == pytest.approx(0.5, abs=0.03)
+    assert fit_line_ransac(clutter[:10], 300, 0.05, 20, rng) is None
+
+
+def test_two_walls_give_a_corner_and_the_pose(config):
+    est = GarageEstimator(config)
+    pts = wall_points(TRUE)
+    e = est.from_walls(pts, Pose2D(3.5, 0.0, math.pi))
+    assert e.source == "walls"
+    assert math.hypot(e.pose.x - TRUE.x, e.pose.y - TRUE.y) < 0.02
+    assert abs((e.pose.yaw - TRUE.yaw + math.pi) % (2 * math.pi) - math.pi) < math.radians(8)
+
+
+def test_fusion_over_views_tightens_the_estimate(config):
+    est = GarageEstimator(config)
+    rng = np.random.default_rng(2)
+    a, b = GarageShape().pillar_centres(TRUE)
+    for _ in range(10):
+        na = (a[0] + rng.normal(0, 0.01), a[1] + rng.normal(0, 0.01))
+        nb = (b[0] + rng.normal(0, 0.01), b[1] + rng.normal(0, 0.01))
+        est.add(est.from_pillars(na, nb, Pose2D(0, 0, 0), np.empty((0, 2))))
+    e = est.estimate
+    assert e.views == 10 and e.sigma_xy < config.garage_model.pillar_sigma[0] / 3
+    assert math.hypot(e.pose.x - TRUE.x, e.pose.y - TRUE.y) < 0.01
+
+
+def test_estimate_from_simulated_views(config):
+    world = world_from("version: 1\nrobot: {pose: [0, 0, 10]}\ngarage: {pose: [1.6, 0.3, 160]}\n")
+    sim = SimulatedTurtlebot(world, config)
+    perception = Perception(config)
+    est = GarageEstimator(config)
+    for _ in range(5):
+        sim.clock.sleep(0.1)
+        d = perception.detect(sim.get_rgb_image(), sim.get_point_cloud())
+        pillars = [sim.pose.transform(p.x, p.y) for p in d.pillars if p.placed]
+        points = np.array([sim.pose.transform(x, y) for x, y in d.garage_points])
+        est.add_view(pillars, points, sim.pose)
+    e = est.estimate
+    assert math.hypot(e.pose.x - TRUE.x, e.pose.y - TRUE.y) < 0.03
+    assert abs(math.degrees(e.pose.yaw - TRUE.yaw)) < 4

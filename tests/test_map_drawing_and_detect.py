@@ -1,0 +1,55 @@
+"""The map picture and `franklin detect` show what the skills found."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+
+import cv2
+import numpy as np
+
+from franklin_bt.garage_estimation import GarageEstimate
+from franklin_bt.geometry import Pose2D
+from franklin_bt.map_drawing import draw_map
+from franklin_bt.mapping import Landmark, WorldMap
+from franklin_bt.planning import plan
+from tests.conftest import world_from
+
+
+def test_map_picture_shows_obstacles_garage_goal_and_path(config):
+    m = WorldMap(config)
+    m.obstacles = [Landmark("red", 1.0, 0.0)]
+    garage = GarageEstimate(Pose2D(2.5, 0.2, math.pi), 0.02, 0.05, "pillars")
+    goal = (1.8, 0.2)
+    grid = m.grid(Pose2D(0, 0, 0), garage.pose, extra_points=(goal,))
+    path = plan(grid, (0, 0), goal).path
+    image = draw_map(m, grid, Pose2D(0, 0, 0), garage, goal, path)
+    assert image.shape[:2] == grid.free.shape
+    colours = {tuple(c) for c in image.reshape(-1, 3)[::7]}
+    assert (40, 40, 220) in colours  # the red obstacle
+    assert (40, 200, 230) in colours  # the yellow garage
+    assert (0, 140, 255) in colours  # the path
+    assert (215, 215, 215) in colours  # forbidden cells
+
+
+def test_detect_command_reports_json_with_floor_positions(tmp_path, config):
+    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    sim = SimulatedTurtlebot(world_from(
+        "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.5, 0, 180]}\n"
+        "obstacles:\n  - {position: [0.8, -0.3], colour: green}\n"), config)
+    sim.advance(0.04)
+    cv2.imwrite(str(tmp_path / "f.png"), sim.get_rgb_image())
+    np.save(tmp_path / "c.npy", sim.get_point_cloud())
+    out = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "detect",
+                          str(tmp_path / "f.png"), "--cloud", str(tmp_path / "c.npy"),
+                          "--json"], capture_output=True, text=True, check=True)
+    data = json.loads(out.stdout)
+    assert data["garage"] and len(data["pillars"]) == 2 and data["garage_points"] > 0
+    green = [o for o in data["obstacles"] if o["colour"] == "green"]
+    assert abs(green[0]["x"] - 0.8) < 0.03 and abs(green[0]["y"] + 0.3) < 0.03
+    bad = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "detect",
+                          str(tmp_path / "f.png"), "--cloud", str(tmp_path / "f.png")],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "--cloud" in bad.stderr

@@ -1,0 +1,107 @@
+"""The mission map: remembers obstacles out of view, clears what is seen clear, inflates
+by the robot's radius and margin, grows with what is known."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from franklin_bt.geometry import Pose2D
+from franklin_bt.goals import free_goal, parking_approach, short_of, staging_point
+from franklin_bt.mapping import WorldMap
+from franklin_bt.perception import Blob, Detections, Placed
+from franklin_bt.planning import plan
+
+BLOB = Blob(320, 240, 500, (300, 200, 340, 280))
+
+
+def view(*obstacles):
+    return Detections(obstacles=[Placed(BLOB, x, y, colour) for colour, x, y in obstacles])
+
+
+def test_obstacle_stays_known_after_leaving_the_view(config):
+    m = WorldMap(config)
+    m.add_view(view(("red", 1.0, 0.2)), Pose2D(0, 0, 0))
+    for _ in range(10):  # turned away: the obstacle is behind the robot now
+        m.add_view(view(), Pose2D(0, 0, math.pi))
+    assert [(lm.colour, round(lm.x, 3), round(lm.y, 3)) for lm in m.obstacles] == \
+        [("red", 1.0, 0.2)]
+
+
+def test_obstacle_seen_clear_again_is_cleared(config):
+    m = WorldMap(config)
+    m.add_view(view(("red", 1.0, 0.0)), Pose2D(0, 0, 0))
+    for _ in range(config.mapping.clear_after - 1):
+        m.add_view(view(), Pose2D(0, 0, 0))
+    assert len(m.obstacles) == 1
+    m.add_view(view(), Pose2D(0, 0, 0))
+    assert m.obstacles == []
+
+
+def test_views_fuse_into_one_landmark_in_the_odometry_frame(config):
+    m = WorldMap(config)
+    rng = np.random.default_rng(0)
+    for k in range(20):
+        pose = Pose2D(0.05 * k, 0.0, 0.0)
+        x, y = 1.5 - pose.x + rng.normal(0, 0.01), 0.3 + rng.normal(0, 0.01)
+        m.add_view(view(("green", x, y), ("blue", 1.0 - pose.x + 0.6, -0.5)), pose)
+    assert len(m.obstacles) == 2
+    green = next(lm for lm in m.obstacles if lm.colour == "green")
+    assert math.hypot(green.x - 1.5, green.y - 0.3) < 0.01 and green.seen == 20
+
+
+def test_inflation_and_growth(config):
+    m = WorldMap(config)
+    m.add_view(view(("red", 2.0, 0.0)), Pose2D(0, 0, 0))
+    grid = m.grid(Pose2D(0, 0, 0), None)
+    reach = config.perception.obstacle_radius + config.robot.radius + \
+        config.mapping.obstacle_margin
+    assert not grid.is_free(2.0 - reach + 0.015, 0.0)
+    assert grid.is_free(2.0 - reach - 0.015, 0.0)
+    assert grid.is_free(2.0 + reach + 0.015, 0.0)
+    far = m.grid(Pose2D(6.0, 4.0, 0), None)
+    assert far.free.shape[1] > grid.free.shape[1]  # the grid grows with the robot's travel
+
+
+def test_garage_is_forbidden_outside_and_open_inside(config):
+    m = WorldMap(config)
+    garage = Pose2D(2.0, 0.0, math.pi)
+    grid = m.grid(Pose2D(0, 0, 0), garage, garage_margin=0.0)
+    inside = m.garage_shape.interior_centre(garage)
+    assert grid.is_free(*inside)  # 6 cm of clearance each side
+    assert not grid.is_free(2.0 + 0.25 + 0.1, 0.0)  # right behind the back wall
+    padded = m.grid(Pose2D(0, 0, 0), garage)
+    assert not padded.is_free(*inside)  # with the travel margin the interior is closed
+
+
+def test_goals_follow_the_task_rules(config):
+    garage = Pose2D(2.0, 0.0, math.pi)
+    shape = WorldMap(config).garage_shape
+    sx, sy = staging_point(garage, shape, config)
+    assert (sx, sy) == pytest.approx((2.0 - 0.25 - config.goals.staging_distance, 0.0))
+    assert short_of(Pose2D(0, 0, 0), (1.0, 0.0), 0.4) == pytest.approx((0.6, 0.0))
+    points = parking_approach(garage, shape, config)
+    assert len(points) == config.goals.approach_points + 2
+    assert points[-1] == pytest.approx(shape.interior_centre(garage))
+
+
+def test_goal_in_a_forbidden_cell_moves_to_the_nearest_free_one(config):
+    m = WorldMap(config)
+    m.add_view(view(("red", 1.0, 0.0)), Pose2D(0, 0, 0))
+    grid = m.grid(Pose2D(0, 0, 0), None)
+    moved = free_goal((1.0, 0.05), grid, config)
+    assert grid.is_free(*moved) and not grid.is_free(1.0, 0.05)
+    assert math.hypot(moved[0] - 1.0, moved[1] - 0.0) == pytest.approx(0.26, abs=0.02)
+
+
+def test_planned_path_avoids_remembered_obstacles(config):
+    m = WorldMap(config)
+    m.add_view(view(("red", 1.0, 0.0), ("blue", 1.0, 0.45)), Pose2D(0, 0, 0))
+    grid = m.grid(Pose2D(0, 0, 0), None, extra_points=((2.0, 0.0),))
+    result = plan(grid, (0.0, 0.0), (2.0, 0.0))
+    assert result.found
+    for lm in m.obstacles:
+        d = np.hypot(result.path[:, 0] - lm.x, result.path[:, 1] - lm.y)
+        assert d.min() >= config.robot.radius + config.perception.obstacle_radius

@@ -1,0 +1,121 @@
+"""Perception: the labelled real frames, accuracy on simulated frames, and bad clouds."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from franklin_bt.perception import Perception
+from tests.conftest import NOISELESS, world_from
+
+REAL = Path(__file__).resolve().parents[1].parent / "shared" / "real-frames"
+LABELS = yaml.safe_load((REAL / "labels.yaml").read_text()) if REAL.exists() else {}
+
+
+@pytest.fixture(scope="module")
+def perception(config):
+    return Perception(config)
+
+
+@pytest.mark.skipif(not LABELS, reason="shared/real-frames is not beside the checkout")
+@pytest.mark.parametrize("name", sorted(LABELS))
+def test_real_frame_gets_its_label(perception, name):
+    label = LABELS[name]
+    result = perception.detect(cv2.imread(str(REAL / name)))
+    assert result.garage_seen == label["garage"]
+    if label["pillars"] is not None:
+        assert len(result.pillars) == label["pillars"]
+
+
+def test_all_real_frames_are_present():
+    assert len(LABELS) >= 40, "the real frames are part of the suite"
+
+
+ARENA = """
+version: 1
+robot: {pose: [0, 0, 0]}
+garage: {pose: [1.8, 0.2, 170]}
+obstacles:
+  - {position: [0.9, -0.3], colour: red}
+  - {position: [1.2, 0.45], colour: blue}
+  - {position: [2.6, -0.5], colour: green}
+"""
+
+
+def frame_of(config, text, seed=1):
+    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    sim = SimulatedTurtlebot(world_from(text), config, seed=seed)
+    sim.advance(0.04)
+    return sim, sim.get_rgb_image(), sim.get_point_cloud()
+
+
+def test_objects_are_placed_where_the_world_put_them(config, perception):
+    sim, image, cloud = frame_of(config, ARENA)
+    result = perception.detect(image, cloud)
+    world = sim.world
+    assert result.garage_seen and len(result.pillars) == 2
+    truth = {o.colour: (o.x, o.y) for o in world.obstacles}
+    by_colour = {o.colour: o for o in result.obstacles}
+    assert set(by_colour) == {"red", "green", "blue"}
+    for colour, (tx, ty) in truth.items():
+        ob = by_colour[colour]
+        limit = 0.03 if math.hypot(tx, ty) <= 2 else 0.06
+        assert math.hypot(ob.x - tx, ob.y - ty) < limit, colour
+    pillars = sorted(world.garage.pillar_centres(world.garage_pose), key=lambda p: p[1])
+    found = sorted(((p.x, p.y) for p in result.pillars), key=lambda p: p[1])
+    for (tx, ty), (x, y) in zip(pillars, found, strict=True):
+        assert math.hypot(x - tx, y - ty) < 0.03
+    points = result.garage_points
+    assert len(points) > 50
+    parts = world.garage_parts().values()
+    gaps = [min(r.distance(x, y) for r in parts) for x, y in points[::5]]
+    assert np.median(gaps) < 0.02
+
+
+def test_red_is_found_at_both_ends_of_the_hue_circle(perception):
+    image = np.full((480, 640, 3), 120, np.uint8)
+    hsv = np.zeros((60, 40, 3), np.uint8)
+    for hue, u in ((2, 100), (176, 400)):
+        hsv[:] = (hue, 220, 160)
+        image[200:260, u:u + 40] = cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR)
+    result = perception.detect(image)
+    assert sorted(round(o.blob.u) for o in result.obstacles if o.colour == "red") == [120, 420]
+
+
+@pytest.mark.parametrize("cloud_kind", ["none", "all_nan", "empty", "wrong_shape", "shifted"])
+def test_bad_clouds_degrade_to_seen_but_not_placed(config, perception, cloud_kind):
+    _, image, cloud = frame_of(config, ARENA + NOISELESS)
+    cloud = {"none": None, "all_nan": np.full_like(cloud, np.nan), "empty": np.empty((0, 3)),
+             "wrong_shape": cloud[::2, ::2],
+             "shifted": np.roll(cloud, (0, 60), axis=(0, 1))}[cloud_kind]
+    result = perception.detect(image, cloud)
+    assert result.garage_seen and len(result.pillars) == 2
+    if cloud_kind != "shifted":
+        assert not any(p.placed for p in result.pillars + result.obstacles)
+        assert len(result.garage_points) == 0
+    else:  # grossly misregistered: whatever is placed must still be on the floor, in range
+        for p in result.pillars + result.obstacles:
+            if p.placed:
+                assert 0 < p.x < 4.5
+
+
+def test_json_has_the_cli_fields(config, perception):
+    _, image, cloud = frame_of(config, ARENA)
+    data = perception.detect(image, cloud).to_json()
+    assert set(data) == {"garage", "pillars", "obstacles", "garage_points"}
+    assert {"u", "v", "area", "x", "y"} <= set(data["pillars"][0])
+    assert {"colour", "u", "v", "area", "x", "y"} <= set(data["obstacles"][0])
+    assert set(perception.detect(image).to_json()["pillars"][0]) == {"u", "v", "area"}
+
+
+def test_far_garage_is_seen_and_its_pillars_placed(config, perception):
+    _, image, cloud = frame_of(config, "version: 1\nrobot: {pose: [0, 0, 0]}\n"
+                                         "garage: {pose: [3.5, 0, 180]}\n")
+    result = perception.detect(image, cloud)
+    assert result.garage_seen and len(result.pillars) == 2
+    assert all(p.placed and abs(p.x - 3.275) < 0.06 for p in result.pillars)

@@ -1,0 +1,97 @@
+"""A*: optimal against a Dijkstra reference, a clear result when there is no path."""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+import pytest
+
+from franklin_bt.planning import ADMISSIBLE, HEURISTICS, astar_cells, path_cost, plan_on_grid
+
+
+def dijkstra_cost(free: np.ndarray, start, goal) -> float:
+    """Textbook Dijkstra on the same 8-connected grid, written independently."""
+    h, w = free.shape
+    dist = {start: 0.0}
+    queue = [(0.0, start)]
+    while queue:
+        d, (i, j) = heapq.heappop(queue)
+        if (i, j) == goal:
+            return d
+        if d > dist[(i, j)]:
+            continue
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                a, b = i + di, j + dj
+                if (di or dj) and 0 <= a < h and 0 <= b < w and free[a, b]:
+                    nd = d + (math.sqrt(2) if di and dj else 1.0)
+                    if nd < dist.get((a, b), math.inf):
+                        dist[(a, b)] = nd
+                        heapq.heappush(queue, (nd, (a, b)))
+    return math.inf
+
+
+def valid_path(free, cells, start, goal) -> bool:
+    steps = np.abs(np.diff(cells, axis=0))
+    return (tuple(cells[0]) == start and tuple(cells[-1]) == goal
+            and bool(np.all(free[cells[:, 0], cells[:, 1]])) and bool(np.all(steps.max(1) == 1)))
+
+
+@pytest.mark.parametrize("heuristic", ADMISSIBLE)
+def test_costs_equal_dijkstra_on_random_grids(heuristic):
+    rng = np.random.default_rng(42)
+    for _ in range(60):
+        free = rng.random((25, 35)) > 0.3
+        start, goal = (0, 0), (24, 34)
+        free[start] = free[goal] = True
+        cells, reason = plan_on_grid(free, start, goal, heuristic)
+        reference = dijkstra_cost(free, start, goal)
+        if math.isinf(reference):
+            assert cells is None and reason == "no path"
+        else:
+            assert valid_path(free, cells, start, goal)
+            assert path_cost(cells) == pytest.approx(reference, abs=1e-9)
+
+
+def test_manhattan_finds_a_valid_if_longer_path():
+    rng = np.random.default_rng(3)
+    free = rng.random((30, 30)) > 0.25
+    free[0, 0] = free[29, 29] = True
+    cells, _ = plan_on_grid(free, (0, 0), (29, 29), "manhattan")
+    if cells is not None:
+        assert valid_path(free, cells, (0, 0), (29, 29))
+        assert path_cost(cells) >= dijkstra_cost(free, (0, 0), (29, 29)) - 1e-9
+
+
+def test_diagonals_cost_sqrt_two():
+    free = np.ones((11, 11), bool)
+    cells, _ = plan_on_grid(free, (0, 0), (10, 10))
+    assert path_cost(cells) == pytest.approx(10 * math.sqrt(2))
+    assert len(cells) == 11
+
+
+def test_no_path_is_a_result_not_an_exception():
+    free = np.ones((20, 20), bool)
+    free[:, 10] = False
+    assert plan_on_grid(free, (5, 2), (5, 15)) == (None, "no path")
+    assert plan_on_grid(free, (5, 10), (5, 15)) == (None, "start blocked")
+    assert plan_on_grid(free, (5, 2), (5, 10)) == (None, "goal blocked")
+    assert plan_on_grid(free, (5, 2), (50, 10)) == (None, "goal outside the map")
+    with pytest.raises(ValueError, match="heuristic"):
+        plan_on_grid(free, (5, 2), (5, 3), "straight-line")
+
+
+def test_start_equals_goal():
+    cells, _ = plan_on_grid(np.ones((5, 5), bool), (2, 2), (2, 2))
+    assert cells.tolist() == [[2, 2]]
+
+
+def test_compiled_and_reference_agree():
+    rng = np.random.default_rng(9)
+    free = rng.random((40, 40)) > 0.3
+    free[0, 0] = free[39, 39] = True
+    a = astar_cells(free, 0, 0, 39, 39, HEURISTICS["euclidean"])
+    b = astar_cells.py_func(free, 0, 0, 39, 39, HEURISTICS["euclidean"])
+    assert path_cost(a) == pytest.approx(path_cost(b))
