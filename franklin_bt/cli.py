@@ -25,7 +25,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from franklin_bt.commands import detect, perf, worlds
+    from franklin_bt.commands import detect, perf, run, worlds
 
     parser = _Parser(prog="franklin", description="TurtleBot garage-parking missions as "
                      "behaviour trees, on the simulated or the lab robot.")
@@ -33,6 +33,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="YAML file of parameter values laid over the defaults")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     worlds.add_parser(sub)
+    run.add_parser(sub)
     detect.add_parser(sub)
     perf.add_parser(sub)
     config = sub.add_parser("config", help="print every parameter with its unit and reason")

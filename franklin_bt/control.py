@@ -27,16 +27,17 @@ STOP_DONE = Command(0.0, 0.0, True)
 
 
 class PathFollower:
-    """Follows a path of world points; `final_approach` drives it all at the slow speed."""
+    """Follows a path of world points. With `slow_from` set, points from that index on are
+    the final approach, driven at the final speed; before it the approach speed holds."""
 
-    def __init__(self, path: np.ndarray, config: Config, final_approach: bool = False) -> None:
+    def __init__(self, path: np.ndarray, config: Config, slow_from: int | None = None) -> None:
         self.c = config.control
         self.path = np.asarray(path, dtype=float)
         step = max(1, int(self.c.subgoal_step))
         picks = [*list(range(step, len(self.path) - 1, step)), len(self.path) - 1]
         self.subgoals = self.path[picks] if len(self.path) > 1 else self.path[-1:]
         self.index = 0
-        self.final_approach = final_approach
+        self.slow_from = slow_from
         self._integral = 0.0
         self._last_time: float | None = None
 
@@ -85,8 +86,14 @@ class PathFollower:
 
     def _speed(self, pose: Pose2D, error: float) -> float:
         c = self.c
-        if self.final_approach:
-            return c.final_speed * max(0.0, math.cos(error))
+        if self.slow_from is not None:
+            nearest = int(np.argmin(np.hypot(self.path[:, 0] - pose.x, self.path[:, 1] - pose.y)))
+            if nearest >= self.slow_from:
+                return c.final_speed * max(0.0, math.cos(error))
+            to_slow = float(np.hypot(*(self.path[self.slow_from] - (pose.x, pose.y))))
+            speed = min(c.approach_speed,
+                        max(c.final_speed, math.sqrt(2.0 * c.decel * to_slow) + c.final_speed))
+            return speed * max(0.0, math.cos(error)) ** 2
         speed = c.fast_speed if self._straight_ahead(pose) else c.cruise_speed
         remaining = self._distance(pose, self.goal)
         speed = min(speed, max(c.min_speed, math.sqrt(2.0 * c.decel * remaining)))

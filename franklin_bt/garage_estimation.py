@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from franklin_bt.config import Config
-from franklin_bt.garage_model import GarageShape
+from franklin_bt.garage_model import GarageShape, default_shape
 from franklin_bt.geometry import Pose2D, wrap_angle
 
 
@@ -24,6 +24,11 @@ class GarageEstimate:
     sigma_yaw: float  # radians
     source: str  # "pillars", "walls", "wall", or "fused"
     views: int = 1
+    gate_views: int = 0  # how many of the fused views saw the gate (both pillars)
+
+    @property
+    def gate_known(self) -> bool:
+        return self.gate_views > 0
 
 
 @dataclass(frozen=True)
@@ -39,25 +44,25 @@ class Line:
 
 def fit_line_ransac(points: np.ndarray, iterations: int, band: float, min_inliers: int,
                     rng: np.random.Generator) -> Line | None:
-    """The line with the most points within `band`, refined by least squares."""
+    """The line with the most points within `band`, refined by least squares. All
+    hypotheses are scored in one array operation."""
     if len(points) < max(2, min_inliers):
         return None
-    best: np.ndarray | None = None
-    pairs = rng.integers(0, len(points), size=(iterations, 2))
-    for a, b in pairs:
-        if a == b:
-            continue
-        d = points[b] - points[a]
-        norm = math.hypot(d[0], d[1])
-        if norm < 1e-6:
-            continue
-        normal = np.array([-d[1], d[0]]) / norm
-        inside = np.abs((points - points[a]) @ normal) <= band / 2
-        if best is None or inside.sum() > best.sum():
-            best = inside
-    if best is None or best.sum() < min_inliers:
+    a, b = rng.integers(0, len(points), size=(2, iterations))
+    d = points[b] - points[a]
+    norm = np.hypot(d[:, 0], d[:, 1])
+    ok = norm > 1e-6
+    if not ok.any():
         return None
-    inliers = points[best]
+    a, d, norm = a[ok], d[ok], norm[ok]
+    normals = np.column_stack((-d[:, 1], d[:, 0])) / norm[:, None]
+    offsets = np.einsum("ij,ij->i", normals, points[a])
+    distances = np.abs(points @ normals.T - offsets)  # (points, hypotheses)
+    counts = (distances <= band / 2).sum(axis=0)
+    best = int(np.argmax(counts))
+    if counts[best] < min_inliers:
+        return None
+    inliers = points[distances[:, best] <= band / 2]
     centre = inliers.mean(axis=0)
     _, _, vt = np.linalg.svd(inliers - centre)
     return Line(centre, vt[0], inliers)
@@ -66,7 +71,7 @@ def fit_line_ransac(points: np.ndarray, iterations: int, band: float, min_inlier
 class GarageEstimator:
     def __init__(self, config: Config, shape: GarageShape | None = None, seed: int = 0) -> None:
         self.g = config.garage_model
-        self.shape = shape or GarageShape()
+        self.shape = shape or default_shape()
         self.estimate: GarageEstimate | None = None
         self.rng = np.random.default_rng(seed)
 
@@ -91,7 +96,7 @@ class GarageEstimator:
         sigma = self.g.pillar_sigma
         return GarageEstimate(Pose2D(float(centre[0]), float(centre[1]),
                                      math.atan2(normal[1], normal[0])),
-                              sigma[0], math.radians(sigma[1]), "pillars")
+                              sigma[0], math.radians(sigma[1]), "pillars", gate_views=1)
 
     def from_walls(self, points: np.ndarray, robot: Pose2D) -> GarageEstimate | None:
         """A corner from two perpendicular wall lines, or a guess from one."""
@@ -178,7 +183,7 @@ class GarageEstimator:
         yaw = old.pose.yaw + yn / (yo + yn) * wrap_angle(new.pose.yaw - old.pose.yaw)
         self.estimate = GarageEstimate(Pose2D(x, y, wrap_angle(yaw)),
                                        math.sqrt(1 / (wo + wn)), math.sqrt(1 / (yo + yn)),
-                                       "fused", old.views + 1)
+                                       "fused", old.views + 1, old.gate_views + new.gate_views)
         return self.estimate
 
     def add_view(self, pillars_world: list[tuple[float, float]], garage_points_world: np.ndarray,
@@ -188,6 +193,9 @@ class GarageEstimator:
         if len(pillars_world) == 2:
             estimate = self.from_pillars(pillars_world[0], pillars_world[1], robot,
                                          garage_points_world)
-        if estimate is None and len(garage_points_world) >= self.g.ransac_min_inliers:
+        known = self.estimate is not None and self.estimate.gate_known
+        if estimate is None and not known and \
+                len(garage_points_world) >= self.g.ransac_min_inliers:
+            # Once the gate is known a wall estimate would weigh ~4 % against it: skip it.
             estimate = self.from_walls(garage_points_world, robot)
         return self.add(estimate)

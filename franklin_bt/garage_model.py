@@ -60,3 +60,10 @@ class GarageShape:
     def footprint(self, pose: Pose2D) -> Rectangle:
         return rectangle_from_bounds(pose, -self.outer_depth / 2, self.outer_depth / 2,
                                      -self.outer_width / 2, self.outer_width / 2)
+
+
+def default_shape() -> GarageShape:
+    """The lab garage's shape, from the world format's defaults (task.md's boxes)."""
+    from franklin_bt.config import world_defaults
+
+    return GarageShape(**{name: p.value for name, p in world_defaults().garage.items()})

@@ -31,11 +31,12 @@ def short_of(robot: Pose2D, target: tuple[float, float], distance: float) -> tup
 
 
 def approach_goal(robot: Pose2D, config: Config, shape: GarageShape,
-                  garage: Pose2D | None = None, pillars: list[tuple[float, float]] = (),
+                  gate: Pose2D | None = None, pillars: list[tuple[float, float]] = (),
                   garage_points: np.ndarray | None = None) -> tuple[float, float] | None:
+    """`gate`: the garage pose once the pillars have shown where the entrance is."""
     g = config.goals
-    if garage is not None and len(pillars) >= 2:
-        return staging_point(garage, shape, config)
+    if gate is not None:
+        return staging_point(gate, shape, config)
     if len(pillars) == 1:
         return short_of(robot, pillars[0], g.short_of_pillar)
     if garage_points is not None and len(garage_points):

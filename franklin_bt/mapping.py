@@ -16,7 +16,7 @@ import cv2
 import numpy as np
 
 from franklin_bt.config import Config
-from franklin_bt.garage_model import GarageShape
+from franklin_bt.garage_model import GarageShape, default_shape
 from franklin_bt.geometry import Pose2D
 from franklin_bt.perception import Detections
 
@@ -81,7 +81,7 @@ class WorldMap:
         self.m = config.mapping
         self.robot_radius = config.robot.radius
         self.obstacle_radius = config.perception.obstacle_radius
-        self.garage_shape = garage or GarageShape()
+        self.garage_shape = garage or default_shape()
         self.obstacles: list[Landmark] = []
         self.version = 0  # bumped whenever the grid would change
         c = config.camera

@@ -49,6 +49,7 @@ class Placed:
 class Detections:
     garage_seen: bool = False
     yellow_area: float = 0.0
+    yellow_u: float | None = None  # area-weighted centroid column of the yellow blobs
     pillars: list[Placed] = field(default_factory=list)
     obstacles: list[Placed] = field(default_factory=list)
     garage_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
@@ -108,6 +109,8 @@ class Perception:
         yellow_blobs = self.blobs(yellow)
         result.garage_seen = bool(yellow_blobs)
         result.yellow_area = float(sum(b.area for b, _ in yellow_blobs))
+        if yellow_blobs:
+            result.yellow_u = sum(b.u * b.area for b, _ in yellow_blobs) / result.yellow_area
         for blob, contour in self.blobs(self.mask(hsv, "violet"))[:2]:
             result.pillars.append(self._place(blob, contour, robot_cloud, "violet",
                                               self.p.pillar_half_depth))
@@ -165,6 +168,10 @@ class Perception:
 
     def _garage_points(self, yellow: np.ndarray, cloud: np.ndarray) -> np.ndarray:
         s = int(self.p.garage_stride)
+        # Close up the garage fills the view: thin the grid so at most max_garage_pixels
+        # are projected (a 1 cm map needs no more).
+        while np.count_nonzero(yellow[::s, ::s]) > self.p.max_garage_pixels:
+            s += 1
         picked = yellow[::s, ::s] > 0
         pts = cloud[::s, ::s][picked]
         pts = pts[np.isfinite(pts[:, 2])]

@@ -123,10 +123,45 @@ def plan_on_grid(free: np.ndarray, start: tuple[int, int], goal: tuple[int, int]
     return cells, ""
 
 
+def line_is_free(free: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
+    """Every cell on the straight segment a-b (sampled at half-cell steps) is free."""
+    n = int(max(abs(b[0] - a[0]), abs(b[1] - a[1])) * 2) + 1
+    i = np.round(np.linspace(a[0], b[0], n + 1)).astype(np.int64)
+    j = np.round(np.linspace(a[1], b[1], n + 1)).astype(np.int64)
+    return bool(np.all(free[i, j]))
+
+
+def shortcut(cells: np.ndarray, free: np.ndarray) -> np.ndarray:
+    """String-pulling: keep a cell only where the straight line from the last kept one to
+    the next would leave free space. Removes the 8-connected grid's zig-zags."""
+    if len(cells) <= 2:
+        return cells
+    kept = [cells[0]]
+    anchor = 0
+    for k in range(2, len(cells)):
+        if not line_is_free(free, cells[anchor], cells[k]):
+            anchor = k - 1
+            kept.append(cells[anchor])
+    kept.append(cells[-1])
+    return np.array(kept)
+
+
+def densify(points: np.ndarray, spacing: float) -> np.ndarray:
+    """Points every `spacing` along a polyline (the follower counts path points)."""
+    out = [points[0]]
+    for a, b in zip(points[:-1], points[1:], strict=True):
+        n = max(1, int(np.ceil(np.hypot(*(b - a)) / spacing)))
+        out.extend(a + (b - a) * k / n for k in range(1, n + 1))
+    return np.array(out)
+
+
 def plan(grid, start: tuple[float, float], goal: tuple[float, float],
-         heuristic: str = "euclidean") -> PlanResult:
-    """A path between two world points over a `mapping.Grid`, in world coordinates."""
+         heuristic: str = "euclidean", smooth: bool = True) -> PlanResult:
+    """A path between two world points over a `mapping.Grid`, in world coordinates, one
+    point per cell step; `smooth` straightens it where free space allows."""
     cells, reason = plan_on_grid(grid.free, grid.cell(*start), grid.cell(*goal), heuristic)
     if cells is None:
         return PlanResult(None, reason)
+    if smooth:
+        return PlanResult(densify(grid.points(shortcut(cells, grid.free)), grid.resolution))
     return PlanResult(grid.points(cells))

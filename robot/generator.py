@@ -74,7 +74,7 @@ def is_solvable(world: World, config: Config | None = None) -> bool:
     cv2.floodFill(grid, mask, (start[1], start[0]), 2, flags=8)
     reached = grid == 2
     g = world.garage
-    sx, sy = staging_point(world, config.generator.staging_distance)
+    sx, sy = staging_point(world, config.goals.staging_distance)
     ix, iy = g.interior_centre(world.garage_pose)
     for k in range(21):  # staging point, then along the axis to the interior centre
         f = k / 20
@@ -185,7 +185,7 @@ class WorldGenerator:
         count = int(rng.integers(lo, hi + 1))
         on_route = max(1, round(count * gen.obstacles_on_route))
         robot = world.robot_pose
-        sx, sy = staging_point(world, gen.staging_distance)
+        sx, sy = staging_point(world, self.config.goals.staging_distance)
         footprint = world.garage.footprint(world.garage_pose)
         placed: list[Obstacle] = []
         r = self.obstacle_defaults.radius

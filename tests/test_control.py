@@ -59,9 +59,10 @@ def test_speed_is_fast_on_straights_and_slow_on_the_final_approach(make_sim, con
     _, speeds = follow(make_sim(OPEN + NOISELESS), PathFollower(straight, config))
     assert max(speeds) == pytest.approx(c.fast_speed)
     assert max(speeds) <= 0.5
-    _, speeds = follow(make_sim(OPEN + NOISELESS), PathFollower(straight[:50], config,
-                                                                final_approach=True))
-    assert max(speeds) == pytest.approx(c.final_speed)
+    _, speeds = follow(make_sim(OPEN + NOISELESS), PathFollower(straight[:150], config,
+                                                                slow_from=100))
+    assert max(speeds) == pytest.approx(c.approach_speed)
+    assert max(speeds[-40:]) == pytest.approx(c.final_speed)  # the last 0.5 m, slowly
     wiggle = np.array([(x, 0.1 * math.sin(6 * x)) for x in np.linspace(0, 2.0, 201)])
     _, speeds = follow(make_sim(OPEN + NOISELESS), PathFollower(wiggle, config))
     assert max(speeds) <= c.cruise_speed + 1e-9

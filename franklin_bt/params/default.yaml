@@ -66,7 +66,6 @@ colours:
 generator:
   grid_resolution: {value: 0.02, unit: m, why: "cell size of the solvability check: fine against 6 cm of clearance per side"}
   clearance_margin: {value: 0.005, unit: m, why: "the robot must pass with at least this gap, not just touch"}
-  staging_distance: {value: 0.45, unit: m, why: "point on the garage axis in front of the entrance that a solvable world must reach"}
   room_margin: {value: 1.2, unit: m, why: "room walls stand this far beyond the robot and garage, leaving space to drive around"}
   v1_distance: {value: [0.8, 2.5], unit: m, why: "variant 1: entrance distance from the robot (issue 2)"}
   v1_facing: {value: 45.0, unit: deg, why: "variant 1: entrance faces the robot within this angle"}
@@ -95,6 +94,7 @@ perception:
   max_points: {value: 1200, unit: count, why: "larger samples are thinned evenly: the median moves by well under a millimetre, the cost stays bounded"}
   max_range: {value: 4.0, unit: m, why: "objects placed farther than this are too noisy to use (depth noise grows with range squared)"}
   garage_stride: {value: 3, unit: px, why: "every 3rd yellow pixel per row and column is projected: the garage points keep 1 cm detail at a ninth of the cost"}
+  max_garage_pixels: {value: 4000, unit: count, why: "at most this many yellow pixels are projected per frame: the 1 cm cells of a 0.6 m garage are fewer"}
   garage_cell: {value: 0.01, unit: m, why: "garage points are reduced to unique cells of this size (write-up)"}
   garage_outlier: {value: 0.5, unit: m, why: "garage points farther than this from their centroid are dropped (write-up)"}
   pillar_half_depth: {value: 0.025, unit: m, why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
@@ -123,6 +123,7 @@ control:
   cruise_speed: {value: 0.2, unit: m/s, why: "default travel speed: four times the write-up's 0.05, still stops within 2 cm"}
   fast_speed: {value: 0.35, unit: m/s, why: "on straight clear stretches; at most 0.5, the lab library's named maximum"}
   final_speed: {value: 0.05, unit: m/s, why: "slow final approach into the garage, where clearance is 6 cm a side"}
+  approach_speed: {value: 0.12, unit: m/s, why: "along the garage axis before the slow zone: a stop within 1 cm at the 1 m/s^2 smoother"}
   straight_lookahead: {value: 0.6, unit: m, why: "path length checked for straightness before speeding up"}
   straight_tolerance: {value: 0.02, unit: m, why: "a path that strays less than this from its chord counts as straight"}
   decel: {value: 0.5, unit: m/s^2, why: "speed is capped by sqrt(2 a d) to the goal, so the robot arrives slowly"}
@@ -161,7 +162,8 @@ garage_model:
 
 # Goals (franklin_bt/goals.py), by the task's rules.
 goals:
-  staging_distance: {value: 0.45, unit: m, why: "point on the garage axis in front of the entrance: the robot's front is 27 cm from the gate, room to align (the write-up's 0.25 x gate width left 13 cm)"}
+  staging_distance: {value: 0.65, unit: m, why: "point on the garage axis in front of the entrance: from here the camera (0.05 m ahead of the centre, 55 deg wide) has both pillars, 0.535 m apart, in view with 3 deg to spare"}
+  slow_zone: {value: 0.30, unit: m, why: "the final approach at final_speed starts when the robot centre is this far in front of the gate (its front 12 cm short of it)"}
   short_of_pillar: {value: 0.40, unit: m, why: "with one pillar seen, stop this far short of it on the line from the robot (write-up)"}
   short_of_garage: {value: 0.40, unit: m, why: "with no pillar, stop this far short of the nearest garage point (write-up)"}
   approach_points: {value: 5, unit: count, why: "points interpolated from the staging point to the garage centre for the final approach (write-up)"}
@@ -169,3 +171,30 @@ goals:
 # Planner (franklin_bt/planning.py).
 planning:
   heuristic: {value: euclidean, unit: name, why: "admissible with sqrt(2) diagonals, so paths are shortest; one of none, euclidean, manhattan, chebyshev, octile"}
+
+# Behaviour defaults (behaviours/): a tree file may override each per node.
+behaviours:
+  settle_time: {value: 0.15, unit: s, why: "after stopping, wait for a frame taken at rest (30 Hz camera, base deceleration)"}
+  search_step: {value: 20.0, unit: deg, why: "search-rotate step: less than the 55 deg field of view, so views overlap (write-up)"}
+  search_max_steps: {value: 20, unit: count, why: "more than a full turn of 20 deg steps, then the search fails"}
+  yellow_tolerance: {value: 4.0, unit: deg, why: "turn-to-most-yellow is done when the yellow centroid is this close to the view's centre (the write-up stepped 2 deg at a time)"}
+  yellow_looks: {value: 4, unit: count, why: "turn-to-most-yellow looks at most this often: a garage cut by the image edge needs two or three"}
+  wiggle_step: {value: 5.0, unit: deg, why: "look-for-second-pillar turn (write-up)"}
+  wiggle_count: {value: 2, unit: count, why: "turns each way looking for the second pillar (write-up)"}
+  circle_radius: {value: 0.75, unit: m, why: "drive-around-garage keeps the robot centre this far from the garage centre: 0.29 m footprint half-diagonal + robot + margin + room to see both pillars"}
+  circle_step: {value: 45.0, unit: deg, why: "drive-around-garage advances this far around the garage between looks"}
+  close_to_garage: {value: 0.65, unit: m, why: "closer than this to the garage, drive around it instead of at it (write-up)"}
+  replan_period: {value: 1.0, unit: s, why: "GoToGoal replans at least this often, and at once when the map changes"}
+  goal_tolerance: {value: 0.05, unit: m, why: "GoToGoal succeeds this close to its goal"}
+  verify_turn: {value: 30.0, unit: deg, why: "verify-entrance turn when no pillar is in view (write-up)"}
+  verify_turns: {value: 10, unit: count, why: "verify-entrance gives up after this many turns (write-up)"}
+  back_off_distance: {value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}
+  back_off_speed: {value: 0.08, unit: m/s, why: "bumper-guard recovery backs up this slowly"}
+  bumper_retries: {value: 0, unit: count, why: "recoveries the bumper guard may try before failing; 0: stop and fail at once, as task.md asks"}
+  stopped_speed: {value: 0.005, unit: m/s, why: "Stop succeeds once the filtered speed is below this"}
+
+# The runner (franklin_bt/runner.py).
+runner:
+  tick_rate: {value: 10.0, unit: Hz, why: "the Kobuki wants a velocity command about every 0.1 s (task.md)"}
+  time_limit: {value: 300.0, unit: s, why: "a mission still running after this much time fails (cli.md default)"}
+  button_delay: {value: 0.5, unit: s, why: "in the simulator the start button is pressed this long after launch, once the tree is waiting for it"}

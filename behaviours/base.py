@@ -1,0 +1,72 @@
+"""What every franklin behaviour shares: the robot, clock and config from setup(), blackboard
+keys declared by name, and one way to command the base."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import py_trees
+from py_trees.common import Access, Status
+
+from franklin_bt.blackboard import KEYS
+from franklin_bt.config import Config
+from franklin_bt.registry import Param
+
+
+class FranklinBehaviour(py_trees.behaviour.Behaviour):
+    """A leaf with typed parameters (`PARAMS`) and declared keys (`READS`, `WRITES`).
+
+    `setup(robot=..., clock=..., config=...)` hands in the robot; the leaf commands the
+    base by writing `cmd_vel`, which the runner sends after the tick, so a leaf that is
+    halted or finished leaves the robot stopped.
+    """
+
+    KIND = "behaviour"
+    PARAMS: tuple[Param, ...] = ()
+    READS: tuple[str, ...] = ()
+    WRITES: tuple[str, ...] = ()
+
+    def __init__(self, name: str, params: dict[str, Any] | None = None,
+                 remap: dict[str, str] | None = None) -> None:
+        super().__init__(name=name)
+        self.params = dict(params or {})
+        self.bb = self.attach_blackboard_client(name=name)
+        remap = remap or {}
+        for key in self.READS:
+            self.bb.register_key(key=key, access=Access.READ, remap_to=remap.get(key))
+        for key in self.WRITES:
+            self.bb.register_key(key=key, access=Access.WRITE, remap_to=remap.get(key))
+        for key in (*self.READS, *self.WRITES):
+            assert key in KEYS, f"{type(self).__name__} uses undeclared key {key}"
+        self.robot = None
+        self.clock = None
+        self.config: Config | None = None
+
+    def setup(self, **kwargs: Any) -> None:
+        self.robot = kwargs["robot"]
+        self.clock = kwargs["clock"]
+        self.config = kwargs["config"]
+
+    def now(self) -> float:
+        return self.clock.now()
+
+    def drive(self, linear: float, angular: float) -> None:
+        self.bb.cmd_vel = (float(linear), float(angular))
+
+    def fail(self, reason: str) -> Status:
+        self.feedback_message = reason
+        if "failure_reason" in self.WRITES:
+            self.bb.failure_reason = reason
+        return Status.FAILURE
+
+    def terminate(self, new_status: Status) -> None:
+        if "cmd_vel" in self.WRITES:
+            self.bb.cmd_vel = (0.0, 0.0)
+
+
+def read_or(bb, key: str, default: Any = None) -> Any:
+    """A key's value, or `default` while nobody has written it yet."""
+    try:
+        return getattr(bb, key)
+    except KeyError:
+        return default

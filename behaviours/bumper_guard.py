@@ -1,0 +1,97 @@
+"""The bumper guard: on contact, stop everything below it in the same tick."""
+
+from __future__ import annotations
+
+import py_trees
+from py_trees.common import Access, Status
+
+from franklin_bt.registry import Param, register
+
+
+@register
+class BumperGuard(py_trees.decorators.Decorator):
+    """On a bumper press the robot is stopped at once, the child is halted and the guard
+    fails with reason `bumper`; with `recovery: back_off` it first backs up and restarts
+    the child, at most `retries` times."""
+
+    KIND = "decorator"
+    PARAMS = (Param("recovery", str, "name", "what to do on contact", default="none",
+                    choices=("none", "back_off")),
+              Param("retries", int, "count", "recoveries before failing",
+                    default="config:behaviours.bumper_retries", minimum=0, maximum=10),
+              Param("back_off_distance", float, "m", "how far to back up",
+                    default="config:behaviours.back_off_distance", minimum=0.0, maximum=0.5),
+              Param("back_off_speed", float, "m/s", "how fast to back up",
+                    default="config:behaviours.back_off_speed", minimum=0.01, maximum=0.3))
+    READS = ("bumper",)
+    WRITES = ("cmd_vel", "failure_reason")
+
+    def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
+                 params: dict | None = None) -> None:
+        super().__init__(name=name, child=child)
+        self.params = dict(params or {})
+        self.bb = self.attach_blackboard_client(name=name)
+        self.bb.register_key(key="bumper", access=Access.READ)
+        self.bb.register_key(key="cmd_vel", access=Access.WRITE)
+        self.bb.register_key(key="failure_reason", access=Access.WRITE)
+        self.robot = None
+        self.clock = None
+        self.recoveries = 0
+        self.backing_until: float | None = None
+
+    def setup(self, **kwargs) -> None:
+        self.robot = kwargs["robot"]
+        self.clock = kwargs["clock"]
+
+    def initialise(self) -> None:
+        self.seen_presses = self.bb.bumper.presses
+        self.recoveries = 0
+        self.backing_until = None
+
+    def tick(self):
+        """As py_trees' Decorator.tick, but the child is not ticked on a tick that starts
+        with a press pending, nor while backing off: it must not drive one more step."""
+        if self.status != Status.RUNNING:
+            self.initialise()
+        if self.backing_until is None and self._pressed():
+            self._contact()
+        if self.backing_until is None:
+            yield from self.decorated.tick()
+        new_status = self.update()
+        if new_status != Status.RUNNING:
+            self.stop(new_status)
+        self.status = new_status
+        yield self
+
+    def _pressed(self) -> bool:
+        return self.bb.bumper.presses > self.seen_presses or bool(self.bb.bumper.pressed)
+
+    def _contact(self) -> None:
+        self.robot.cmd_velocity(0.0, 0.0)
+        self.bb.cmd_vel = (0.0, 0.0)
+        if self.decorated.status == Status.RUNNING:
+            self.decorated.stop(Status.INVALID)
+        self.seen_presses = self.bb.bumper.presses
+        if self.params.get("recovery") == "back_off" and self.recoveries < self.params["retries"]:
+            self.recoveries += 1
+            self.backing_until = self.clock.now() + \
+                self.params["back_off_distance"] / self.params["back_off_speed"]
+        else:
+            self.backing_until = -1.0  # failed
+
+    def update(self) -> Status:
+        if self.backing_until is None and self._pressed():
+            self._contact()
+        if self.backing_until is not None:
+            if self.backing_until < 0:
+                self.bb.failure_reason = "bumper"
+                self.feedback_message = "bumper pressed: stopped"
+                return Status.FAILURE
+            if self.clock.now() < self.backing_until:
+                self.bb.cmd_vel = (-self.params["back_off_speed"], 0.0)
+                self.feedback_message = "backing off after contact"
+                return Status.RUNNING
+            self.backing_until = None
+            self.bb.cmd_vel = (0.0, 0.0)
+            return Status.RUNNING  # the child starts again next tick
+        return self.decorated.status

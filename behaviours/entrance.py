@@ -1,0 +1,92 @@
+"""At the entrance: check the gate is where the map says, then drive in slowly."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.behaviours.helpers import StepTurner
+from franklin_bt.behaviours.search import SETTLE
+from py_trees.common import Status
+
+from franklin_bt.control import PathFollower
+from franklin_bt.garage_model import default_shape
+from franklin_bt.goals import parking_approach
+from franklin_bt.planning import densify
+from franklin_bt.registry import Param, register
+
+
+@register
+class VerifyEntrance(FranklinBehaviour):
+    """Face the gate and see both pillars again (write-up: up to ten 30 deg turns)."""
+
+    PARAMS = (Param("step", float, "deg", "turn when no pillar is in view",
+                    default="config:behaviours.verify_turn", minimum=5.0, maximum=90.0),
+              Param("max_turns", int, "count", "turns before giving up",
+                    default="config:behaviours.verify_turns", minimum=1, maximum=30),
+              SETTLE)
+    READS = ("pose", "garage", "detections", "detections_time")
+    WRITES = ("cmd_vel", "failure_reason")
+
+    def initialise(self) -> None:
+        self.turner = StepTurner(self.config, self.params["settle"])
+        garage = read_or(self.bb, "garage")
+        pose = self.bb.pose
+        if garage is not None:
+            cx, cy = default_shape().entrance_centre(garage.pose)
+            self.turner.begin_heading(math.atan2(cy - pose.y, cx - pose.x))
+        else:
+            self.turner.begin(pose, 0.0, self.now())
+        self.turns = 0
+
+    def update(self) -> Status:
+        cmd, look_due = self.turner.step(self.bb.pose, self.now(),
+                                         read_or(self.bb, "detections_time"))
+        self.drive(cmd.linear, cmd.angular)
+        if not look_due:
+            return Status.RUNNING
+        if len(self.bb.detections.pillars) >= 2:
+            return Status.SUCCESS
+        if self.turns >= self.params["max_turns"]:
+            return self.fail("entrance not confirmed")
+        self.turns += 1
+        self.turner.begin(self.bb.pose, math.radians(self.params["step"]), self.now())
+        return Status.RUNNING
+
+
+@register
+class Park(FranklinBehaviour):
+    """From in front of the entrance along the garage axis to its centre, slowly; the path
+    is rebuilt while the garage estimate still improves."""
+
+    READS = ("pose", "garage")
+    WRITES = ("cmd_vel", "path", "failure_reason")
+
+    def initialise(self) -> None:
+        self.follower = None
+        self.garage_pose = None
+
+    def update(self) -> Status:
+        garage = read_or(self.bb, "garage")
+        if garage is None or not garage.gate_known:
+            return self.fail("garage entrance unknown")
+        pose = self.bb.pose
+        if self.follower is None or math.hypot(garage.pose.x - self.garage_pose.x,
+                                               garage.pose.y - self.garage_pose.y) > 0.01:
+            self.garage_pose = garage.pose
+            axis = parking_approach(garage.pose, default_shape(), self.config)
+            # Join the axis at its nearest point ahead of the robot, then follow it in.
+            d = np.hypot(axis[:, 0] - pose.x, axis[:, 1] - pose.y)
+            start = int(np.argmin(d))
+            path = np.vstack(([pose.x, pose.y], axis[start:]))
+            dense = densify(path, self.config.mapping.resolution)
+            # The slow zone starts slow_zone in front of the gate, on the axis.
+            shape = default_shape()
+            gx, gy = garage.pose.transform(shape.outer_depth / 2 + self.config.goals.slow_zone, 0)
+            slow_from = int(np.argmin(np.hypot(dense[:, 0] - gx, dense[:, 1] - gy)))
+            self.follower = PathFollower(dense, self.config, slow_from=slow_from)
+            self.bb.path = dense
+        cmd = self.follower.step(pose, self.now())
+        self.drive(cmd.linear, cmd.angular)
+        return Status.SUCCESS if cmd.done else Status.RUNNING

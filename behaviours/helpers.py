@@ -1,0 +1,146 @@
+"""Pieces several leaves share: turning by steps and looking after each, and driving to a
+point over the map with replanning."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from franklin_bt.config import Config
+from franklin_bt.control import Command, PathFollower, TurnInPlace
+from franklin_bt.garage_estimation import GarageEstimate
+from franklin_bt.geometry import Pose2D
+from franklin_bt.goals import free_goal
+from franklin_bt.mapping import WorldMap
+from franklin_bt.planning import plan
+
+
+class Settle:
+    """Waits until the robot is at rest and the detections come from a frame taken then."""
+
+    def __init__(self, settle_time: float) -> None:
+        self.settle_time = settle_time
+        self.since: float | None = None
+
+    def start(self, now: float) -> None:
+        self.since = now
+
+    def done(self, now: float, detections_time: float | None) -> bool:
+        return self.since is not None and now - self.since >= self.settle_time and \
+            detections_time is not None and detections_time >= self.since + self.settle_time / 2
+
+
+class StepTurner:
+    """Turn by an angle, settle, then report that a look is due."""
+
+    def __init__(self, config: Config, settle_time: float) -> None:
+        self.config = config
+        self.turn: TurnInPlace | None = None
+        self.settle = Settle(settle_time)
+        self.settling = False
+
+    def begin(self, pose: Pose2D, angle: float, now: float) -> None:
+        self.turn = TurnInPlace(pose.yaw + angle, self.config)
+        self.settling = False
+        if abs(angle) < 1e-9:
+            self.settling = True
+            self.settle.start(now)
+
+    def begin_heading(self, heading: float) -> None:
+        self.turn = TurnInPlace(heading, self.config)
+        self.settling = False
+
+    def step(self, pose: Pose2D, now: float, detections_time: float | None
+             ) -> tuple[Command, bool]:
+        """The command to send, and whether the look after the turn is due now."""
+        if not self.settling:
+            cmd = self.turn.step(pose, now)
+            if not cmd.done:
+                return cmd, False
+            self.settling = True
+            self.settle.start(now)
+        return Command(0.0, 0.0, False), self.settle.done(now, detections_time)
+
+
+@dataclass
+class NavStatus:
+    command: Command
+    arrived: bool = False
+    failure: str = ""
+
+
+class Navigator:
+    """Plans with A* on the mission map and follows with the PI controller; replans when
+    the map or the garage estimate changes, periodically, or when the path is blocked."""
+
+    def __init__(self, config: Config, tolerance: float, replan_period: float,
+                 garage_margin: float | None = None) -> None:
+        self.config = config
+        self.tolerance = tolerance
+        self.replan_period = replan_period
+        self.garage_margin = garage_margin
+        self.goal: tuple[float, float] | None = None
+        self.path: np.ndarray | None = None
+        self.follower: PathFollower | None = None
+        self._planned_at = -math.inf
+        self._map_version = -1
+        self._garage_pose: Pose2D | None = None
+
+    def set_goal(self, goal: tuple[float, float]) -> None:
+        self.goal = (float(goal[0]), float(goal[1]))
+        self.path = None
+
+    def step(self, pose: Pose2D, now: float, world_map: WorldMap,
+             garage: GarageEstimate | None) -> NavStatus:
+        if self.goal is None:
+            return NavStatus(Command(0.0, 0.0, False), failure="no goal")
+        if math.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y) <= self.tolerance:
+            return NavStatus(Command(0.0, 0.0, True), arrived=True)
+        if self._replan_due(now, world_map, garage):
+            failure = self._replan(pose, now, world_map, garage)
+            if failure:
+                return NavStatus(Command(0.0, 0.0, False), failure=failure)
+        cmd = self.follower.step(pose, now)
+        if cmd.done:
+            near = math.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y) <= \
+                max(self.tolerance, 2 * self.config.control.switch_radius)
+            if near:
+                return NavStatus(cmd, arrived=True)
+            self.path = None  # the follower ended short of the goal: plan again
+            return NavStatus(Command(0.0, 0.0, False))
+        return NavStatus(cmd)
+
+    def _replan_due(self, now: float, world_map: WorldMap, garage: GarageEstimate | None) -> bool:
+        if self.path is None or now - self._planned_at >= self.replan_period:
+            return True
+        if world_map.version != self._map_version:
+            return True
+        if garage is not None and (self._garage_pose is None or math.hypot(
+                garage.pose.x - self._garage_pose.x, garage.pose.y - self._garage_pose.y) > 0.03):
+            return True
+        return False
+
+    def _replan(self, pose: Pose2D, now: float, world_map: WorldMap,
+                garage: GarageEstimate | None) -> str:
+        self._planned_at = now
+        self._map_version = world_map.version
+        self._garage_pose = garage.pose if garage is not None else None
+        grid = world_map.grid(pose, self._garage_pose, extra_points=(self.goal,),
+                              garage_margin=self.garage_margin)
+        goal = free_goal(self.goal, grid, self.config)
+        if goal is None:
+            return "goal unreachable"
+        start = free_goal((pose.x, pose.y), grid, self.config)
+        if start is None:
+            return "robot boxed in"
+        result = plan(grid, start, goal, self.config.planning.heuristic)
+        if not result.found:
+            return "no path"
+        path = result.path
+        if start != (pose.x, pose.y):
+            path = np.vstack(([pose.x, pose.y], path))
+        self.path = path
+        self.follower = PathFollower(path, self.config)
+        return ""

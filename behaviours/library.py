@@ -1,0 +1,11 @@
+"""Importing this registers every franklin behaviour by name."""
+
+from franklin_bt.behaviours import (  # noqa: F401
+    bumper_guard,
+    conditions,
+    entrance,
+    motion,
+    navigation,
+    search,
+    sensing,
+)

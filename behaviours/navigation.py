@@ -1,0 +1,130 @@
+"""Leaves that drive over the map: choosing the approach goal, going there, and driving
+around the garage to find its entrance."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.behaviours.helpers import Navigator, StepTurner
+from franklin_bt.behaviours.search import SETTLE
+from py_trees.common import Status
+
+from franklin_bt.garage_model import default_shape
+from franklin_bt.geometry import wrap_angle
+from franklin_bt.goals import approach_goal
+from franklin_bt.registry import Param, register
+
+TOLERANCE = Param("tolerance", float, "m", "success this close to the goal",
+                  default="config:behaviours.goal_tolerance", minimum=0.005, maximum=1.0)
+REPLAN = Param("replan_period", float, "s", "replan at least this often",
+               default="config:behaviours.replan_period", minimum=0.1, maximum=30.0)
+
+
+@register
+class SetApproachGoal(FranklinBehaviour):
+    """The task's goal rule: in front of the entrance when the gate is known, else short
+    of the one pillar seen, else short of the nearest garage point."""
+
+    READS = ("pose", "detections", "garage")
+    WRITES = ("goal", "failure_reason")
+
+    def update(self) -> Status:
+        pose, garage = self.bb.pose, read_or(self.bb, "garage")
+        detections = self.bb.detections
+        pillars = [pose.transform(p.x, p.y) for p in detections.pillars if p.placed]
+        points = np.array([pose.transform(x, y) for x, y in detections.garage_points]) \
+            if len(detections.garage_points) else None
+        gate = garage.pose if garage is not None and garage.gate_known else None
+        goal = approach_goal(pose, self.config, default_shape(), gate, pillars, points)
+        if goal is None:
+            return self.fail("no garage in view to approach")
+        self.bb.goal = goal
+        self.feedback_message = f"goal ({goal[0]:.2f}, {goal[1]:.2f})"
+        return Status.SUCCESS
+
+
+@register
+class GoToGoal(FranklinBehaviour):
+    """Plan with A* over the map and follow the path; replan when the map changes."""
+
+    PARAMS = (TOLERANCE, REPLAN)
+    READS = ("pose", "map", "garage", "goal")
+    WRITES = ("cmd_vel", "path", "failure_reason")
+
+    def initialise(self) -> None:
+        self.nav = Navigator(self.config, self.params["tolerance"],
+                             self.params["replan_period"])
+        goal = read_or(self.bb, "goal")
+        if goal is not None:
+            self.nav.set_goal(goal)
+
+    def update(self) -> Status:
+        status = self.nav.step(self.bb.pose, self.now(), self.bb.map, read_or(self.bb, "garage"))
+        self.bb.path = self.nav.path
+        if status.failure:
+            return self.fail(status.failure)
+        self.drive(status.command.linear, status.command.angular)
+        return Status.SUCCESS if status.arrived else Status.RUNNING
+
+
+@register
+class DriveAroundGarage(FranklinBehaviour):
+    """Circle the garage in steps, facing it after each, until both pillars are in view;
+    goes the short way round toward where the entrance is believed to be."""
+
+    PARAMS = (Param("radius", float, "m", "distance kept from the garage centre",
+                    default="config:behaviours.circle_radius", minimum=0.4, maximum=3.0),
+              Param("step", float, "deg", "angle advanced around the garage per look",
+                    default="config:behaviours.circle_step", minimum=5.0, maximum=120.0),
+              TOLERANCE, REPLAN, SETTLE)
+    READS = ("pose", "map", "garage", "detections", "detections_time")
+    WRITES = ("cmd_vel", "path", "failure_reason")
+
+    def initialise(self) -> None:
+        self.nav = None
+        self.turner = None
+        self.travelled = 0.0
+        self.direction = None
+
+    def update(self) -> Status:
+        garage = read_or(self.bb, "garage")
+        if garage is None:
+            return self.fail("no garage estimate to drive around")
+        pose = self.bb.pose
+        if self.turner is not None:  # facing the garage after a leg
+            cmd, look_due = self.turner.step(pose, self.now(), read_or(self.bb, "detections_time"))
+            self.drive(cmd.linear, cmd.angular)
+            if not look_due:
+                return Status.RUNNING
+            if len(self.bb.detections.pillars) >= 2:
+                return Status.SUCCESS
+            self.turner = None
+        if self.nav is None:
+            if self.travelled >= 2 * math.pi + 1e-6:
+                return self.fail("went all the way round without seeing the entrance")
+            self._next_leg(pose, garage)
+        status = self.nav.step(pose, self.now(), self.bb.map, garage)
+        self.bb.path = self.nav.path
+        if status.failure:
+            return self.fail(status.failure)
+        self.drive(status.command.linear, status.command.angular)
+        if status.arrived:
+            self.nav = None
+            g = garage.pose
+            self.turner = StepTurner(self.config, self.params["settle"])
+            self.turner.begin_heading(math.atan2(g.y - pose.y, g.x - pose.x))
+        return Status.RUNNING
+
+    def _next_leg(self, pose, garage) -> None:
+        g = garage.pose
+        here = math.atan2(pose.y - g.y, pose.x - g.x)
+        if self.direction is None:
+            self.direction = 1.0 if wrap_angle(g.yaw - here) >= 0 else -1.0
+        step = math.radians(self.params["step"])
+        angle = here + self.direction * step
+        self.travelled += step
+        r = self.params["radius"]
+        self.nav = Navigator(self.config, self.params["tolerance"], self.params["replan_period"])
+        self.nav.set_goal((g.x + r * math.cos(angle), g.y + r * math.sin(angle)))

@@ -1,0 +1,78 @@
+"""Sensing leaves, ticked first on every tick: the filtered pose, and the newest frame
+folded into the map and the garage estimate."""
+
+from __future__ import annotations
+
+import numpy as np
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.robot.camera_model import CameraModel
+from py_trees.common import Status
+
+from franklin_bt.estimation import OdometryFilter
+from franklin_bt.garage_estimation import GarageEstimator
+from franklin_bt.mapping import WorldMap
+from franklin_bt.perception import Detections, Perception
+from franklin_bt.registry import register
+
+
+@register
+class Localise(FranklinBehaviour):
+    """Odometry through the Kalman filter onto the blackboard; succeeds every tick."""
+
+    READS = ("cmd_sent",)
+    WRITES = ("pose", "velocity")
+
+    def setup(self, **kwargs) -> None:
+        super().setup(**kwargs)
+        self.filter = OdometryFilter(self.config)
+
+    def update(self) -> Status:
+        self.filter.command(*read_or(self.bb, "cmd_sent", (0.0, 0.0)))
+        pose = self.filter.update(self.robot.get_odometry(), self.now())
+        if not self.filter._initialised:
+            self.feedback_message = "waiting for odometry"
+            return Status.RUNNING
+        self.bb.pose = pose
+        self.bb.velocity = self.filter.velocity
+        return Status.SUCCESS
+
+
+@register
+class Perceive(FranklinBehaviour):
+    """The newest camera frame into detections, the obstacle map and the garage estimate;
+    each frame is processed once. Succeeds every tick once a frame has arrived."""
+
+    READS = ("pose",)
+    WRITES = ("detections", "detections_time", "map", "garage")
+
+    def setup(self, **kwargs) -> None:
+        super().setup(**kwargs)
+        camera = CameraModel.from_config(self.config, self.robot.get_rgb_K())
+        self.perception = Perception(self.config, camera)
+        self.map = WorldMap(self.config)
+        self.garage = GarageEstimator(self.config)
+        self.bb.map = self.map
+        self.bb.garage = None
+        self.bb.detections = Detections()
+        self.bb.detections_time = None
+        self._last_image = None
+
+    def update(self) -> Status:
+        image = self.robot.get_rgb_image()
+        pose = read_or(self.bb, "pose")
+        if image is None or pose is None:
+            self.feedback_message = "waiting for the camera"
+            return Status.RUNNING
+        if image is self._last_image:  # the simulator hands out each frame once per period
+            return Status.SUCCESS
+        self._last_image = image
+        detections = self.perception.detect(image, self.robot.get_point_cloud())
+        self.map.add_view(detections, pose)
+        pillars = [pose.transform(p.x, p.y) for p in detections.pillars if p.placed]
+        points = np.array([pose.transform(x, y) for x, y in detections.garage_points]) \
+            if len(detections.garage_points) else np.empty((0, 2))
+        self.bb.garage = self.garage.add_view(pillars, points, pose)
+        self.bb.detections = detections
+        self.bb.detections_time = self.now()
+        self.bb.map = self.map
+        return Status.SUCCESS

@@ -1,0 +1,109 @@
+"""One simulated mission end to end: world, robot, tree, runner, and the scored result
+(shared/spec/cli.md's result.json). Used by `franklin run` and by the benchmark."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import IO, Any
+
+import cv2
+import numpy as np
+
+from franklin_bt.config import Config
+from franklin_bt.robot.drawing import BGR, TopDownCanvas
+from franklin_bt.robot.simulated import SimulatedTurtlebot
+from franklin_bt.robot.world import World, load_world
+from franklin_bt.runner import MissionRunner, RunOutcome
+from franklin_bt.tree_file import load_tree
+
+
+@dataclass
+class MissionResult:
+    data: dict[str, Any]
+    sim: SimulatedTurtlebot
+    outcome: RunOutcome
+
+    @property
+    def parked(self) -> bool:
+        return self.data["outcome"] == "parked"
+
+
+def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config, *,
+                  seed: int | None = None, time_limit: float | None = None,
+                  realtime: bool = False, out_dir: Path | None = None,
+                  show_tree: bool = False, stream: IO[str] | None = None,
+                  world: World | None = None) -> MissionResult:
+    """Load (and so validate) tree and world first; only then start the robot."""
+    tree = load_tree(tree_path, config)
+    world = world or load_world(world_path, config)
+    sim = SimulatedTurtlebot(world, config, seed=seed)
+    press_at = config.runner.button_delay
+    pressed = []
+
+    def press_button(now: float) -> None:
+        if not pressed and now >= press_at:
+            pressed.append(now)
+            sim.press_button(0)
+
+    log_path = out_dir / "ticks.jsonl" if out_dir else None
+    if out_dir:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    runner = MissionRunner(tree, sim, config, time_limit=time_limit, realtime=realtime,
+                           log_path=log_path, show_tree=show_tree, out=stream,
+                           before_tick=press_button)
+    outcome = runner.run()
+    sim.advance(0.5)  # let the base come to rest before judging "stopped"
+    data = result_json(sim, outcome, str(tree_path), str(world_path))
+    result = MissionResult(data, sim, outcome)
+    if out_dir:
+        import json
+        (out_dir / "result.json").write_text(json.dumps(data, indent=2) + "\n")
+        cv2.imwrite(str(out_dir / "trajectory.png"), trajectory_picture(result, config))
+    return result
+
+
+def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:
+    parked = sim.is_parked()
+    offset = sim.garage_offset()
+    if outcome.status == "success" and parked:
+        verdict, reason = "parked", "parked"
+    elif outcome.status == "success":
+        verdict, reason = "failed", "stopped but not parked"
+    else:
+        verdict, reason = "failed", outcome.reason
+    p = sim.pose
+    return {
+        "outcome": verdict, "reason": reason, "parked": parked,
+        "contacts": [{"t": round(c.t, 3), "object": c.object} for c in sim.contacts],
+        "sim_time_s": round(outcome.sim_time_s, 3), "wall_time_s": round(outcome.wall_time_s, 3),
+        "distance_m": round(sim.distance, 3), "ticks": outcome.ticks,
+        "final_pose": [round(p.x, 4), round(p.y, 4), round(math.degrees(p.yaw), 2)],
+        "garage_offset": [round(offset.lateral, 4), round(offset.depth, 4),
+                          round(math.degrees(offset.yaw), 2)],
+        "world": world, "tree": tree, "seed": sim.seed,
+    }
+
+
+def trajectory_picture(result: MissionResult, config: Config) -> np.ndarray:
+    """The arena from above with the planned paths, the driven trajectory and the end pose.
+    Planned paths are in the odometry frame; they are drawn from the start pose."""
+    sim = result.sim
+    world = sim.world
+    canvas = TopDownCanvas(world, extra_points=[(x, y) for _, x, y, _ in sim.trajectory])
+    canvas.draw_world()
+    start = world.robot_pose
+    for path in result.outcome.paths:
+        canvas.polyline([start.transform(x, y) for x, y in path], BGR["path"], 1)
+    canvas.polyline([(x, y) for _, x, y, _ in sim.trajectory], BGR["trajectory"], 2)
+    canvas.draw_robot(start, config.robot.radius, colour=(170, 170, 170))
+    verdict = result.data["outcome"]
+    canvas.draw_robot(sim.pose, config.robot.radius,
+                      colour=(40, 160, 40) if verdict == "parked" else (40, 40, 200))
+    canvas.label(f"{world.name or Path(result.data['world']).stem}: {verdict} "
+                 f"({result.data['reason']})", 0)
+    lat, depth, yaw = result.data["garage_offset"]
+    canvas.label(f"{result.data['sim_time_s']:.1f} s simulated, {result.data['distance_m']:.2f} m,"
+                 f" offset {lat * 100:+.1f} cm, {yaw:+.1f} deg", 1)
+    return canvas.image

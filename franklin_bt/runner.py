@@ -1,0 +1,156 @@
+"""Runs a mission tree on a robot: ticks at a fixed rate on the robot's clock, sends the
+velocity the tree asked for after each tick, and always leaves the robot stopped."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO
+
+import numpy as np
+import py_trees
+from py_trees.common import Status
+
+from franklin_bt import blackboard
+from franklin_bt.config import Config
+from franklin_bt.robot.interface import Turtlebot
+from franklin_bt.tick_log import TickLog, node_paths
+from franklin_bt.tree_file import Tree
+
+
+@dataclass
+class RunOutcome:
+    status: str  # "success", "failure"
+    reason: str
+    ticks: int
+    sim_time_s: float
+    wall_time_s: float
+    paths: list[np.ndarray] = field(default_factory=list)
+
+
+class MissionRunner:
+    def __init__(self, tree: Tree, robot: Turtlebot, config: Config, *,
+                 time_limit: float | None = None, realtime: bool = False,
+                 log_path: Path | None = None, show_tree: bool = False,
+                 out: IO[str] | None = sys.stdout,
+                 before_tick: Callable[[float], None] | None = None) -> None:
+        self.tree = tree
+        self.robot = robot
+        self.config = config
+        self.clock = robot.clock
+        self.time_limit = config.runner.time_limit if time_limit is None else time_limit
+        self.realtime = realtime
+        self.log_path = log_path
+        self.show_tree = show_tree
+        self.out = out
+        self.before_tick = before_tick
+        limits = config.robot
+        self.max_linear, self.max_angular = limits.max_linear_speed, limits.max_angular_speed
+
+    def _say(self, text: str) -> None:
+        if self.out is not None:
+            print(f"[{self.clock.now():7.2f} s] {text}", file=self.out, flush=True)
+
+    def run(self) -> RunOutcome:
+        board = blackboard.reset()
+        self.robot.register_bumper_event_cb(lambda m: board.bumper.event(m.bumper, m.state))
+        self.robot.register_button_event_cb(lambda m: board.button.event(m.button, m.state))
+        bt = py_trees.trees.BehaviourTree(self.tree.root)
+        log = TickLog(self.log_path, self.tree.root)
+        names = node_paths(self.tree.root)
+        period = 1.0 / self.config.runner.tick_rate
+        ticks, reason, status = 0, "", "failure"
+        paths: list[np.ndarray] = []
+        wall_start = time.perf_counter()
+        self._sim_start = self.clock.now()
+        last_tip = None
+        try:
+            bt.setup(robot=self.robot, clock=self.clock, config=self.config)
+            while True:
+                now = self.clock.now()
+                if self.before_tick:
+                    self.before_tick(now)
+                board.cmd_vel = (0.0, 0.0)
+                bt.tick()
+                ticks += 1
+                command = self._send(board.cmd_vel)
+                board.cmd_sent = command
+                log.record(ticks, now, command)
+                path = blackboard_path()
+                if path is not None and (not paths or paths[-1] is not path):
+                    paths.append(path)
+                tip = bt.root.tip()
+                if tip is not None and tip.id != last_tip:
+                    last_tip = tip.id
+                    message = f" — {tip.feedback_message}" if tip.feedback_message else ""
+                    self._say(f"{names[tip.id]}{message}")
+                    if self.show_tree:
+                        print(py_trees.display.unicode_tree(bt.root, show_status=True),
+                              file=self.out)
+                if bt.root.status == Status.SUCCESS:
+                    status, reason = "success", "parked"
+                    break
+                if bt.root.status == Status.FAILURE:
+                    reason = board.failure_reason or _failed_leaf(bt.root) or "tree failed"
+                    break
+                if now + period > self.time_limit + 1e-9:
+                    reason = "time limit"
+                    break
+                if self.robot.is_shutting_down():
+                    reason = "shutdown"
+                    break
+                self._wait(period, wall_start, now)
+        except KeyboardInterrupt:
+            reason = "interrupted"
+        except Exception as exc:
+            reason = f"internal error: {exc.__class__.__name__}: {exc}"
+            raise
+        finally:
+            self._stop(bt)
+            log.close()
+            self._say(f"mission {'succeeded' if status == 'success' else 'failed'}: {reason}")
+        return RunOutcome(status, reason, ticks, self.clock.now(),
+                          time.perf_counter() - wall_start, paths)
+
+    def _send(self, command: tuple[float, float]) -> tuple[float, float]:
+        linear, angular = command
+        if not (math.isfinite(linear) and math.isfinite(angular)):
+            linear, angular = 0.0, 0.0
+        linear = max(-self.max_linear, min(self.max_linear, linear))
+        angular = max(-self.max_angular, min(self.max_angular, angular))
+        self.robot.cmd_velocity(linear, angular)
+        return linear, angular
+
+    def _wait(self, period: float, wall_start: float, now: float) -> None:
+        """One period of the robot's clock; with --realtime also of the wall clock."""
+        self.clock.sleep(period)
+        if self.realtime:
+            ahead = (self.clock.now() - self._sim_start) - (time.perf_counter() - wall_start)
+            if ahead > 0:
+                time.sleep(ahead)
+
+    def _stop(self, bt: py_trees.trees.BehaviourTree) -> None:
+        """Halt every running node (their terminate() zero cmd_vel), then stop the base."""
+        try:
+            if bt.root.status == Status.RUNNING:
+                bt.root.stop(Status.INVALID)
+        finally:
+            self.robot.cmd_velocity(0.0, 0.0)
+
+
+def blackboard_path() -> np.ndarray | None:
+    try:
+        return py_trees.blackboard.Blackboard.get("/path")
+    except KeyError:
+        return None
+
+
+def _failed_leaf(root: py_trees.behaviour.Behaviour) -> str:
+    for node in root.iterate():
+        if node.status == Status.FAILURE and not node.children and node.feedback_message:
+            return node.feedback_message
+    return ""
