@@ -82,7 +82,9 @@ class Navigator:
         self.replan_period = replan_period
         self.garage_margin = garage_margin
         self.goal: tuple[float, float] | None = None
+        self.reachable: tuple[float, float] | None = None  # the goal, or the free cell nearest it
         self.path: np.ndarray | None = None
+        self._fruitless = 0
         self.follower: PathFollower | None = None
         self._planned_at = -math.inf
         self._map_version = -1
@@ -90,37 +92,48 @@ class Navigator:
 
     def set_goal(self, goal: tuple[float, float]) -> None:
         self.goal = (float(goal[0]), float(goal[1]))
+        self.reachable = self.goal
         self.path = None
+        self._fruitless = 0
 
     def step(self, pose: Pose2D, now: float, world_map: WorldMap,
              garage: GarageEstimate | None) -> NavStatus:
         if self.goal is None:
             return NavStatus(Command(0.0, 0.0, False), failure="no goal")
-        if math.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y) <= self.tolerance:
+        if self._distance(pose, self.reachable) <= self.tolerance:
             return NavStatus(Command(0.0, 0.0, True), arrived=True)
         if self._replan_due(now, world_map, garage):
             failure = self._replan(pose, now, world_map, garage)
             if failure:
                 return NavStatus(Command(0.0, 0.0, False), failure=failure)
+            if self._distance(pose, self.reachable) <= self.tolerance:
+                return NavStatus(Command(0.0, 0.0, True), arrived=True)
         cmd = self.follower.step(pose, now)
-        if cmd.done:
-            near = math.hypot(self.goal[0] - pose.x, self.goal[1] - pose.y) <= \
-                max(self.tolerance, 2 * self.config.control.switch_radius)
-            if near:
-                return NavStatus(cmd, arrived=True)
-            self.path = None  # the follower ended short of the goal: plan again
-            return NavStatus(Command(0.0, 0.0, False))
-        return NavStatus(cmd)
+        if not cmd.done:
+            return NavStatus(cmd)
+        if self._distance(pose, self.reachable) <= \
+                max(self.tolerance, 2 * self.config.control.switch_radius):
+            return NavStatus(cmd, arrived=True)
+        # The follower ended short of the goal: plan again, but not for ever.
+        self._fruitless += 1
+        if self._fruitless > self.config.behaviours.max_fruitless_plans:
+            return NavStatus(Command(0.0, 0.0, False), failure="no progress toward the goal")
+        self.path = None
+        return NavStatus(Command(0.0, 0.0, False))
+
+    @staticmethod
+    def _distance(pose: Pose2D, point: tuple[float, float]) -> float:
+        return math.hypot(point[0] - pose.x, point[1] - pose.y)
 
     def _replan_due(self, now: float, world_map: WorldMap, garage: GarageEstimate | None) -> bool:
         if self.path is None or now - self._planned_at >= self.replan_period:
             return True
         if world_map.version != self._map_version:
             return True
-        if garage is not None and (self._garage_pose is None or math.hypot(
-                garage.pose.x - self._garage_pose.x, garage.pose.y - self._garage_pose.y) > 0.03):
-            return True
-        return False
+        if garage is None:
+            return False
+        return self._garage_pose is None or math.hypot(
+            garage.pose.x - self._garage_pose.x, garage.pose.y - self._garage_pose.y) > 0.03
 
     def _replan(self, pose: Pose2D, now: float, world_map: WorldMap,
                 garage: GarageEstimate | None) -> str:
@@ -132,6 +145,7 @@ class Navigator:
         goal = free_goal(self.goal, grid, self.config)
         if goal is None:
             return "goal unreachable"
+        self.reachable = goal
         start = free_goal((pose.x, pose.y), grid, self.config)
         if start is None:
             return "robot boxed in"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import ClassVar
 
 from franklin_bt.behaviours.base import FranklinBehaviour
 from py_trees.common import Status
@@ -50,7 +51,7 @@ class Stop(FranklinBehaviour):
 class Beep(FranklinBehaviour):
     """Play one of the Kobuki's sounds."""
 
-    SOUNDS = {"on": 0, "off": 1, "recharge": 2, "button": 3, "error": 4,
+    SOUNDS: ClassVar[dict[str, int]] = {"on": 0, "off": 1, "recharge": 2, "button": 3, "error": 4,
               "cleaning_start": 5, "cleaning_end": 6}
     PARAMS = (Param("sound", str, "name", "which sound", default="cleaning_end",
                     choices=tuple(SOUNDS)),)

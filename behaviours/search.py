@@ -25,6 +25,7 @@ class _Stepping(FranklinBehaviour):
         self.turner = StepTurner(self.config, self.params["settle"])
         self.turner.begin(self.bb.pose, 0.0, self.now())  # look before the first turn
         self.looks = 0
+        self.start_yaw = self.bb.pose.yaw
 
     def update(self) -> Status:
         cmd, look_due = self.turner.step(self.bb.pose, self.now(),
@@ -36,7 +37,14 @@ class _Stepping(FranklinBehaviour):
         return self.after_look()
 
     def turn(self, angle_deg: float) -> Status:
+        """Turn by an angle from the current heading."""
         self.turner.begin(self.bb.pose, math.radians(angle_deg), self.now())
+        return Status.RUNNING
+
+    def turn_to_offset(self, offset_deg: float) -> Status:
+        """Turn to a heading measured from where the leaf started: steps do not add up
+        each turn's tolerance."""
+        self.turner.begin_heading(self.start_yaw + math.radians(offset_deg))
         return Status.RUNNING
 
     def after_look(self) -> Status:
@@ -58,7 +66,7 @@ class SearchRotate(_Stepping):
             return Status.SUCCESS
         if self.looks > self.params["max_steps"]:
             return self.fail("garage not found")
-        return self.turn(self.params["step"])
+        return self.turn_to_offset(self.looks * self.params["step"])
 
 
 @register
@@ -100,11 +108,13 @@ class LookForSecondPillar(_Stepping):
     def initialise(self) -> None:
         super().initialise()
         step, n = self.params["step"], self.params["count"]
-        self.plan = [step] * n + [-step] * (2 * n) + [step] * n  # ends where it began
+        # Offsets from the start: out one way, over to the other, back to the start.
+        self.plan = [step * k for k in range(1, n + 1)] + \
+            [step * k for k in range(n - 1, -n - 1, -1)] + [step * k for k in range(-n + 1, 1)]
 
     def after_look(self) -> Status:
         if len(self.bb.detections.pillars) >= 2:
             return Status.SUCCESS
         if not self.plan:
             return self.fail("second pillar not found")
-        return self.turn(self.plan.pop(0))
+        return self.turn_to_offset(self.plan.pop(0))

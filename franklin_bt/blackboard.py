@@ -20,7 +20,8 @@ class Key:
 
 KEYS: dict[str, Key] = {
     "pose": Key("Pose2D", "Localise", "filtered pose in the odometry frame (Kalman filter)"),
-    "velocity": Key("tuple[float, float]", "Localise", "filtered speed (m/s) and turn rate (rad/s)"),
+    "velocity": Key("tuple[float, float]", "Localise",
+                    "filtered speed (m/s) and turn rate (rad/s)"),
     "cmd_vel": Key("tuple[float, float]", "any moving behaviour",
                    "velocity to send this tick; the runner resets it to (0, 0) before every tick"),
     "cmd_sent": Key("tuple[float, float]", "runner", "the velocity the runner sent last tick"),

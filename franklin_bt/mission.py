@@ -103,7 +103,7 @@ def trajectory_picture(result: MissionResult, config: Config) -> np.ndarray:
                       colour=(40, 160, 40) if verdict == "parked" else (40, 40, 200))
     canvas.label(f"{world.name or Path(result.data['world']).stem}: {verdict} "
                  f"({result.data['reason']})", 0)
-    lat, depth, yaw = result.data["garage_offset"]
+    lat, _, yaw = result.data["garage_offset"]
     canvas.label(f"{result.data['sim_time_s']:.1f} s simulated, {result.data['distance_m']:.2f} m,"
                  f" offset {lat * 100:+.1f} cm, {yaw:+.1f} deg", 1)
     return canvas.image

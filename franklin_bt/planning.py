@@ -9,6 +9,7 @@ diagonal moves and trades optimality for speed.
 from __future__ import annotations
 
 import heapq
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -149,7 +150,7 @@ def shortcut(cells: np.ndarray, free: np.ndarray) -> np.ndarray:
 def densify(points: np.ndarray, spacing: float) -> np.ndarray:
     """Points every `spacing` along a polyline (the follower counts path points)."""
     out = [points[0]]
-    for a, b in zip(points[:-1], points[1:], strict=True):
+    for a, b in itertools.pairwise(points):
         n = max(1, int(np.ceil(np.hypot(*(b - a)) / spacing)))
         out.extend(a + (b - a) * k / n for k in range(1, n + 1))
     return np.array(out)

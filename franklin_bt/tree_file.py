@@ -77,7 +77,8 @@ class TreeLoader:
         allowed = {"version", "name", "description", "parameters", "root"}
         for key in data:
             if key not in allowed:
-                raise doc.error((key,), f"unknown key (expected one of: {', '.join(sorted(allowed))})")
+                raise doc.error((key,), "unknown key (expected one of: "
+                                f"{', '.join(sorted(allowed))})")
         if data.get("version") != TREE_VERSION or isinstance(data.get("version"), bool):
             raise doc.error(("version",), f"expected {TREE_VERSION}, got {data.get('version')!r}")
         if "root" not in data:
@@ -131,7 +132,8 @@ class TreeLoader:
                      for i, c in enumerate(children)]
             return spec.factory(name, built, **params)
         if "children" in body:
-            raise doc.error((*npath, "children"), f"{kind} is not a composite: it takes no children")
+            raise doc.error((*npath, "children"),
+                            f"{kind} is not a composite: it takes no children")
         if spec.kind == "decorator":
             if "child" not in body:
                 raise doc.error((*npath, "child"), "a decorator needs one child")
@@ -190,13 +192,7 @@ class TreeLoader:
         return value
 
     def _default(self, p: Param) -> Any:
-        if isinstance(p.default, str) and p.default.startswith("config:"):
-            section, _, name = p.default[len("config:"):].rpartition(".")
-            node = self.config
-            for part in section.split("."):
-                node = getattr(node, part)
-            return getattr(node, name)
-        return p.default
+        return parameter_default(p, self.config)
 
     def _check(self, p: Param, value: Any, path: KeyPath, doc: YamlDocument) -> Any:
         unit = f" in {p.unit}" if p.unit and p.unit not in ("name", "count", "node") else ""
@@ -211,9 +207,9 @@ class TreeLoader:
         elif p.type is bool:
             if not isinstance(value, bool):
                 raise doc.error(path, f"expected {expected}, got {value!r}")
-        elif p.type is str:
-            if not isinstance(value, str) or (p.choices and value not in p.choices):
-                raise doc.error(path, f"expected {expected}, got {value!r}")
+        elif p.type is str and (not isinstance(value, str)
+                                or (p.choices and value not in p.choices)):
+            raise doc.error(path, f"expected {expected}, got {value!r}")
         if p.minimum is not None and value < p.minimum:
             raise doc.error(path, f"expected at least {p.minimum:g}{unit}, got {value!r}")
         if p.maximum is not None and value > p.maximum:
@@ -270,6 +266,17 @@ class TreeLoader:
                 raise doc.error((*path, "name"), "expected text")
             node.name = value["name"]
         return node
+
+
+def parameter_default(p: Param, config: Config) -> Any:
+    """A parameter's default: its value, or the config parameter it names."""
+    if isinstance(p.default, str) and p.default.startswith("config:"):
+        section, _, name = p.default[len("config:"):].rpartition(".")
+        node = config
+        for part in section.split("."):
+            node = getattr(node, part)
+        return getattr(node, name)
+    return p.default
 
 
 def _describe(p: Param) -> str:

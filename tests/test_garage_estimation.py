@@ -80,8 +80,37 @@ def test_fusion_over_views_tightens_the_estimate(config):
         nb = (b[0] + rng.normal(0, 0.01), b[1] + rng.normal(0, 0.01))
         est.add(est.from_pillars(na, nb, Pose2D(0, 0, 0), np.empty((0, 2))))
     e = est.estimate
-    assert e.views == 10 and e.sigma_xy < config.garage_model.pillar_sigma[0] / 3
+    floor = config.garage_model.fusion_floor * config.garage_model.pillar_sigma[0]
+    assert e.views == 10 and e.sigma_xy == pytest.approx(floor)
     assert math.hypot(e.pose.x - TRUE.x, e.pose.y - TRUE.y) < 0.01
+
+
+def test_the_gate_replaces_a_walls_only_estimate_and_walls_never_move_it(config):
+    est = GarageEstimator(config)
+    wrong = Pose2D(TRUE.x + 0.1, TRUE.y, TRUE.yaw + math.pi / 2)  # walls misread by 90 deg
+    for _ in range(50):
+        est.add(est._from_one_wall(fit_line_ransac(wall_points(wrong, ("back_wall",)), 300,
+                                                   0.05, 20, np.random.default_rng(0)),
+                                   Pose2D(0, 0, 0)))
+    assert not est.estimate.gate_known
+    a, b = GarageShape().pillar_centres(TRUE)
+    est.add(est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2))))
+    assert est.estimate.gate_known and est.estimate.pose.yaw == pytest.approx(TRUE.yaw)
+    est.add(est.from_walls(wall_points(wrong), Pose2D(0, 0, 0)))
+    assert est.estimate.pose.yaw == pytest.approx(TRUE.yaw)
+
+
+def test_a_wrong_estimate_does_not_outlast_repeated_disagreement(config):
+    est = GarageEstimator(config)
+    a, b = GarageShape().pillar_centres(TRUE)
+    moved = Pose2D(TRUE.x + 0.5, TRUE.y, TRUE.yaw)
+    c, d = GarageShape().pillar_centres(moved)
+    est.add(est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2))))
+    est.add(est.from_pillars(c, d, Pose2D(0, 0, 0), np.empty((0, 2))))  # one outlier: ignored
+    assert est.estimate.pose.x == pytest.approx(TRUE.x)
+    for _ in range(config.garage_model.replace_after):
+        est.add(est.from_pillars(c, d, Pose2D(0, 0, 0), np.empty((0, 2))))
+    assert est.estimate.pose.x == pytest.approx(moved.x)
 
 
 def test_estimate_from_simulated_views(config):

@@ -158,7 +158,9 @@ garage_model:
   pillar_sigma: {value: [0.02, 4.0], unit: "m, deg", why: "uncertainty of a gate-from-pillars estimate"}
   walls_sigma: {value: [0.05, 8.0], unit: "m, deg", why: "uncertainty of a corner-from-walls estimate"}
   wall_sigma: {value: [0.15, 30.0], unit: "m, deg", why: "uncertainty of a one-wall estimate"}
-  fusion_gate: {value: [0.35, 40.0], unit: "m, deg", why: "an estimate farther than this from the fused one replaces it when it is more certain, else is ignored"}
+  fusion_gate: {value: [0.35, 40.0], unit: "m, deg", why: "an estimate farther than this from the fused one is not fused with it"}
+  replace_after: {value: 3, unit: views, why: "this many disagreeing views running replace the fused estimate: one bad view cannot, a wrong estimate cannot last"}
+  fusion_floor: {value: 0.5, unit: ratio, why: "the fused spread stays above this share of one view's: successive views of the same walls share their errors"}
 
 # Goals (franklin_bt/goals.py), by the task's rules.
 goals:
@@ -185,7 +187,8 @@ behaviours:
   circle_step: {value: 45.0, unit: deg, why: "drive-around-garage advances this far around the garage between looks"}
   close_to_garage: {value: 0.65, unit: m, why: "closer than this to the garage, drive around it instead of at it (write-up)"}
   replan_period: {value: 1.0, unit: s, why: "GoToGoal replans at least this often, and at once when the map changes"}
-  goal_tolerance: {value: 0.05, unit: m, why: "GoToGoal succeeds this close to its goal"}
+  goal_tolerance: {value: 0.05, unit: m, why: "GoToGoal succeeds this close to its goal (or to the free cell nearest it when the goal itself is forbidden)"}
+  max_fruitless_plans: {value: 5, unit: count, why: "paths in a row that end short of the goal before GoToGoal fails: no loop is unbounded"}
   verify_turn: {value: 30.0, unit: deg, why: "verify-entrance turn when no pillar is in view (write-up)"}
   verify_turns: {value: 10, unit: count, why: "verify-entrance gives up after this many turns (write-up)"}
   back_off_distance: {value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}

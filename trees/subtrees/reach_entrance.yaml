@@ -14,6 +14,7 @@ root:
         name: To the entrance
         children:
           - include: see_the_gate.yaml
+          - GateKnown              # two pillars seen is not enough: they must form the gate
           - SetApproachGoal
           - GoToGoal
           - VerifyEntrance

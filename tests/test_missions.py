@@ -1,0 +1,36 @@
+"""The three variants' trees park in the simulator on generated worlds of their variant.
+
+A handful per variant here; `franklin bench` runs the hundreds."""
+
+from __future__ import annotations
+
+import pytest
+from franklin_bt.robot.generator import WorldGenerator
+
+from franklin_bt.mission import run_simulated
+
+TREES = {1: "trees/park_visible.yaml", 2: "trees/find_and_park.yaml",
+         3: "trees/park_with_obstacles.yaml"}
+CASES = [(v, i) for v in (1, 2, 3) for i in range(2)]
+
+
+@pytest.mark.parametrize(("variant", "index"), CASES)
+def test_tree_parks_on_a_generated_world(config, variant, index):
+    world = WorldGenerator(variant, seed=2026, config=config).generate(index)
+    result = run_simulated(TREES[variant], f"<variant {variant} #{index}>", config, world=world)
+    d = result.data
+    assert d["outcome"] == "parked", d["reason"]
+    assert d["parked"] and not any(c["object"] in ("obstacle", "side_wall", "pillar")
+                                   for c in d["contacts"])
+    assert result.sim.sounds and result.sim.sounds[-1][1] == 6  # beeped at the end
+    assert result.sim.commands[-1][1:] == (0.0, 0.0)
+    lateral, _, yaw = d["garage_offset"]
+    assert abs(lateral) < 0.05 and abs(yaw) < 8
+
+
+def test_same_world_and_seed_same_mission(config):
+    world = WorldGenerator(3, seed=2026, config=config).generate(0)
+    a = run_simulated(TREES[3], "<w>", config, world=world, time_limit=15).data
+    b = run_simulated(TREES[3], "<w>", config, world=world, time_limit=15).data
+    for key in ("final_pose", "garage_offset", "ticks", "distance_m", "reason"):
+        assert a[key] == b[key]

@@ -1,0 +1,122 @@
+"""The runner: every way a mission ends leaves the robot stopped; the tick log is written."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from franklin_bt.behaviours.base import FranklinBehaviour
+from py_trees.common import Status
+
+from franklin_bt.mission import run_simulated
+from franklin_bt.runner import MissionRunner
+from franklin_bt.tree_file import Tree
+from tests.conftest import world_from
+
+WORLD = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3, 0, 180]}\n"
+
+
+class Drive(FranklinBehaviour):
+    """Drives forward forever, or raises after some ticks."""
+
+    WRITES = ("cmd_vel",)
+
+    def __init__(self, name="Drive", raise_after=None, error=RuntimeError):
+        super().__init__(name)
+        self.raise_after, self.error, self.count = raise_after, error, 0
+
+    def update(self):
+        self.count += 1
+        if self.raise_after is not None and self.count > self.raise_after:
+            raise self.error("boom")
+        self.drive(0.2, 0.0)
+        return Status.RUNNING
+
+
+def run(config, leaf, **kwargs):
+    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    sim = SimulatedTurtlebot(world_from(WORLD), config)
+    runner = MissionRunner(Tree(leaf, "test", ""), sim, config, out=None, **kwargs)
+    return runner, sim
+
+
+def test_time_limit_ends_the_run_stopped(config):
+    runner, sim = run(config, Drive(), time_limit=2.0)
+    outcome = runner.run()
+    assert outcome.reason == "time limit" and outcome.status == "failure"
+    assert sim.commands[-1][1:] == (0.0, 0.0)
+    assert sim.commands[-2][1] == 0.2  # it was driving until then
+    assert outcome.ticks == 21  # t = 0.0, 0.1, ... 2.0
+
+
+def test_an_exception_stops_the_robot_then_propagates(config):
+    runner, sim = run(config, Drive(raise_after=5))
+    with pytest.raises(RuntimeError, match="boom"):
+        runner.run()
+    assert sim.commands[-1][1:] == (0.0, 0.0)
+
+
+def test_ctrl_c_stops_the_robot(config):
+    runner, sim = run(config, Drive(raise_after=5, error=KeyboardInterrupt))
+    outcome = runner.run()
+    assert outcome.reason == "interrupted"
+    assert sim.commands[-1][1:] == (0.0, 0.0)
+    sim.advance(1.0)
+    assert sim.speed == 0.0
+
+
+def test_bumper_stops_the_mission_with_reason_bumper(config, tmp_path):
+    world = tmp_path / "wall.yaml"
+    world.write_text("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [0, 3, 90]}\n"
+                     "obstacles:\n  - {position: [0.5, 0.0], colour: red}\n")
+    tree = tmp_path / "t.yaml"
+    tree.write_text("version: 1\nroot:\n  Sequence:\n    memory: false\n    children:\n"
+                    "      - Localise\n      - BumperGuard:\n          child:\n"
+                    "            TurnBy: {angle: 0.5}\n")
+    # Drive it into the obstacle with a leaf of our own under the guard.
+    from franklin_bt.tree_file import load_tree
+    loaded = load_tree(tree, config)
+    guard = loaded.root.children[1]
+    guard.decorated = Drive()
+    guard.children = [guard.decorated]
+    guard.decorated.parent = guard
+    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.world import load_world
+    sim = SimulatedTurtlebot(load_world(world), config)
+    outcome = MissionRunner(loaded, sim, config, out=None, time_limit=20).run()
+    assert outcome.reason == "bumper"
+    contact_t = sim.contacts[0].t
+    after = [c for c in sim.commands if c[0] >= contact_t]
+    assert after and all(c[1:] == (0.0, 0.0) for c in after)  # not one more push
+    assert sim.commands[-1][1:] == (0.0, 0.0)
+
+
+def test_the_tick_log_records_statuses_and_blackboard_writes(config, tmp_path):
+    result = run_simulated("trees/park_visible.yaml", "worlds/visible_entrance.yaml", config,
+                           out_dir=tmp_path,
+                           time_limit=3.0)
+    lines = [json.loads(x) for x in (tmp_path / "ticks.jsonl").read_text().splitlines()]
+    assert len(lines) == result.data["ticks"]
+    assert lines[0]["status"]["Franklin"] == "RUNNING"
+    assert any("pose" in line["blackboard"] for line in lines)
+    assert any("Franklin/BumperGuard/Mission/WaitForButton" in line["status"] for line in lines)
+    assert all(set(line) == {"tick", "t", "cmd", "status", "blackboard"} for line in lines)
+
+
+def test_bad_tree_or_world_fails_before_the_robot_starts(config, tmp_path):
+    from franklin_bt.errors import InputError
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("version: 1\nroot:\n  Stopp: {}\n")
+    with pytest.raises(InputError, match="closest: Stop"):
+        run_simulated(bad, "worlds/visible_entrance.yaml", config)
+    with pytest.raises(InputError, match="no such file"):
+        run_simulated("trees/park_visible.yaml", tmp_path / "none.yaml", config)
+
+
+def test_behaviours_never_use_the_wall_clock():
+    import pathlib
+    import re
+    for path in pathlib.Path("behaviours").glob("*.py"):
+        text = path.read_text()
+        assert not re.search(r"time\.(time|monotonic|perf_counter|sleep)\(", text), path
+
