@@ -6,8 +6,7 @@ import math
 
 import numpy as np
 from franklin_bt.behaviours.base import FranklinBehaviour, read_or
-from franklin_bt.behaviours.helpers import StepTurner
-from franklin_bt.behaviours.search import SETTLE
+from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
 from py_trees.common import Status
 
 from franklin_bt.control import PathFollower
@@ -18,7 +17,7 @@ from franklin_bt.registry import Param, register
 
 
 @register
-class VerifyEntrance(FranklinBehaviour):
+class VerifyEntrance(TurnAndLook):
     """Face the gate and see both pillars again (write-up: up to ten 30 deg turns)."""
 
     PARAMS = (Param("step", float, "deg", "turn when no pillar is in view",
@@ -27,32 +26,21 @@ class VerifyEntrance(FranklinBehaviour):
                     default="config:behaviours.verify_turns", minimum=1, maximum=30),
               SETTLE)
     READS = ("pose", "garage", "detections", "detections_time")
-    WRITES = ("cmd_vel", "failure_reason")
 
     def initialise(self) -> None:
-        self.turner = StepTurner(self.config, self.params["settle"])
+        super().initialise()
         garage = read_or(self.bb, "garage")
-        pose = self.bb.pose
-        if garage is not None:
+        if garage is not None:  # first look: toward the gate the map believes in
+            pose = self.bb.pose
             cx, cy = default_shape().entrance_centre(garage.pose)
             self.turner.begin_heading(math.atan2(cy - pose.y, cx - pose.x))
-        else:
-            self.turner.begin(pose, 0.0, self.now())
-        self.turns = 0
 
-    def update(self) -> Status:
-        cmd, look_due = self.turner.step(self.bb.pose, self.now(),
-                                         read_or(self.bb, "detections_time"))
-        self.drive(cmd.linear, cmd.angular)
-        if not look_due:
-            return Status.RUNNING
+    def after_look(self) -> Status:
         if len(self.bb.detections.pillars) >= 2:
             return Status.SUCCESS
-        if self.turns >= self.params["max_turns"]:
+        if self.looks > self.params["max_turns"]:
             return self.fail("entrance not confirmed")
-        self.turns += 1
-        self.turner.begin(self.bb.pose, math.radians(self.params["step"]), self.now())
-        return Status.RUNNING
+        return self.turn(self.params["step"])
 
 
 @register

@@ -8,7 +8,7 @@ import math
 import numpy as np
 from franklin_bt.behaviours.base import FranklinBehaviour, read_or
 from franklin_bt.behaviours.helpers import Navigator, StepTurner
-from franklin_bt.behaviours.search import SETTLE
+from franklin_bt.behaviours.turn_and_look import SETTLE
 from py_trees.common import Status
 
 from franklin_bt.garage_model import default_shape

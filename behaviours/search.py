@@ -1,58 +1,18 @@
 """Leaves that turn in steps and look: finding the garage, centring on it, finding the
-second pillar. Each step is turn, settle, look: never a blocking sleep."""
+second pillar."""
 
 from __future__ import annotations
 
 import math
 
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
-from franklin_bt.behaviours.helpers import StepTurner
+from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
 from py_trees.common import Status
 
 from franklin_bt.registry import Param, register
 
-SETTLE = Param("settle", float, "s", "wait after each turn for a frame taken at rest",
-               default="config:behaviours.settle_time", minimum=0.0, maximum=5.0)
-
-
-class _Stepping(FranklinBehaviour):
-    """Turn-settle-look cycles; subclasses say what to do after each look."""
-
-    READS = ("pose", "detections", "detections_time")
-    WRITES = ("cmd_vel", "failure_reason")
-
-    def initialise(self) -> None:
-        self.turner = StepTurner(self.config, self.params["settle"])
-        self.turner.begin(self.bb.pose, 0.0, self.now())  # look before the first turn
-        self.looks = 0
-        self.start_yaw = self.bb.pose.yaw
-
-    def update(self) -> Status:
-        cmd, look_due = self.turner.step(self.bb.pose, self.now(),
-                                         read_or(self.bb, "detections_time"))
-        self.drive(cmd.linear, cmd.angular)
-        if not look_due:
-            return Status.RUNNING
-        self.looks += 1
-        return self.after_look()
-
-    def turn(self, angle_deg: float) -> Status:
-        """Turn by an angle from the current heading."""
-        self.turner.begin(self.bb.pose, math.radians(angle_deg), self.now())
-        return Status.RUNNING
-
-    def turn_to_offset(self, offset_deg: float) -> Status:
-        """Turn to a heading measured from where the leaf started: steps do not add up
-        each turn's tolerance."""
-        self.turner.begin_heading(self.start_yaw + math.radians(offset_deg))
-        return Status.RUNNING
-
-    def after_look(self) -> Status:
-        raise NotImplementedError
-
 
 @register
-class SearchRotate(_Stepping):
+class SearchRotate(TurnAndLook):
     """Turn in steps until the garage is seen (write-up: 20 deg)."""
 
     PARAMS = (Param("step", float, "deg", "turn between looks",
@@ -70,7 +30,7 @@ class SearchRotate(_Stepping):
 
 
 @register
-class TurnToMostYellow(_Stepping):
+class TurnToMostYellow(TurnAndLook):
     """Turn until the garage's yellow is centred in the view, which shows the most of it:
     each look turns by the bearing of the yellow centroid, until within tolerance."""
 
@@ -95,7 +55,7 @@ class TurnToMostYellow(_Stepping):
 
 
 @register
-class LookForSecondPillar(_Stepping):
+class LookForSecondPillar(TurnAndLook):
     """With one pillar in view, turn a little each way to bring the other in (write-up:
     5 deg, twice each way); succeeds when two pillars are seen."""
 

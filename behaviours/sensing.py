@@ -29,7 +29,7 @@ class Localise(FranklinBehaviour):
     def update(self) -> Status:
         self.filter.command(*read_or(self.bb, "cmd_sent", (0.0, 0.0)))
         pose = self.filter.update(self.robot.get_odometry(), self.now())
-        if not self.filter._initialised:
+        if not self.filter.ready:
             self.feedback_message = "waiting for odometry"
             return Status.RUNNING
         self.bb.pose = pose

@@ -74,6 +74,11 @@ class OdometryFilter:
         return Pose2D(float(x), float(y), float(yaw))
 
     @property
+    def ready(self) -> bool:
+        """A first odometry reading has defined the filter's frame."""
+        return self._initialised
+
+    @property
     def velocity(self) -> tuple[float, float]:
         return float(self.ekf.x[3, 0]), float(self.ekf.x[4, 0])
 

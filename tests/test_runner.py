@@ -65,25 +65,20 @@ def test_ctrl_c_stops_the_robot(config):
     assert sim.speed == 0.0
 
 
-def test_bumper_stops_the_mission_with_reason_bumper(config, tmp_path):
-    world = tmp_path / "wall.yaml"
-    world.write_text("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [0, 3, 90]}\n"
-                     "obstacles:\n  - {position: [0.5, 0.0], colour: red}\n")
-    tree = tmp_path / "t.yaml"
-    tree.write_text("version: 1\nroot:\n  Sequence:\n    memory: false\n    children:\n"
-                    "      - Localise\n      - BumperGuard:\n          child:\n"
-                    "            TurnBy: {angle: 0.5}\n")
-    # Drive it into the obstacle with a leaf of our own under the guard.
-    from franklin_bt.tree_file import load_tree
-    loaded = load_tree(tree, config)
-    guard = loaded.root.children[1]
-    guard.decorated = Drive()
-    guard.children = [guard.decorated]
-    guard.decorated.parent = guard
+def test_bumper_stops_the_mission_with_reason_bumper(config):
+    import py_trees
+    from franklin_bt.behaviours.bumper_guard import BumperGuard
+    from franklin_bt.behaviours.sensing import Localise
     from franklin_bt.robot.simulated import SimulatedTurtlebot
-    from franklin_bt.robot.world import load_world
-    sim = SimulatedTurtlebot(load_world(world), config)
-    outcome = MissionRunner(loaded, sim, config, out=None, time_limit=20).run()
+
+    sim = SimulatedTurtlebot(world_from(
+        "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [0, 3, 90]}\n"
+        "obstacles:\n  - {position: [0.5, 0.0], colour: red}\n"), config)
+    guard = BumperGuard("Guard", Drive(), {"recovery": "none", "retries": 0,
+                                           "back_off_distance": 0.1, "back_off_speed": 0.1})
+    root = py_trees.composites.Sequence("Root", memory=False,
+                                        children=[Localise("Localise"), guard])
+    outcome = MissionRunner(Tree(root, "test", ""), sim, config, out=None, time_limit=20).run()
     assert outcome.reason == "bumper"
     contact_t = sim.contacts[0].t
     after = [c for c in sim.commands if c[0] >= contact_t]
