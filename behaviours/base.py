@@ -36,6 +36,9 @@ class FranklinBehaviour(py_trees.behaviour.Behaviour):
             self.bb.register_key(key=key, access=Access.READ, remap_to=remap.get(key))
         for key in self.WRITES:
             self.bb.register_key(key=key, access=Access.WRITE, remap_to=remap.get(key))
+        if "failure_reason" not in self.WRITES:  # every leaf may say why it failed
+            self.bb.register_key(key="failure_reason", access=Access.WRITE,
+                                 remap_to=remap.get("failure_reason"))
         for key in (*self.READS, *self.WRITES):
             assert key in KEYS, f"{type(self).__name__} uses undeclared key {key}"
         self.robot = None
@@ -54,9 +57,9 @@ class FranklinBehaviour(py_trees.behaviour.Behaviour):
         self.bb.cmd_vel = (float(linear), float(angular))
 
     def fail(self, reason: str) -> Status:
+        """FAILURE, with the reason the mission reports if this ends it."""
         self.feedback_message = reason
-        if "failure_reason" in self.WRITES:
-            self.bb.failure_reason = reason
+        self.bb.failure_reason = reason
         return Status.FAILURE
 
     def terminate(self, new_status: Status) -> None:
@@ -70,3 +73,9 @@ def read_or(bb, key: str, default: Any = None) -> Any:
         return getattr(bb, key)
     except KeyError:
         return default
+
+
+def gate_known(bb) -> bool:
+    """The garage estimate includes a view in which both pillars formed the gate."""
+    garage = read_or(bb, "garage")
+    return garage is not None and garage.gate_known

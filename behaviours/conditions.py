@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
 from py_trees.common import Status
 
 from franklin_bt.garage_model import default_shape
@@ -51,8 +51,7 @@ class GateKnown(Condition):
     READS = ("garage",)
 
     def check(self) -> bool:
-        garage = read_or(self.bb, "garage")
-        return garage is not None and garage.gate_known
+        return gate_known(self.bb)
 
 
 @register

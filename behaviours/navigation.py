@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
 from franklin_bt.behaviours.helpers import Navigator, StepTurner
 from franklin_bt.behaviours.turn_and_look import SETTLE
 from py_trees.common import Status
@@ -71,8 +71,8 @@ class GoToGoal(FranklinBehaviour):
 
 @register
 class DriveAroundGarage(FranklinBehaviour):
-    """Circle the garage in steps, facing it after each, until both pillars are in view;
-    goes the short way round toward where the entrance is believed to be."""
+    """Circle the garage in steps, facing it after each, until both pillars have shown the
+    gate; goes the short way round toward where the entrance is believed to be."""
 
     PARAMS = (Param("radius", float, "m", "distance kept from the garage centre",
                     default="config:behaviours.circle_radius", minimum=0.4, maximum=3.0),
@@ -98,7 +98,7 @@ class DriveAroundGarage(FranklinBehaviour):
             self.drive(cmd.linear, cmd.angular)
             if not look_due:
                 return Status.RUNNING
-            if len(self.bb.detections.pillars) >= 2:
+            if gate_known(self.bb):
                 return Status.SUCCESS
             self.turner = None
         if self.nav is None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+from franklin_bt.behaviours.base import gate_known
 from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
 from py_trees.common import Status
 
@@ -57,7 +58,7 @@ class TurnToMostYellow(TurnAndLook):
 @register
 class LookForSecondPillar(TurnAndLook):
     """With one pillar in view, turn a little each way to bring the other in (write-up:
-    5 deg, twice each way); succeeds when two pillars are seen."""
+    5 deg, twice each way); succeeds once both pillars have shown the gate."""
 
     PARAMS = (Param("step", float, "deg", "turn between looks",
                     default="config:behaviours.wiggle_step", minimum=1.0, maximum=30.0),
@@ -72,8 +73,10 @@ class LookForSecondPillar(TurnAndLook):
         self.plan = [step * k for k in range(1, n + 1)] + \
             [step * k for k in range(n - 1, -n - 1, -1)] + [step * k for k in range(-n + 1, 1)]
 
+    READS = (*TurnAndLook.READS, "garage")
+
     def after_look(self) -> Status:
-        if len(self.bb.detections.pillars) >= 2:
+        if gate_known(self.bb):
             return Status.SUCCESS
         if not self.plan:
             return self.fail("second pillar not found")

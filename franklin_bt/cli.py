@@ -25,7 +25,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from franklin_bt.commands import detect, perf, run, trees, worlds
+    from franklin_bt.commands import bench, detect, perf, run, trees, worlds
 
     parser = _Parser(prog="franklin", description="TurtleBot garage-parking missions as "
                      "behaviour trees, on the simulated or the lab robot.")
@@ -35,6 +35,7 @@ def build_parser() -> argparse.ArgumentParser:
     worlds.add_parser(sub)
     run.add_parser(sub)
     trees.add_parsers(sub)
+    bench.add_parsers(sub)
     detect.add_parser(sub)
     perf.add_parser(sub)
     config = sub.add_parser("config", help="print every parameter with its unit and reason")

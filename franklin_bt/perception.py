@@ -111,9 +111,7 @@ class Perception:
         result.yellow_area = float(sum(b.area for b, _ in yellow_blobs))
         if yellow_blobs:
             result.yellow_u = sum(b.u * b.area for b, _ in yellow_blobs) / result.yellow_area
-        for blob, contour in self.blobs(self.mask(hsv, "violet"))[:2]:
-            result.pillars.append(self._place(blob, contour, robot_cloud, "violet",
-                                              self.p.pillar_half_depth))
+        result.pillars = self._pillars(hsv, robot_cloud)
         for colour in OBSTACLE_COLOURS:
             for blob, contour in self.blobs(self.mask(hsv, colour)):
                 result.obstacles.append(self._place(blob, contour, robot_cloud, colour,
@@ -123,6 +121,24 @@ class Perception:
         return result
 
     # -- helpers -------------------------------------------------------------------
+
+    def _pillars(self, hsv: np.ndarray, cloud: np.ndarray | None) -> list[Placed]:
+        """The two largest violet blobs that are two pillars: seams between a pillar's
+        differently lit faces are closed first, and a blob placed within `pillar_merge` of
+        an accepted one is the same pillar again."""
+        size = int(self.p.violet_close)
+        violet = cv2.morphologyEx(self.mask(hsv, "violet"), cv2.MORPH_CLOSE,
+                                  np.ones((size, size), np.uint8))
+        accepted: list[Placed] = []
+        for blob, contour in self.blobs(violet):
+            pillar = self._place(blob, contour, cloud, "violet", self.p.pillar_half_depth)
+            if pillar.placed and any(p.placed and math.hypot(p.x - pillar.x, p.y - pillar.y)
+                                     < self.p.pillar_merge for p in accepted):
+                continue
+            accepted.append(pillar)
+            if len(accepted) == 2:
+                break
+        return accepted
 
     def _robot_cloud(self, cloud: np.ndarray | None) -> np.ndarray | None:
         if cloud is None:

@@ -15,6 +15,7 @@ import py_trees
 from py_trees.common import Access, Status
 
 from franklin_bt import blackboard
+from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.geometry import Pose2D, wrap_angle
 from franklin_bt.perception import Blob, Detections, Placed
 
@@ -66,7 +67,9 @@ ORIGIN = Pose2D(0.0, 0.0, 0.0)
 class Harness:
     def __init__(self, behaviour: py_trees.behaviour.Behaviour, config,
                  pose: Pose2D = ORIGIN, tick: float = 0.1,
-                 view: Callable[[Pose2D], Detections] | None = None) -> None:
+                 view: Callable[[Pose2D], Detections] | None = None,
+                 gate: GarageEstimate | None = None) -> None:
+        """`gate`: the estimate Perceive would publish once both pillars are in view."""
         self.board = blackboard.reset()
         self.writer = py_trees.blackboard.Client(name="test")
         for key in blackboard.KEYS:
@@ -76,6 +79,7 @@ class Harness:
         self.config = config
         self.dt = tick
         self.view = view
+        self.gate = gate
         self.writer.pose = pose
         self.writer.velocity = (0.0, 0.0)
         self.writer.detections = view(pose) if view else Detections()
@@ -104,6 +108,8 @@ class Harness:
             if self.view is not None:
                 self.writer.detections = self.view(self.writer.pose)
                 self.writer.detections_time = self.clock.t
+                if self.gate is not None and len(self.writer.detections.pillars) >= 2:
+                    self.writer.garage = self.gate
             self.statuses.append(self.behaviour.status)
         return self.behaviour.status
 

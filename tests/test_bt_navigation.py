@@ -95,7 +95,7 @@ def test_drive_around_garage_reaches_the_entrance_side(config):
         return seen(pillars=tuple(pillars_in_view(pose, list(pillars))) if in_front else ())
 
     start = Pose2D(2.5 + 1.0, 0.2, math.pi)  # behind the garage, looking at its back
-    h = Harness(node("DriveAroundGarage"), config, start, view=view)
+    h = Harness(node("DriveAroundGarage"), config, start, view=view, gate=GATE)
     with_map(h)
     h.writer.garage = GarageEstimate(Pose2D(2.5, 0.0, 0.0), 0.05, 0.1, "wall")  # entrance
     # unknown: the one-wall guess has it facing away

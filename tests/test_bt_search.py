@@ -6,6 +6,7 @@ import math
 
 from py_trees.common import Status
 
+from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.geometry import Pose2D
 from tests.harness import Harness, node, pillars_in_view, seen
 
@@ -61,7 +62,9 @@ def test_turn_to_most_yellow_fails_without_yellow(config):
 def test_look_for_second_pillar_wiggles_until_both_are_in_view(config):
     # Facing so that one pillar is just outside the view's right edge.
     yaw = math.atan2(-0.75, 1.8) + math.radians(24)
-    h = Harness(node("LookForSecondPillar"), config, Pose2D(0, 0, yaw), view=garage_view)
+    gate = GarageEstimate(Pose2D(2.0, -1.0, math.pi), 0.02, 0.05, "pillars", gate_views=1)
+    h = Harness(node("LookForSecondPillar"), config, Pose2D(0, 0, yaw), view=garage_view,
+                gate=gate)
     assert len(garage_view(h.pose).pillars) == 1
     assert h.run() == Status.SUCCESS
     assert len(garage_view(h.pose).pillars) == 2

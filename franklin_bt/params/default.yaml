@@ -97,6 +97,8 @@ perception:
   max_garage_pixels: {value: 4000, unit: count, why: "at most this many yellow pixels are projected per frame: the 1 cm cells of a 0.6 m garage are fewer"}
   garage_cell: {value: 0.01, unit: m, why: "garage points are reduced to unique cells of this size (write-up)"}
   garage_outlier: {value: 0.5, unit: m, why: "garage points farther than this from their centroid are dropped (write-up)"}
+  violet_close: {value: 5, unit: px, why: "closing kernel for the violet mask: joins the 1-2 px seam between a pillar's two differently lit faces"}
+  pillar_merge: {value: 0.12, unit: m, why: "two violet blobs placed closer than this are one pillar (the pillars stand 0.535 m apart)"}
   pillar_half_depth: {value: 0.025, unit: m, why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
   obstacle_radius: {value: 0.0265, unit: m, why: "obstacle cylinder radius (task.md): the visible surface lies this far in front of the axis"}
   floor_band: {value: [0.02, 0.40], unit: m, why: "heights of cloud points that belong to an object, not the floor or beyond the garage height"}
@@ -201,3 +203,9 @@ runner:
   tick_rate: {value: 10.0, unit: Hz, why: "the Kobuki wants a velocity command about every 0.1 s (task.md)"}
   time_limit: {value: 300.0, unit: s, why: "a mission still running after this much time fails (cli.md default)"}
   button_delay: {value: 0.5, unit: s, why: "in the simulator the start button is pressed this long after launch, once the tree is waiting for it"}
+
+# The benchmark (franklin bench).
+bench:
+  lateral_tolerance: {value: 0.03, unit: m, why: "a parked run counts as well placed within this of the garage axis (issue 5 target)"}
+  yaw_tolerance: {value: 5.0, unit: deg, why: "and within this of the garage heading"}
+  trajectory_step: {value: 0.2, unit: s, why: "failed runs keep their trajectory at this spacing for the failure plot"}

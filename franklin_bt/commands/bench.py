@@ -1,0 +1,142 @@
+"""`franklin bench` and `franklin bench-table` (shared/spec/cli.md)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+from pathlib import Path
+
+from franklin_bt.config import Config
+from franklin_bt.errors import InputError
+from franklin_bt.tree_paths import resolve_tree
+
+
+def add_parsers(sub: argparse._SubParsersAction) -> None:
+    b = sub.add_parser("bench", help="run many missions in parallel and summarise them")
+    b.add_argument("tree")
+    src = b.add_mutually_exclusive_group(required=True)
+    src.add_argument("--worlds", nargs="+", type=Path, help="world files or folders of them")
+    src.add_argument("--variant", type=int, choices=(1, 2, 3))
+    b.add_argument("--count", type=int, default=None, help="with --variant: how many worlds")
+    b.add_argument("--seed", type=int, default=None, help="with --variant: generator seed")
+    b.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    b.add_argument("--out", type=Path, default=None, help="JSON of every run and the summary")
+    b.add_argument("--plots", type=Path, default=None, help="folder for the PNG plots "
+                   "(default: beside --out)")
+    b.add_argument("--compare", type=Path, default=None, help="an earlier bench JSON")
+    b.add_argument("--title", default=None)
+    b.add_argument("--no-progress", action="store_true")
+    b.set_defaults(handler=bench)
+    t = sub.add_parser("bench-table", help="a markdown table of bench results, optionally "
+                       "written into a marked section of a README")
+    t.add_argument("results", nargs="+", type=Path)
+    t.add_argument("--readme", type=Path, default=None)
+    t.set_defaults(handler=bench_table)
+
+
+def _world_files(paths: list[Path]) -> list[str]:
+    files: list[str] = []
+    for p in paths:
+        if p.is_dir():
+            files += sorted(str(f) for f in p.glob("*.yaml"))
+        elif p.is_file():
+            files.append(str(p))
+        else:
+            raise InputError(str(p), "--worlds", "no such file or folder")
+    if not files:
+        raise InputError(" ".join(map(str, paths)), "--worlds", "no world files found")
+    return files
+
+
+def bench(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench import Case, compare, default_jobs, run_cases, summarise, table, write
+    from franklin_bt.robot.world import load_world
+    from franklin_bt.tree_file import load_tree
+
+    tree = str(resolve_tree(args.tree))
+    load_tree(tree, config)  # validate before starting any worker
+    if args.variant is not None:
+        if args.count is None or args.seed is None or args.count < 1:
+            raise InputError("franklin bench", "--count/--seed",
+                             "--variant needs --count N (1 or more) and --seed S")
+        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i)
+                 for i in range(args.count)]
+        title = args.title or f"variant {args.variant}"
+    else:
+        files = _world_files(args.worlds)
+        for f in files:
+            load_world(f, config)  # every world checked before anything runs
+        cases = [Case(tree, world_file=f) for f in files]
+        title = args.title or "worlds"
+    old = None
+    if args.compare is not None:
+        try:
+            old = json.loads(args.compare.read_text())
+        except (OSError, ValueError) as exc:
+            raise InputError(str(args.compare), "--compare", f"not a bench JSON ({exc})") \
+                from None
+    jobs = args.jobs or default_jobs()
+    runs, wall = run_cases(cases, jobs, str(args.config) if args.config else None,
+                           progress=not args.no_progress)
+    summary = summarise(runs, wall, config)
+    summary["title"] = title
+    summary["tree"] = args.tree
+    print(table(summary, f"{title} ({tree}, {jobs} jobs)"))
+    if args.out:
+        write(args.out, runs, summary)
+        print(f"wrote {args.out}")
+    plots_dir = args.plots or (args.out.with_suffix("") if args.out else None)
+    if plots_dir:
+        from franklin_bt.bench_plots import plot_all
+        for p in plot_all(runs, plots_dir, title):
+            print(f"wrote {p}")
+    if old is not None:
+        print(compare(old, {"runs": runs, "summary": summary}))
+    return 0
+
+
+_MARK = re.compile(r"(<!-- bench-table -->\n).*?(<!-- /bench-table -->)", re.S)
+
+
+def markdown_table(results: list[dict]) -> str:
+    def pct(x):
+        return f"{100 * x:.1f} %"
+
+    head = "| | " + " | ".join(r["summary"].get("title", "?") for r in results) + " |"
+    rule = "|---|" + "---|" * len(results)
+    rows = [
+        ("runs", lambda s: str(s["count"])),
+        ("parked", lambda s: pct(s["success_rate"])),
+        ("runs touching obstacle, side wall or pillar", lambda s: str(s["forbidden_contact_runs"])),
+        ("median time to park (simulated)", lambda s: f"{s['median_sim_time_s']:.1f} s"
+         if s["median_sim_time_s"] is not None else "-"),
+        ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
+        ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
+         else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),
+        ("wall time (2 cores)", lambda s: f"{s['wall_time_s']:.0f} s"),
+    ]
+    lines = [head, rule]
+    for name, cell in rows:
+        lines.append(f"| {name} | " + " | ".join(cell(r["summary"]) for r in results) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def bench_table(args: argparse.Namespace, config: Config) -> int:
+    results = []
+    for path in args.results:
+        try:
+            results.append(json.loads(path.read_text()))
+        except (OSError, ValueError) as exc:
+            raise InputError(str(path), "RESULTS", f"not a bench JSON ({exc})") from None
+    text = markdown_table(results)
+    if args.readme is None:
+        print(text, end="")
+        return 0
+    readme = args.readme.read_text()
+    if not _MARK.search(readme):
+        raise InputError(str(args.readme), "--readme", "no <!-- bench-table --> ... "
+                         "<!-- /bench-table --> section to fill")
+    args.readme.write_text(_MARK.sub(lambda m: m.group(1) + text + m.group(2), readme))
+    print(f"updated {args.readme}")
+    return 0

@@ -1,0 +1,11 @@
+# the entrance 3.5 m away, in view
+version: 1
+name: far-0
+robot:
+  pose: [0, 0, 0]
+garage:
+  pose: [3.746, -0.043, 170]
+room:
+  size: [9.0, 6.0]
+  centre: [1.5, 0.0]
+seed: 600

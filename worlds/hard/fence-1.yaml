@@ -1,0 +1,22 @@
+# a fence of cylinders 0.4 m apart across the way
+version: 1
+name: fence-1
+robot:
+  pose: [0, 0, 0]
+garage:
+  pose: [2.6, 0.1, 195]
+obstacles:
+- position: [1.1, -0.6]
+  colour: red
+- position: [1.1, -0.2]
+  colour: green
+- position: [1.1, 0.2]
+  colour: blue
+- position: [1.1, 0.6]
+  colour: red
+- position: [1.1, 1.0]
+  colour: green
+room:
+  size: [7.0, 7.0]
+  centre: [0.0, 0.0]
+seed: 101
