@@ -74,7 +74,7 @@ class GarageEstimator:
         self.shape = shape or default_shape()
         self.estimate: GarageEstimate | None = None
         self.rng = np.random.default_rng(seed)
-        self._disagreements = 0
+        self._rival: GarageEstimate | None = None
 
     # -- single views ----------------------------------------------------------------
 
@@ -169,38 +169,45 @@ class GarageEstimator:
         A gate estimate replaces a walls-only one (only the pillars show the entrance),
         and walls never move a gate estimate. Estimates of one kind are fused by inverse
         variance, but the spread never falls below `fusion_floor` of a single view's:
-        successive views share their errors. An estimate that disagrees beyond the gate
-        `replace_after` times running replaces the fused one.
+        successive views share their errors. Estimates beyond the gate gather into a rival,
+        which replaces the fused estimate once it has more views than it (and at least
+        `replace_after`).
         """
         if new is None:
             return self.estimate
         old = self.estimate
         if old is None or (new.gate_known and not old.gate_known):
-            self.estimate, self._disagreements = new, 0
+            self.estimate, self._rival = new, None
             return new
         if old.gate_known and not new.gate_known:
             return old
-        gate_xy, gate_yaw = self.g.fusion_gate
-        dxy = math.hypot(new.pose.x - old.pose.x, new.pose.y - old.pose.y)
-        dyaw = abs(wrap_angle(new.pose.yaw - old.pose.yaw))
-        if dxy > gate_xy or dyaw > math.radians(gate_yaw):
-            self._disagreements += 1
-            if self._disagreements >= self.g.replace_after:
-                self.estimate, self._disagreements = new, 0
+        if not self._agree(old, new):
+            rival = self._rival
+            self._rival = self._fuse(rival, new) if rival is not None and \
+                self._agree(rival, new) else new
+            if self._rival.views >= max(self.g.replace_after, old.views + 1):
+                self.estimate, self._rival = self._rival, None
             return self.estimate
-        self._disagreements = 0
+        self.estimate = self._fuse(old, new)
+        return self.estimate
+
+    def _agree(self, a: GarageEstimate, b: GarageEstimate) -> bool:
+        gate_xy, gate_yaw = self.g.fusion_gate
+        return math.hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y) <= gate_xy and \
+            abs(wrap_angle(a.pose.yaw - b.pose.yaw)) <= math.radians(gate_yaw)
+
+    def _fuse(self, old: GarageEstimate, new: GarageEstimate) -> GarageEstimate:
         wo, wn = 1 / old.sigma_xy ** 2, 1 / new.sigma_xy ** 2
         yo, yn = 1 / old.sigma_yaw ** 2, 1 / new.sigma_yaw ** 2
         x = (wo * old.pose.x + wn * new.pose.x) / (wo + wn)
         y = (wo * old.pose.y + wn * new.pose.y) / (wo + wn)
         yaw = old.pose.yaw + yn / (yo + yn) * wrap_angle(new.pose.yaw - old.pose.yaw)
         floor = self.g.fusion_floor
-        self.estimate = GarageEstimate(
+        return GarageEstimate(
             Pose2D(x, y, wrap_angle(yaw)),
             max(math.sqrt(1 / (wo + wn)), floor * new.sigma_xy),
             max(math.sqrt(1 / (yo + yn)), floor * new.sigma_yaw),
-            "fused", old.views + 1, old.gate_views + new.gate_views)
-        return self.estimate
+            "fused", old.views + new.views, old.gate_views + new.gate_views)
 
     def add_view(self, pillars_world: list[tuple[float, float]], garage_points_world: np.ndarray,
                  robot: Pose2D) -> GarageEstimate | None:

@@ -61,7 +61,27 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
         import json
         (out_dir / "result.json").write_text(json.dumps(data, indent=2) + "\n")
         cv2.imwrite(str(out_dir / "trajectory.png"), trajectory_picture(result, config))
+        picture = map_picture(result)
+        if picture is not None:
+            cv2.imwrite(str(out_dir / "map.png"), picture)
     return result
+
+
+def map_picture(result: MissionResult) -> np.ndarray | None:
+    """The robot's own map at the end (odometry frame): what it believed, not the truth."""
+    import py_trees
+
+    from franklin_bt.map_drawing import draw_map
+
+    storage = py_trees.blackboard.Blackboard.storage
+    world_map, pose = storage.get("/map"), storage.get("/pose")
+    if world_map is None or pose is None:
+        return None
+    garage = storage.get("/garage")
+    goal = storage.get("/goal")
+    grid = world_map.grid(pose, garage.pose if garage else None,
+                          extra_points=(goal,) if goal else ())
+    return draw_map(world_map, grid, pose, garage, goal, storage.get("/path"), scale=1)
 
 
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:

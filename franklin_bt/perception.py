@@ -151,7 +151,7 @@ class Perception:
 
     def _place(self, blob: Blob, contour: np.ndarray, cloud: np.ndarray | None, colour: str,
                behind_surface: float) -> Placed:
-        if cloud is None:
+        if cloud is None or self._cut_by_border(blob):
             return Placed(blob, colour=colour)
         (cx, cy), (w, h), angle = cv2.minAreaRect(contour)
         box = cv2.boxPoints(((cx, cy), (w * self.p.shrink_width, h * self.p.shrink_height),
@@ -181,6 +181,13 @@ class Perception:
             return Placed(blob, colour=colour)
         k = (rng + behind_surface) / rng
         return Placed(blob, cam_x + (x - cam_x) * k, cam_y + (y - cam_y) * k, colour)
+
+    def _cut_by_border(self, blob: Blob) -> bool:
+        """A blob touching the image's side is part of an object: its median is not the
+        object's centre, so it is seen but not placed."""
+        margin = self.p.border_margin
+        u0, _, u1, _ = blob.box
+        return u0 <= margin or u1 >= self.camera.width - margin
 
     def _garage_points(self, yellow: np.ndarray, cloud: np.ndarray) -> np.ndarray:
         s = int(self.p.garage_stride)

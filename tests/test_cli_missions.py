@@ -30,6 +30,8 @@ def test_run_writes_result_and_trajectory(tmp_path, capsys):
     assert len(data["final_pose"]) == 3 and len(data["garage_offset"]) == 3
     picture = cv2.imread(str(tmp_path / "trajectory.png"))
     assert picture is not None and picture.shape[0] > 200
+    robot_map = cv2.imread(str(tmp_path / "map.png"))
+    assert robot_map is not None and (robot_map == (40, 200, 230)).all(axis=2).any()  # garage
     assert "WaitForButton" in out and "parked" in out
 
 

@@ -106,10 +106,12 @@ def test_a_wrong_estimate_does_not_outlast_repeated_disagreement(config):
     moved = Pose2D(TRUE.x + 0.5, TRUE.y, TRUE.yaw)
     c, d = GarageShape().pillar_centres(moved)
     est.add(est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2))))
-    est.add(est.from_pillars(c, d, Pose2D(0, 0, 0), np.empty((0, 2))))  # one outlier: ignored
-    assert est.estimate.pose.x == pytest.approx(TRUE.x)
-    for _ in range(config.garage_model.replace_after):
+    for _ in range(4):
+        est.add(est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2))))
+    for _ in range(5):  # a rival with less support than the estimate: ignored
         est.add(est.from_pillars(c, d, Pose2D(0, 0, 0), np.empty((0, 2))))
+    assert est.estimate.pose.x == pytest.approx(TRUE.x)
+    est.add(est.from_pillars(c, d, Pose2D(0, 0, 0), np.empty((0, 2))))  # now it has more
     assert est.estimate.pose.x == pytest.approx(moved.x)
 
 

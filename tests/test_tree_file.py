@@ -168,3 +168,28 @@ def test_every_registered_node_is_documented():
         assert spec.doc, name
         for p in spec.params:
             assert p.doc and p.unit is not None, (name, p.name)
+
+
+def test_entry_point_modules_are_imported_into_the_registry(monkeypatch, tmp_path, config):
+    import sys
+    from importlib.metadata import EntryPoint
+
+    from franklin_bt import registry
+
+    module = tmp_path / "franklin_extra_leaves.py"
+    module.write_text(
+        "from py_trees.common import Status\n"
+        "from franklin_bt.behaviours.base import FranklinBehaviour\n"
+        "from franklin_bt.registry import register\n\n"
+        "@register\nclass Dance(FranklinBehaviour):\n"
+        "    '''Dances.'''\n"
+        "    def update(self):\n        return Status.SUCCESS\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    point = EntryPoint("extra", "franklin_extra_leaves", registry.ENTRY_POINT_GROUP)
+    monkeypatch.setattr(registry, "entry_points",
+                        lambda group: [point] if group == registry.ENTRY_POINT_GROUP else [])
+    monkeypatch.setattr(registry, "_loaded", False)
+    assert "Dance" in registry.nodes()
+    tree = write(tmp_path, "t.yaml", "version: 1\nroot: Dance\n")
+    assert load_tree(tree, config).root.name == "Dance"
+    sys.modules.pop("franklin_extra_leaves", None)

@@ -18,7 +18,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     run.add_argument("--robot", choices=("sim", "turtlebot"), default="sim")
     run.add_argument("--seed", type=int, default=None, help="overrides the world's seed")
     run.add_argument("--out", type=Path, default=None, help="folder for result.json, "
-                     "trajectory.png and ticks.jsonl")
+                     "trajectory.png, map.png and ticks.jsonl")
     run.add_argument("--time-limit", type=float, default=None, help="simulated seconds")
     run.add_argument("--realtime", action="store_true", help="tick at wall-clock speed")
     run.add_argument("--show-tree", action="store_true", help="print the tree with statuses "
@@ -46,5 +46,6 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
           f"({d['wall_time_s']:.1f} s wall), {d['distance_m']:.2f} m, "
           f"{len(d['contacts'])} contacts; garage offset {d['garage_offset']}")
     if args.out:
-        print(f"wrote {args.out / 'result.json'} and {args.out / 'trajectory.png'}")
+        print(f"wrote {args.out / 'result.json'}, {args.out / 'trajectory.png'} (the arena), "
+              f"{args.out / 'map.png'} (the robot's map) and {args.out / 'ticks.jsonl'}")
     return 0 if result.parked else 1

@@ -99,6 +99,7 @@ perception:
   garage_outlier: {value: 0.5, unit: m, why: "garage points farther than this from their centroid are dropped (write-up)"}
   violet_close: {value: 5, unit: px, why: "closing kernel for the violet mask: joins the 1-2 px seam between a pillar's two differently lit faces"}
   pillar_merge: {value: 0.12, unit: m, why: "two violet blobs placed closer than this are one pillar (the pillars stand 0.535 m apart)"}
+  border_margin: {value: 2, unit: px, why: "a pillar or obstacle blob this close to the image's left or right edge is cut by it and is not placed"}
   pillar_half_depth: {value: 0.025, unit: m, why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
   obstacle_radius: {value: 0.0265, unit: m, why: "obstacle cylinder radius (task.md): the visible surface lies this far in front of the axis"}
   floor_band: {value: [0.02, 0.40], unit: m, why: "heights of cloud points that belong to an object, not the floor or beyond the garage height"}
@@ -161,7 +162,7 @@ garage_model:
   walls_sigma: {value: [0.05, 8.0], unit: "m, deg", why: "uncertainty of a corner-from-walls estimate"}
   wall_sigma: {value: [0.15, 30.0], unit: "m, deg", why: "uncertainty of a one-wall estimate"}
   fusion_gate: {value: [0.35, 40.0], unit: "m, deg", why: "an estimate farther than this from the fused one is not fused with it"}
-  replace_after: {value: 3, unit: views, why: "this many disagreeing views running replace the fused estimate: one bad view cannot, a wrong estimate cannot last"}
+  replace_after: {value: 3, unit: views, why: "a rival estimate replaces the fused one once it has at least this many consistent views and more than the fused one: a few bad views cannot, a wrong estimate cannot last"}
   fusion_floor: {value: 0.5, unit: ratio, why: "the fused spread stays above this share of one view's: successive views of the same walls share their errors"}
 
 # Goals (franklin_bt/goals.py), by the task's rules.
