@@ -131,7 +131,11 @@ class Perception:
                                   np.ones((size, size), np.uint8))
         accepted: list[Placed] = []
         for blob, contour in self.blobs(violet):
-            pillar = self._place(blob, contour, cloud, "violet", self.p.pillar_half_depth)
+            # A pillar cut by the image's side is seen but not placed: its median is not its
+            # centre, and a wrong gate is worse than none. An obstacle is always placed: a
+            # part of one is still in the way.
+            pillar = Placed(blob, colour="violet") if self._cut_by_border(blob) else \
+                self._place(blob, contour, cloud, "violet", self.p.pillar_half_depth)
             if pillar.placed and any(p.placed and math.hypot(p.x - pillar.x, p.y - pillar.y)
                                      < self.p.pillar_merge for p in accepted):
                 continue
@@ -151,7 +155,7 @@ class Perception:
 
     def _place(self, blob: Blob, contour: np.ndarray, cloud: np.ndarray | None, colour: str,
                behind_surface: float) -> Placed:
-        if cloud is None or self._cut_by_border(blob):
+        if cloud is None:
             return Placed(blob, colour=colour)
         (cx, cy), (w, h), angle = cv2.minAreaRect(contour)
         box = cv2.boxPoints(((cx, cy), (w * self.p.shrink_width, h * self.p.shrink_height),
@@ -183,8 +187,7 @@ class Perception:
         return Placed(blob, cam_x + (x - cam_x) * k, cam_y + (y - cam_y) * k, colour)
 
     def _cut_by_border(self, blob: Blob) -> bool:
-        """A blob touching the image's side is part of an object: its median is not the
-        object's centre, so it is seen but not placed."""
+        """A blob touching the image's left or right edge shows only part of its object."""
         margin = self.p.border_margin
         u0, _, u1, _ = blob.box
         return u0 <= margin or u1 >= self.camera.width - margin

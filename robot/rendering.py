@@ -331,7 +331,8 @@ class Renderer:
         if pillar_from is None:
             self._paint(pixels, gain, rows, cols, hit, "yellow", shade)
         else:
-            hit_x = lx + enter * dxl
+            with np.errstate(invalid="ignore"):  # rays that miss have infinite entry
+                hit_x = lx + enter * dxl
             pillar = hit & (hit_x >= pillar_from - 1e-6)
             self._paint(pixels, gain, rows, cols, hit & ~pillar, "yellow", shade)
             self._paint(pixels, gain, rows, cols, pillar, "violet", shade)

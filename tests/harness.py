@@ -152,4 +152,22 @@ def node(name: str, params: dict | None = None):
     return spec.factory(name, params=values)
 
 
-__all__ = ["Harness", "node", "np", "pillars_in_view", "seen"]
+def with_map(h: Harness, obstacles=()):
+    """A WorldMap on the harness's blackboard holding the given (colour, x, y)."""
+    from franklin_bt.mapping import Landmark, WorldMap
+
+    m = WorldMap(h.config)
+    m.obstacles = [Landmark(c, x, y) for c, x, y in obstacles]
+    h.writer.map = m
+    return m
+
+
+def check(name: str, config, params: dict | None = None, **board) -> Status:
+    """One tick of a node with the given blackboard values: for conditions."""
+    h = Harness(node(name, params), config)
+    for key, value in board.items():
+        setattr(h.writer, key, value)
+    return h.tick()
+
+
+__all__ = ["Harness", "check", "node", "np", "pillars_in_view", "seen", "with_map"]

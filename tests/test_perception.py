@@ -119,3 +119,15 @@ def test_far_garage_is_seen_and_its_pillars_placed(config, perception):
     result = perception.detect(image, cloud)
     assert result.garage_seen and len(result.pillars) == 2
     assert all(p.placed and abs(p.x - 3.275) < 0.06 for p in result.pillars)
+
+
+def test_objects_cut_by_the_image_edge(config, perception):
+    """A pillar cut by the edge is seen, not placed; an obstacle cut by it is still placed."""
+    text = ("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.6, 0.45, 180]}\n"
+            "obstacles:\n  - {position: [0.8, -0.43], colour: green}\n")
+    _, image, cloud = frame_of(config, text)
+    result = perception.detect(image, cloud)
+    cut = [p for p in result.pillars if p.blob.box[0] <= 2]
+    assert cut and not any(p.placed for p in cut)
+    green = [o for o in result.obstacles if o.colour == "green"]
+    assert green and green[0].blob.box[2] >= 638 and green[0].placed

@@ -99,7 +99,7 @@ perception:
   garage_outlier: {value: 0.5, unit: m, why: "garage points farther than this from their centroid are dropped (write-up)"}
   violet_close: {value: 5, unit: px, why: "closing kernel for the violet mask: joins the 1-2 px seam between a pillar's two differently lit faces"}
   pillar_merge: {value: 0.12, unit: m, why: "two violet blobs placed closer than this are one pillar (the pillars stand 0.535 m apart)"}
-  border_margin: {value: 2, unit: px, why: "a pillar or obstacle blob this close to the image's left or right edge is cut by it and is not placed"}
+  border_margin: {value: 2, unit: px, why: "a pillar blob this close to the image's left or right edge is cut by it and is not placed"}
   pillar_half_depth: {value: 0.025, unit: m, why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
   obstacle_radius: {value: 0.0265, unit: m, why: "obstacle cylinder radius (task.md): the visible surface lies this far in front of the axis"}
   floor_band: {value: [0.02, 0.40], unit: m, why: "heights of cloud points that belong to an object, not the floor or beyond the garage height"}

@@ -1,0 +1,28 @@
+"""The sensing leaves on their own against the simulated TurtleBot."""
+
+from __future__ import annotations
+
+import py_trees
+from franklin_bt.behaviours.sensing import Localise, Perceive
+
+from franklin_bt import blackboard
+
+WORLD = """
+version: 1
+robot: {pose: [0, 0, 0]}
+garage: {pose: [1.6, 0.1, 175]}
+obstacles:
+  - {position: [0.9, -0.35], colour: red}
+"""
+
+
+def sensing_tree(config, sim):
+    blackboard.reset()
+    root = py_trees.composites.Sequence("Sense", memory=False,
+                                        children=[Localise("Localise"), Perceive("Perceive")])
+    tree = py_trees.trees.BehaviourTree(root)
+    tree.setup(robot=sim, clock=sim.clock, config=config)
+    reader = py_trees.blackboard.Client(name="reader")
+    for key in ("pose", "garage", "map", "detections"):
+        reader.register_key(key=key, access=py_trees.common.Access.READ)
+    return tree, root, reader

@@ -1,0 +1,13 @@
+"""GarageSeen."""
+
+
+from __future__ import annotations
+
+from py_trees.common import Status
+
+from tests.harness import check, seen
+
+
+def test_garage_seen(config):
+    assert check("GarageSeen", config, detections=seen(garage=True)) == Status.SUCCESS
+    assert check("GarageSeen", config, detections=seen(garage=False)) == Status.FAILURE

@@ -1,0 +1,56 @@
+"""GoToGoal on a scripted robot over a real map."""
+
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from py_trees.common import Status
+
+from franklin_bt.mapping import Landmark
+from tests.harness import Harness, node, with_map
+
+
+def test_go_to_goal_drives_around_remembered_obstacles(config):
+    h = Harness(node("GoToGoal"), config)
+    with_map(h, [("red", 1.0, 0.0)])
+    h.writer.garage = None
+    h.writer.goal = (2.0, 0.0)
+    closest = math.inf
+    for _ in range(400):
+        status = h.tick()
+        closest = min(closest, math.hypot(h.pose.x - 1.0, h.pose.y))
+        if status != Status.RUNNING:
+            break
+    assert status == Status.SUCCESS
+    assert math.hypot(h.pose.x - 2.0, h.pose.y) <= config.behaviours.goal_tolerance
+    assert closest >= config.robot.radius + 0.0265  # never touched it
+    assert h.command == (0.0, 0.0)
+
+
+def test_go_to_goal_replans_when_the_map_changes(config):
+    h = Harness(node("GoToGoal"), config)
+    m = with_map(h)
+    h.writer.garage = None
+    h.writer.goal = (2.5, 0.0)
+    h.tick(5)
+    first = h.writer.path.copy()
+    m.obstacles.append(Landmark("blue", 1.5, 0.0))
+    m.version += 1
+    h.tick()
+    second = h.writer.path
+    assert not np.array_equal(first, second)
+    d = np.hypot(second[:, 0] - 1.5, second[:, 1])
+    assert d.min() > config.robot.radius + 0.0265
+
+
+def test_go_to_goal_fails_with_no_path(config):
+    h = Harness(node("GoToGoal"), config)
+    ring = [("red", 2.0 + 0.3 * math.cos(a), 0.3 * math.sin(a))
+            for a in np.linspace(0, 2 * math.pi, 12, endpoint=False)]
+    with_map(h, ring)
+    h.writer.garage = None
+    h.writer.goal = (2.0, 0.0)
+    assert h.run() == Status.FAILURE
+    assert h.behaviour.feedback_message in ("no path", "goal unreachable")
