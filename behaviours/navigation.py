@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
 from franklin_bt.behaviours.helpers import Navigator, StepTurner
 from franklin_bt.behaviours.turn_and_look import SETTLE
@@ -33,9 +32,7 @@ class SetApproachGoal(FranklinBehaviour):
     def update(self) -> Status:
         pose, garage = self.bb.pose, read_or(self.bb, "garage")
         detections = self.bb.detections
-        pillars = [pose.transform(p.x, p.y) for p in detections.pillars if p.placed]
-        points = np.array([pose.transform(x, y) for x, y in detections.garage_points]) \
-            if len(detections.garage_points) else None
+        pillars, points = detections.placed_in(pose)
         gate = garage.pose if garage is not None and garage.gate_known else None
         goal = approach_goal(pose, self.config, default_shape(), gate, pillars, points)
         if goal is None:

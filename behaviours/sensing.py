@@ -3,7 +3,6 @@ folded into the map and the garage estimate."""
 
 from __future__ import annotations
 
-import numpy as np
 from franklin_bt.behaviours.base import FranklinBehaviour, read_or
 from franklin_bt.robot.camera_model import CameraModel
 from py_trees.common import Status
@@ -68,9 +67,7 @@ class Perceive(FranklinBehaviour):
         self._last_image = image
         detections = self.perception.detect(image, self.robot.get_point_cloud())
         self.map.add_view(detections, pose)
-        pillars = [pose.transform(p.x, p.y) for p in detections.pillars if p.placed]
-        points = np.array([pose.transform(x, y) for x, y in detections.garage_points]) \
-            if len(detections.garage_points) else np.empty((0, 2))
+        pillars, points = detections.placed_in(pose)
         self.bb.garage = self.garage.add_view(pillars, points, pose)
         self.bb.detections = detections
         self.bb.detections_time = self.now()

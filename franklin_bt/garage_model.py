@@ -14,11 +14,13 @@ from franklin_bt.geometry import Pose2D, Rectangle, rectangle_from_bounds
 
 @dataclass(frozen=True)
 class GarageShape:
-    outer_width: float = 0.585
-    outer_depth: float = 0.50
-    wall_thickness: float = 0.05
-    height: float = 0.35
-    pillar_depth: float = 0.05
+    """Dimensions in metres; the lab garage's are `default_shape()`, from the config."""
+
+    outer_width: float
+    outer_depth: float
+    wall_thickness: float
+    height: float
+    pillar_depth: float
 
     @property
     def interior_width(self) -> float:

@@ -34,6 +34,13 @@ class Pose2D:
         dx, dy = x - self.x, y - self.y
         return c * dx + s * dy, -s * dx + c * dy
 
+    def transform_points(self, points: np.ndarray) -> np.ndarray:
+        """Points (N, 2) given in this pose's frame, in the parent frame."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        points = np.asarray(points, dtype=float).reshape(-1, 2)
+        return np.column_stack((self.x + c * points[:, 0] - s * points[:, 1],
+                                self.y + s * points[:, 0] + c * points[:, 1]))
+
     def compose(self, other: Pose2D) -> Pose2D:
         x, y = self.transform(other.x, other.y)
         return Pose2D(x, y, wrap_angle(self.yaw + other.yaw))

@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 
 from franklin_bt.config import Config
+from franklin_bt.geometry import Pose2D
 from franklin_bt.robot.camera_model import CameraModel
 
 OBSTACLE_COLOURS = ("red", "green", "blue")
@@ -53,6 +54,11 @@ class Detections:
     pillars: list[Placed] = field(default_factory=list)
     obstacles: list[Placed] = field(default_factory=list)
     garage_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
+
+    def placed_in(self, pose: Pose2D) -> tuple[list[tuple[float, float]], np.ndarray]:
+        """Placed pillars and garage points in the frame `pose` is given in."""
+        pillars = [pose.transform(p.x, p.y) for p in self.pillars if p.placed]
+        return pillars, pose.transform_points(self.garage_points)
 
     def to_json(self) -> dict:
         def obj(p: Placed, with_colour: bool) -> dict:

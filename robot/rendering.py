@@ -151,9 +151,8 @@ class Renderer:
         self._prisms = self._build_prisms()
         self._face_gains = {id(p): self._box_face_gains(p[1]) for p in self._prisms
                             if p[0] == "box"}
-        self._height_intervals = {p[3] if p[0] == "box" else p[4]: None for p in self._prisms}
-        for height in self._height_intervals:
-            self._height_intervals[height] = self._rows_within_height(height, cam.mount_z)
+        heights = {p[3] if p[0] == "box" else p[4] for p in self._prisms}
+        self._height_intervals = {h: self._rows_within_height(h, cam.mount_z) for h in heights}
 
     # -- setup ---------------------------------------------------------------------
 

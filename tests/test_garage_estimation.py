@@ -9,7 +9,7 @@ import pytest
 from franklin_bt.robot.simulated import SimulatedTurtlebot
 
 from franklin_bt.garage_estimation import GarageEstimator, fit_line_ransac
-from franklin_bt.garage_model import GarageShape
+from franklin_bt.garage_model import default_shape
 from franklin_bt.geometry import Pose2D
 from franklin_bt.perception import Perception
 from tests.conftest import world_from
@@ -20,7 +20,7 @@ TRUE = Pose2D(1.6, 0.3, math.radians(160))
 def wall_points(pose: Pose2D, parts=("back_wall", "side_wall_left"), step=0.01):
     """Outer-face points of some walls, as the cloud shows them."""
     pts = []
-    for name, rect in GarageShape().parts(pose).items():
+    for name, rect in default_shape().parts(pose).items():
         if name not in parts:
             continue
         frame = Pose2D(rect.cx, rect.cy, rect.yaw)
@@ -36,7 +36,7 @@ def wall_points(pose: Pose2D, parts=("back_wall", "side_wall_left"), step=0.01):
 
 def test_pillars_give_the_pose(config):
     est = GarageEstimator(config)
-    a, b = GarageShape().pillar_centres(TRUE)
+    a, b = default_shape().pillar_centres(TRUE)
     e = est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2)))
     assert (e.pose.x, e.pose.y) == pytest.approx((TRUE.x, TRUE.y), abs=1e-9)
     assert e.pose.yaw == pytest.approx(TRUE.yaw)
@@ -45,7 +45,7 @@ def test_pillars_give_the_pose(config):
 
 def test_yellow_points_decide_the_side_of_the_gate(config):
     est = GarageEstimator(config)
-    a, b = GarageShape().pillar_centres(TRUE)
+    a, b = default_shape().pillar_centres(TRUE)
     behind_robot = Pose2D(3.0, 0.3, math.pi)  # robot on the garage's far side
     e = est.from_pillars(a, b, behind_robot, wall_points(TRUE, ("back_wall",)))
     assert e.pose.yaw == pytest.approx(TRUE.yaw)
@@ -74,7 +74,7 @@ def test_two_walls_give_a_corner_and_the_pose(config):
 def test_fusion_over_views_tightens_the_estimate(config):
     est = GarageEstimator(config)
     rng = np.random.default_rng(2)
-    a, b = GarageShape().pillar_centres(TRUE)
+    a, b = default_shape().pillar_centres(TRUE)
     for _ in range(10):
         na = (a[0] + rng.normal(0, 0.01), a[1] + rng.normal(0, 0.01))
         nb = (b[0] + rng.normal(0, 0.01), b[1] + rng.normal(0, 0.01))
@@ -93,7 +93,7 @@ def test_the_gate_replaces_a_walls_only_estimate_and_walls_never_move_it(config)
                                                    0.05, 20, np.random.default_rng(0)),
                                    Pose2D(0, 0, 0)))
     assert not est.estimate.gate_known
-    a, b = GarageShape().pillar_centres(TRUE)
+    a, b = default_shape().pillar_centres(TRUE)
     est.add(est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2))))
     assert est.estimate.gate_known and est.estimate.pose.yaw == pytest.approx(TRUE.yaw)
     est.add(est.from_walls(wall_points(wrong), Pose2D(0, 0, 0)))
@@ -102,9 +102,9 @@ def test_the_gate_replaces_a_walls_only_estimate_and_walls_never_move_it(config)
 
 def test_a_wrong_estimate_does_not_outlast_repeated_disagreement(config):
     est = GarageEstimator(config)
-    a, b = GarageShape().pillar_centres(TRUE)
+    a, b = default_shape().pillar_centres(TRUE)
     moved = Pose2D(TRUE.x + 0.5, TRUE.y, TRUE.yaw)
-    c, d = GarageShape().pillar_centres(moved)
+    c, d = default_shape().pillar_centres(moved)
     est.add(est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2))))
     for _ in range(4):
         est.add(est.from_pillars(a, b, Pose2D(0, 0, 0), np.empty((0, 2))))
@@ -123,8 +123,7 @@ def test_estimate_from_simulated_views(config):
     for _ in range(5):
         sim.clock.sleep(0.1)
         d = perception.detect(sim.get_rgb_image(), sim.get_point_cloud())
-        pillars = [sim.pose.transform(p.x, p.y) for p in d.pillars if p.placed]
-        points = np.array([sim.pose.transform(x, y) for x, y in d.garage_points])
+        pillars, points = d.placed_in(sim.pose)
         est.add_view(pillars, points, sim.pose)
     e = est.estimate
     assert math.hypot(e.pose.x - TRUE.x, e.pose.y - TRUE.y) < 0.03
