@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 
 from franklin_bt.config import Config
+from franklin_bt.errors import InputError
 from franklin_bt.geometry import Pose2D
 from franklin_bt.robot.camera_model import CameraModel
 
@@ -82,15 +83,21 @@ class Perception:
         p = config.perception
         self.p = p
         self.camera = camera or CameraModel.from_config(config)
-        self.bands = {name: [np.array(b, dtype=np.uint8).reshape(2, 3) for b in getattr(p, name)]
-                      for name in ("yellow", "violet", *OBSTACLE_COLOURS)}
+        self._band_lut, self._colour_bits = _band_tables(
+            {name: getattr(p, name) for name in ("yellow", "violet", *OBSTACLE_COLOURS)})
 
-    def mask(self, hsv: np.ndarray, colour: str) -> np.ndarray:
-        bands = self.bands[colour]
-        out = cv2.inRange(hsv, bands[0][0], bands[0][1])
-        for lower, upper in bands[1:]:
-            out |= cv2.inRange(hsv, lower, upper)
-        return out
+    def band_bits(self, hsv: np.ndarray) -> np.ndarray:
+        """Every pixel's colour bands in one pass: an HSV band is a box, so a pixel is in it
+        when each channel is in the band's range; a lookup per channel gives the bands
+        holding that channel's value (one bit each), and the AND of the three the bands
+        holding the pixel."""
+        per_channel = cv2.LUT(hsv, self._band_lut)
+        return cv2.bitwise_and(cv2.bitwise_and(per_channel[..., 0], per_channel[..., 1]),
+                               per_channel[..., 2])
+
+    def mask(self, bits: np.ndarray, colour: str) -> np.ndarray:
+        """Non-zero where the pixel is in one of the colour's bands."""
+        return cv2.bitwise_and(bits, self._colour_bits[colour])
 
     def blobs(self, mask: np.ndarray) -> list[tuple[Blob, np.ndarray]]:
         """Contours of at least the minimum area, largest first, with their contour."""
@@ -109,17 +116,18 @@ class Perception:
 
     def detect(self, bgr: np.ndarray, cloud: np.ndarray | None = None) -> Detections:
         hsv = cv2.cvtColor(np.ascontiguousarray(bgr), cv2.COLOR_BGR2HSV)
+        bits = self.band_bits(hsv)
         robot_cloud = self._robot_cloud(cloud)
         result = Detections()
-        yellow = self.mask(hsv, "yellow")
+        yellow = self.mask(bits, "yellow")
         yellow_blobs = self.blobs(yellow)
         result.garage_seen = bool(yellow_blobs)
         result.yellow_area = float(sum(b.area for b, _ in yellow_blobs))
         if yellow_blobs:
             result.yellow_u = sum(b.u * b.area for b, _ in yellow_blobs) / result.yellow_area
-        result.pillars = self._pillars(hsv, robot_cloud)
+        result.pillars = self._pillars(bits, robot_cloud)
         for colour in OBSTACLE_COLOURS:
-            for blob, contour in self.blobs(self.mask(hsv, colour)):
+            for blob, contour in self.blobs(self.mask(bits, colour)):
                 result.obstacles.append(self._place(blob, contour, robot_cloud, colour,
                                                     self.p.obstacle_radius))
         if robot_cloud is not None and yellow_blobs:
@@ -128,12 +136,12 @@ class Perception:
 
     # -- helpers -------------------------------------------------------------------
 
-    def _pillars(self, hsv: np.ndarray, cloud: np.ndarray | None) -> list[Placed]:
+    def _pillars(self, bits: np.ndarray, cloud: np.ndarray | None) -> list[Placed]:
         """The two largest violet blobs that are two pillars: seams between a pillar's
         differently lit faces are closed first, and a blob placed within `pillar_merge` of
         an accepted one is the same pillar again."""
         size = int(self.p.violet_close)
-        violet = cv2.morphologyEx(self.mask(hsv, "violet"), cv2.MORPH_CLOSE,
+        violet = cv2.morphologyEx(self.mask(bits, "violet"), cv2.MORPH_CLOSE,
                                   np.ones((size, size), np.uint8))
         accepted: list[Placed] = []
         for blob, contour in self.blobs(violet):
@@ -222,3 +230,22 @@ class Perception:
         points = cells * self.p.garage_cell
         centroid = points.mean(axis=0)
         return points[np.hypot(*(points - centroid).T) <= self.p.garage_outlier]
+
+
+def _band_tables(bands_by_colour: dict[str, list]) -> tuple[np.ndarray, dict[str, int]]:
+    """The per-channel lookup (1, 256, 3) of band bits, and each colour's bits."""
+    lut = np.zeros((256, 3), dtype=np.uint8)
+    colour_bits: dict[str, int] = {}
+    bit = 0
+    for colour, bands in bands_by_colour.items():
+        colour_bits[colour] = 0
+        for band in bands:
+            if bit == 8:
+                raise InputError("config", f"perception.{colour}",
+                                 "at most 8 HSV bands in all colours together (one bit each)")
+            lower, upper = np.array(band, dtype=int).reshape(2, 3)
+            for channel in range(3):
+                lut[lower[channel]:upper[channel] + 1, channel] |= 1 << bit
+            colour_bits[colour] |= 1 << bit
+            bit += 1
+    return lut.reshape(1, 256, 3), colour_bits

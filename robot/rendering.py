@@ -14,6 +14,7 @@ import math
 from dataclasses import dataclass, field
 
 import cv2
+import numba
 import numpy as np
 from franklin_bt.robot.camera_model import CameraModel
 from franklin_bt.robot.world import World
@@ -23,6 +24,9 @@ from franklin_bt.geometry import Pose2D
 
 MATERIALS = ("floor", "room_wall", "background", "yellow", "violet", "red", "green", "blue")
 _FLOAT = np.float32
+# Edges of a prism's bounding box whose 8 corners are listed x-major, then y, then z:
+# corners joined by an edge differ in one bit of their index.
+_PRISM_EDGES = tuple((i, i | bit) for i in range(8) for bit in (1, 2, 4) if not i & bit)
 
 
 @dataclass
@@ -97,17 +101,7 @@ def _texture(config: Config, material: str, shape: tuple[int, int], scale: float
     sat = np.clip(channels[1], 0, 255)
     val = np.clip(channels[2] * brightness, 0, 255)
     hsv = np.stack((hue, sat, val), axis=-1).astype(np.uint8)
-    bgra = cv2.cvtColor(cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR), cv2.COLOR_BGR2BGRA)
-    return _packed(bgra)
-
-
-def _packed(bgra: np.ndarray) -> np.ndarray:
-    """BGRA pixels as one uint32 each, so a masked copy is one 2-D operation."""
-    return np.ascontiguousarray(bgra).view(np.uint32).reshape(bgra.shape[:2])
-
-
-def _unpacked(pixels: np.ndarray) -> np.ndarray:
-    return pixels.view(np.uint8).reshape((*pixels.shape, 4))
+    return cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR)
 
 
 class Renderer:
@@ -118,21 +112,17 @@ class Renderer:
         self.camera = CameraModel.from_config(config)
         self.seed = seed
         cam = self.camera
-        self.xn = cam.normalised_columns()
-        self.yn = cam.normalised_rows()
+        xn, yn = cam.normalised_columns(), cam.normalised_rows()
         s, c = math.sin(cam.pitch), math.cos(cam.pitch)
         # Ray components in the camera's level frame: forward(v), left(u), up(v).
-        self.ray_fwd = (c - s * self.yn).astype(_FLOAT)
-        self.ray_left = (-self.xn).astype(_FLOAT)
-        self.ray_up = (-s - c * self.yn).astype(_FLOAT)
+        self.ray_fwd = (c - s * yn).astype(_FLOAT)
+        self.ray_left = (-xn).astype(_FLOAT)
+        self.ray_up = (-s - c * yn).astype(_FLOAT)
         with np.errstate(divide="ignore"):
             t_floor = np.where(self.ray_up < 0, cam.mount_z / -self.ray_up, np.inf)
         self.t_floor = t_floor.astype(_FLOAT)
         self.first_floor_row = int(np.argmax(self.ray_up < 0)) if np.any(self.ray_up < 0) \
             else cam.height
-        # Farthest horizontal reach of a floor hit in each row (over all columns).
-        self.floor_reach = self.t_floor * np.sqrt(self.ray_fwd ** 2
-                                                  + float(np.max(self.ray_left ** 2)))
         with np.errstate(divide="ignore"):
             t_top = (config.simulator.room_wall_height - cam.mount_z) / self.ray_up
         self.inv_room_top = np.where(self.ray_up > 0, 1.0 / t_top, 0.0).astype(_FLOAT)
@@ -141,8 +131,8 @@ class Renderer:
         rng = np.random.default_rng([seed, 1])
         sensors = world.sensors
         scale = sensors.colour_jitter / config.colours.texture_reference_jitter
-        self.textures = {m: _texture(config, m, shape, scale, sensors.brightness, rng)
-                         for m in MATERIALS}
+        self.textures = np.stack([_texture(config, m, shape, scale, sensors.brightness, rng)
+                                  for m in MATERIALS])
         sim = config.simulator
         azimuth = math.radians(sim.light_azimuth)
         self.light = (math.cos(azimuth), math.sin(azimuth))
@@ -151,8 +141,6 @@ class Renderer:
         self._prisms = self._build_prisms()
         self._face_gains = {id(p): self._box_face_gains(p[1]) for p in self._prisms
                             if p[0] == "box"}
-        heights = {p[3] if p[0] == "box" else p[4] for p in self._prisms}
-        self._height_intervals = {h: self._rows_within_height(h, cam.mount_z) for h in heights}
 
     # -- setup ---------------------------------------------------------------------
 
@@ -190,76 +178,63 @@ class Renderer:
 
     def render(self, pose: Pose2D, index: int = 0, time: float = 0.0) -> Frame:
         cam = self.camera
-        h, w = cam.height, cam.width
-        cos_y, sin_y = math.cos(pose.yaw), math.sin(pose.yaw)
         ox, oy = pose.transform(cam.mount_x, cam.mount_y)
-        oz = cam.mount_z
-
-        depth = np.empty((h, w), dtype=_FLOAT)
-        depth[:] = self.t_floor[:, None]
-        pixels = np.empty((h, w), dtype=np.uint32)
-        f0 = self.first_floor_row
-        pixels[:f0] = self.textures["background"][:f0]
-        pixels[f0:] = self.textures["floor"][f0:]
-        if self.world.room is not None:
-            self._render_room(depth, pixels, ox, oy, cos_y, sin_y)
-        gain = np.full((h, w), 255, dtype=np.uint8)
-        painted = [box for prism in self._prisms
-                   if (box := self._render_prism(prism, depth, pixels, gain, ox, oy, oz,
-                                                 pose.yaw)) is not None]
-        if painted:  # shade only the rows and columns objects were painted in
-            rows = slice(min(r.start for r, _ in painted), max(r.stop for r, _ in painted))
-            cols = slice(min(c.start for _, c in painted), max(c.stop for _, c in painted))
-            region = _unpacked(pixels)[rows, cols]
-            region[:] = cv2.multiply(region, cv2.cvtColor(gain[rows, cols], cv2.COLOR_GRAY2BGRA),
-                                     scale=1.0 / 255.0)
-        bgr = cv2.cvtColor(_unpacked(pixels), cv2.COLOR_BGRA2BGR)
-        bgr.flags.writeable = False
-
-        sensors = self.world.sensors
+        boxes, cylinders = self._scene_rows(ox, oy, cam.mount_z, pose.yaw)
+        bgr = np.empty((cam.height, cam.width, 3), dtype=np.uint8)
+        depth = np.empty((cam.height, cam.width), dtype=_FLOAT)
         noise = self.noise_bank[np.random.default_rng([self.seed, 2, index]).integers(
             len(self.noise_bank))]
-        with np.errstate(invalid="ignore"):
-            noisy = depth * depth
-            noisy *= noise
-            noisy += depth
-            np.copyto(noisy, np.nan, where=~(depth <= sensors.depth_max))
-        return Frame(index, time, bgr, noisy, cam, sensors.registration_shift)
+        _raycast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
+                 self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
+                 boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
+                 self.textures, noise, float(self.world.sensors.depth_max), bgr, depth)
+        bgr.flags.writeable = False
+        depth.flags.writeable = False
+        return Frame(index, time, bgr, depth, cam, self.world.sensors.registration_shift)
 
-    def _world_rays(self, rows: slice, cols: slice, cos_y: float, sin_y: float):
-        fwd = self.ray_fwd[rows, None]
-        left = self.ray_left[None, cols]
-        return cos_y * fwd - sin_y * left, sin_y * fwd + cos_y * left
-
-    def _render_room(self, depth, pixels, ox, oy, cos_y, sin_y) -> None:
-        """Room walls by inverse depth: for a plane it is affine in the ray components, so
-        each wall costs one broadcast add, and the wall the ray leaves by is the maximum."""
+    def _room_planes(self, ox: float, oy: float, yaw: float) -> np.ndarray:
+        """Each room wall as (a, b): its inverse depth along a ray is a*fwd + b*left, since
+        a plane's inverse distance is affine in the ray's components."""
         room = self.world.room
+        if room is None:
+            return np.empty((0, 2))
         x0, x1 = room.centre_x - room.size_x / 2, room.centre_x + room.size_x / 2
         y0, y1 = room.centre_y - room.size_y / 2, room.centre_y + room.size_y / 2
         walls = ((1.0, 0.0, x1 - ox), (-1.0, 0.0, ox - x0), (0.0, 1.0, y1 - oy),
                  (0.0, -1.0, oy - y0))
-        # Rows whose floor hit is nearer than the nearest wall in every column see floor only.
-        below = np.nonzero(self.floor_reach < min(w[2] for w in walls))[0]
-        last = int(below[0]) if below.size else self.camera.height
-        if last == 0:
-            return
-        rows = slice(0, last)
-        inverse = None
-        for nx, ny, distance in walls:
-            # Wall normal in the camera's level frame, divided by the wall's distance.
-            a = (nx * cos_y + ny * sin_y) / distance
-            b = (-nx * sin_y + ny * cos_y) / distance
-            inv = (a * self.ray_fwd[rows])[:, None] + (b * self.ray_left)[None, :]
-            inverse = inv if inverse is None else np.maximum(inverse, inv, out=inverse)
-        floor = depth[rows]
-        in_front = inverse > self.inv_floor[rows, None]
-        wall = in_front & (inverse >= self.inv_room_top[rows, None])
-        over = in_front & ~wall
-        np.copyto(floor, np.reciprocal(inverse), where=wall)
-        np.copyto(floor, np.inf, where=over)
-        np.copyto(pixels[rows], self.textures["room_wall"][rows], where=wall)
-        np.copyto(pixels[rows], self.textures["background"][rows], where=over)
+        c, s = math.cos(yaw), math.sin(yaw)
+        return np.array([((nx * c + ny * s) / d, (-nx * s + ny * c) / d)
+                         for nx, ny, d in walls])
+
+    def _scene_rows(self, ox, oy, oz, yaw) -> tuple[np.ndarray, np.ndarray]:
+        """The objects in view as kernel rows: pixel box, then the object in its own frame."""
+        boxes, cylinders = [], []
+        for prism in self._prisms:
+            if prism[0] == "box":
+                _, frame, (x0, x1, y0, y1), height, pillar_from = prism
+                corners = np.array([(*frame.transform(x, y), z) for x in (x0, x1)
+                                    for y in (y0, y1) for z in (0.0, height)])
+                box = self._pixel_box(corners, ox, oy, oz, yaw)
+                if box is None:
+                    continue
+                lx, ly = frame.inverse_transform(ox, oy)
+                rel = yaw - frame.yaw
+                boxes.append((box[0].start, box[0].stop, box[1].start, box[1].stop, lx, ly,
+                              math.cos(rel), math.sin(rel), x0, x1, y0, y1, height,
+                              math.inf if pillar_from is None else pillar_from - 1e-6,
+                              *self._face_gains[id(prism)]))
+            else:
+                _, cx, cy, radius, height, colour = prism
+                corners = np.array([(cx + sx * radius, cy + sy * radius, z) for sx in (-1, 1)
+                                    for sy in (-1, 1) for z in (0.0, height)])
+                box = self._pixel_box(corners, ox, oy, oz, yaw)
+                if box is None:
+                    continue
+                cylinders.append((box[0].start, box[0].stop, box[1].start, box[1].stop,
+                                  ox - cx, oy - cy, math.cos(yaw), math.sin(yaw), radius,
+                                  height, MATERIALS.index(colour)))
+        return (np.array(boxes, dtype=np.float64).reshape(-1, 18),
+                np.array(cylinders, dtype=np.float64).reshape(-1, 11))
 
     def _pixel_box(self, corners_world: np.ndarray, ox, oy, oz, yaw) -> tuple[slice, slice] | None:
         cam = self.camera
@@ -270,10 +245,16 @@ class Renderer:
         xo = -level[:, 1]
         yo = -(sp * level[:, 0] + cp * level[:, 2])
         zo = cp * level[:, 0] - sp * level[:, 2]
-        if np.all(zo <= 1e-3):
+        near = 1e-3
+        behind = zo <= near
+        if np.all(behind):
             return None
-        if np.any(zo <= 1e-3):
-            return slice(0, cam.height), slice(0, cam.width)
+        if np.any(behind):  # clip the prism's edges at the near plane, as a GPU would
+            xo, yo, zo = (np.concatenate((q[~behind], q[i] + (q[j] - q[i]) * (near - zo[i])
+                                          / (zo[j] - zo[i])))
+                          for q in (xo, yo, zo)
+                          for i, j in [np.array([(i, j) for i, j in _PRISM_EDGES
+                                                 if behind[i] != behind[j]]).T])
         u = cam.cx + cam.fx * xo / zo
         v = cam.cy + cam.fy * yo / zo
         u0, u1 = max(0, math.floor(u.min()) - 1), min(cam.width, math.ceil(u.max()) + 2)
@@ -282,93 +263,140 @@ class Renderer:
             return None
         return slice(v0, v1), slice(u0, u1)
 
-    def _rows_within_height(self, height: float, oz: float) -> tuple[np.ndarray, np.ndarray]:
-        """Per row, the ray parameters between which the ray is between floor and `height`."""
-        up = self.ray_up
-        with np.errstate(divide="ignore"):
-            t_a = (0.0 - oz) / up
-            t_b = (height - oz) / up
-        t_lo = np.where(up < 0, t_b, np.where(up > 0, t_a, -np.inf))
-        t_hi = np.where(up < 0, t_a, np.where(up > 0, t_b, np.inf))
-        return t_lo.astype(_FLOAT)[:, None], t_hi.astype(_FLOAT)[:, None]
 
-    def _render_prism(self, prism, depth, pixels, gain, ox, oy, oz, yaw):
-        """Draws one object; returns the pixel box it painted in, or None."""
-        if prism[0] == "box":
-            return self._render_box(prism, depth, pixels, gain, ox, oy, oz, yaw)
-        return self._render_cylinder(prism, depth, pixels, gain, ox, oy, oz, yaw)
+# -- the kernel ----------------------------------------------------------------------
+# Compiled passes over the pixels: floor and room walls everywhere, then each object inside
+# its pixel box (nearest hit wins, as in a z-buffer), then paint, shade and depth noise.
+# Rows of `boxes`: v0 v1 u0 u1, camera (lx, ly) and ray rotation (cos, sin) in the box's
+# frame, x0 x1 y0 y1, height, x where the pillar's paint starts, the gains of its -x +x -y
+# +y faces. Rows of `cylinders`: v0 v1 u0 u1, camera minus centre (px, py), yaw (cos, sin),
+# radius, height, material.
 
-    def _render_box(self, prism, depth, pixels, gain, ox, oy, oz, yaw) -> None:
-        _, frame, (x0, x1, y0, y1), height, pillar_from = prism
-        corners = np.array([(*frame.transform(x, y), z) for x in (x0, x1) for y in (y0, y1)
-                            for z in (0.0, height)])
-        box = self._pixel_box(corners, ox, oy, oz, yaw)
-        if box is None:
-            return None
-        rows, cols = box
-        lx, ly = frame.inverse_transform(ox, oy)
-        rel = yaw - frame.yaw
-        dxl, dyl = self._world_rays(rows, cols, math.cos(rel), math.sin(rel))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            inv_x, inv_y = 1.0 / dxl, 1.0 / dyl
-            ta, tb = (x0 - lx) * inv_x, (x1 - lx) * inv_x
-            tc, td = (y0 - ly) * inv_y, (y1 - ly) * inv_y
-        tx_near, tx_far = np.minimum(ta, tb), np.maximum(ta, tb)
-        ty_near, ty_far = np.minimum(tc, td), np.maximum(tc, td)
-        t_lo, t_hi = (t[rows] for t in self._height_intervals[height])
-        enter = np.maximum(np.maximum(tx_near, ty_near), t_lo)
-        leave = np.minimum(np.minimum(tx_far, ty_far), t_hi)
-        d = depth[rows, cols]
-        hit = (enter <= leave) & (enter > 0) & (enter < d)
-        if not hit.any():
-            return None
-        d[hit] = enter[hit]
-        # Which face: the slab that set the entry; its outward normal faces the ray.
-        g_minus_x, g_plus_x, g_minus_y, g_plus_y = self._face_gains[id(prism)]
-        shade = np.where(tx_near >= ty_near, np.where(dxl > 0, g_minus_x, g_plus_x),
-                         np.where(dyl > 0, g_minus_y, g_plus_y))
-        if pillar_from is None:
-            self._paint(pixels, gain, rows, cols, hit, "yellow", shade)
-        else:
-            with np.errstate(invalid="ignore"):  # rays that miss have infinite entry
-                hit_x = lx + enter * dxl
-            pillar = hit & (hit_x >= pillar_from - 1e-6)
-            self._paint(pixels, gain, rows, cols, hit & ~pillar, "yellow", shade)
-            self._paint(pixels, gain, rows, cols, pillar, "violet", shade)
-        return box
+_FLOOR, _ROOM_WALL, _BACKGROUND, _YELLOW, _VIOLET = range(5)
+_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
-    def _render_cylinder(self, prism, depth, pixels, gain, ox, oy, oz, yaw) -> None:
-        _, cx, cy, radius, height, colour = prism
-        corners = np.array([(cx + sx * radius, cy + sy * radius, z) for sx in (-1, 1)
-                            for sy in (-1, 1) for z in (0.0, height)])
-        box = self._pixel_box(corners, ox, oy, oz, yaw)
-        if box is None:
-            return None
-        rows, cols = box
-        wx, wy = self._world_rays(rows, cols, math.cos(yaw), math.sin(yaw))
-        px, py = ox - cx, oy - cy
-        a = wx * wx + wy * wy
-        b = 2.0 * (px * wx + py * wy)
-        cc = px * px + py * py - radius * radius
-        disc = b * b - 4.0 * a * cc
-        with np.errstate(invalid="ignore"):
-            root = np.sqrt(disc)
-        t0 = (-b - root) / (2.0 * a)
-        t1 = (-b + root) / (2.0 * a)
-        t_lo, t_hi = (t[rows] for t in self._height_intervals[height])
-        enter = np.maximum(t0, t_lo)
-        leave = np.minimum(t1, t_hi)
-        d = depth[rows, cols]
-        hit = (disc >= 0) & (enter <= leave) & (enter > 0) & (enter < d)
-        if not hit.any():
-            return None
-        d[hit] = enter[hit]
-        nx = (px + enter * wx) / radius
-        ny = (py + enter * wy) / radius
-        self._paint(pixels, gain, rows, cols, hit, colour, self.shade(nx, ny))
-        return box
 
-    def _paint(self, pixels, gain, rows, cols, mask, material, shade) -> None:
-        """Lay unshaded paint and its brightness; render() applies all gains in one pass."""
-        np.copyto(pixels[rows, cols], self.textures[material][rows, cols], where=mask)
-        np.copyto(gain[rows, cols], shade, where=mask, casting="unsafe")
+@numba.njit(**_JIT)
+def _raycast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_floor_row,
+             walls, boxes, cylinders, oz, light_x, light_y, ambient, textures, noise,
+             depth_max, bgr, depth):  # pragma: no cover - compiled; covered by its callers
+    h, w = depth.shape
+    material = np.empty((h, w), dtype=np.uint8)
+    gain = np.empty((h, w), dtype=np.uint8)
+    _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_floor_row,
+                    walls, depth, material, gain)
+    for k in range(boxes.shape[0]):
+        _box(boxes[k], ray_fwd, ray_left, ray_up, oz, depth, material, gain)
+    for k in range(cylinders.shape[0]):
+        _cylinder(cylinders[k], ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient,
+                  depth, material, gain)
+    for v in range(h):
+        for u in range(w):
+            m, g = material[v, u], gain[v, u]
+            if g == 255:  # most pixels: floor, walls and background are not shaded
+                for ch in range(3):
+                    bgr[v, u, ch] = textures[m, v, u, ch]
+            else:
+                for ch in range(3):
+                    bgr[v, u, ch] = (np.uint32(textures[m, v, u, ch]) * np.uint32(g) + 127) // 255
+        for u in range(w):
+            d = depth[v, u]
+            depth[v, u] = d + d * d * noise[v, u] if d <= depth_max else np.nan
+
+
+@numba.njit(**_JIT)
+def _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_floor_row,
+                    walls, depth, material, gain):  # pragma: no cover - compiled
+    """A room wall's inverse depth is affine in the ray's components; the wall a ray leaves
+    the room by is the one with the largest."""
+    h, w = depth.shape
+    for v in range(h):
+        fwd = ray_fwd[v]
+        below = _FLOOR if v >= first_floor_row else _BACKGROUND
+        a0, a1 = walls[0, 0] * fwd, walls[1, 0] * fwd
+        a2, a3 = walls[2, 0] * fwd, walls[3, 0] * fwd
+        for u in range(w):
+            left = ray_left[u]
+            d, m = t_floor[v], below
+            if walls.shape[0] > 0:
+                inverse = max(max(a0 + walls[0, 1] * left, a1 + walls[1, 1] * left),
+                              max(a2 + walls[2, 1] * left, a3 + walls[3, 1] * left))
+                if inverse > inv_floor[v]:
+                    if inverse >= inv_room_top[v]:
+                        d, m = 1.0 / inverse, _ROOM_WALL
+                    else:
+                        d, m = np.inf, _BACKGROUND
+            depth[v, u] = d
+            material[v, u] = m
+            gain[v, u] = 255
+
+
+@numba.njit(**_JIT)
+def _between_floor_and(height, oz, up):  # pragma: no cover - compiled
+    """Ray parameters between which a ray rising by `up` is above the floor, below `height`."""
+    if up == 0:
+        return -np.inf, np.inf
+    t_ground, t_top = -oz / up, (height - oz) / up
+    return min(t_ground, t_top), max(t_ground, t_top)
+
+
+@numba.njit(**_JIT)
+def _box(b, ray_fwd, ray_left, ray_up, oz, depth, material, gain):  # pragma: no cover
+    """Slab test in the box's own frame; the slab that set the entry is the face hit.
+    Branch-free (every store is a select), so the compiler vectorises the row."""
+    lx, ly, c, s = b[4], b[5], b[6], b[7]
+    x0, x1, y0, y1 = b[8] - lx, b[9] - lx, b[10] - ly, b[11] - ly
+    pillar_from = b[13]
+    g_minus_x, g_plus_x = np.uint8(b[14]), np.uint8(b[15])
+    g_minus_y, g_plus_y = np.uint8(b[16]), np.uint8(b[17])
+    for v in range(int(b[0]), int(b[1])):
+        fwd = ray_fwd[v]
+        t_lo, t_hi = _between_floor_and(b[12], oz, ray_up[v])
+        depth_row, gain_row, material_row = depth[v], gain[v], material[v]
+        for u in range(int(b[2]), int(b[3])):
+            left = ray_left[u]
+            dx, dy = c * fwd - s * left, s * fwd + c * left
+            inv_x, inv_y = 1.0 / dx, 1.0 / dy
+            ta, tb = x0 * inv_x, x1 * inv_x
+            tc, td = y0 * inv_y, y1 * inv_y
+            tx_near, ty_near = min(ta, tb), min(tc, td)
+            enter = max(max(tx_near, ty_near), t_lo)
+            leave = min(min(max(ta, tb), max(tc, td)), t_hi)
+            old = depth_row[u]
+            hit = (enter <= leave) & (enter > 0.0) & (enter < old)
+            face_x = g_minus_x if dx > 0 else g_plus_x
+            face_y = g_minus_y if dy > 0 else g_plus_y
+            face = face_x if tx_near >= ty_near else face_y
+            paint = _VIOLET if lx + enter * dx >= pillar_from else _YELLOW
+            depth_row[u] = enter if hit else old
+            gain_row[u] = face if hit else gain_row[u]
+            material_row[u] = paint if hit else material_row[u]
+
+
+@numba.njit(**_JIT)
+def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth, material,
+              gain):  # pragma: no cover - compiled
+    """Ray against the circle in the floor plane, clipped to the cylinder's height."""
+    radius = c[8]
+    cc = c[4] * c[4] + c[5] * c[5] - radius * radius
+    for v in range(int(c[0]), int(c[1])):
+        fwd = ray_fwd[v]
+        t_lo, t_hi = _between_floor_and(c[9], oz, ray_up[v])
+        for u in range(int(c[2]), int(c[3])):
+            left = ray_left[u]
+            wx = c[6] * fwd - c[7] * left
+            wy = c[7] * fwd + c[6] * left
+            a = wx * wx + wy * wy
+            half_b = c[4] * wx + c[5] * wy
+            disc = half_b * half_b - a * cc
+            if disc < 0:
+                continue
+            root = math.sqrt(disc)
+            enter = max((-half_b - root) / a, t_lo)
+            leave = min((-half_b + root) / a, t_hi)
+            if enter <= leave and 0.0 < enter < depth[v, u]:
+                depth[v, u] = enter
+                nx, ny = (c[4] + enter * wx) / radius, (c[5] + enter * wy) / radius
+                lam = nx * light_x + ny * light_y
+                gain[v, u] = int(255.0 * (ambient + (1.0 - ambient) * (0.5 + 0.5 * lam)))
+                material[v, u] = int(c[10])
