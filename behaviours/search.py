@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from franklin_bt.behaviours.base import gate_known
+from franklin_bt.behaviours.base import gate_known, read_or
 from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
 from py_trees.common import Status
 
@@ -42,10 +42,23 @@ class TurnToMostYellow(TurnAndLook):
                     default="config:behaviours.yellow_looks", minimum=1, maximum=20),
               SETTLE)
 
+    READS = (*TurnAndLook.READS, "garage_heading")
+
+    def initialise(self) -> None:
+        super().initialise()
+        self.turned_back = False
+
     def after_look(self) -> Status:
         u = self.bb.detections.yellow_u
         if u is None:
-            return self.fail("no yellow in view")
+            # The view may have turned away since (a wiggle for a pillar): face the garage
+            # where it was last seen, once, before giving up.
+            heading = read_or(self.bb, "garage_heading")
+            if heading is None or self.turned_back:
+                return self.fail("no yellow in view")
+            self.turned_back = True
+            self.turner.begin_heading(heading)
+            return Status.RUNNING
         camera = self.config.camera
         bearing = math.degrees(math.atan2(camera.cx - u, camera.fx))  # left positive
         if abs(bearing) <= self.params["tolerance"]:

@@ -3,6 +3,8 @@ folded into the map and the garage estimate."""
 
 from __future__ import annotations
 
+import math
+
 from franklin_bt.behaviours.base import FranklinBehaviour, read_or
 from franklin_bt.robot.camera_model import CameraModel
 from py_trees.common import Status
@@ -42,7 +44,7 @@ class Perceive(FranklinBehaviour):
     each frame is processed once. Succeeds every tick once a frame has arrived."""
 
     READS = ("pose",)
-    WRITES = ("detections", "detections_time", "map", "garage")
+    WRITES = ("detections", "detections_time", "map", "garage", "garage_heading")
 
     def setup(self, **kwargs) -> None:
         super().setup(**kwargs)
@@ -52,6 +54,7 @@ class Perceive(FranklinBehaviour):
         self.garage = GarageEstimator(self.config)
         self.bb.map = self.map
         self.bb.garage = None
+        self.bb.garage_heading = None
         self.bb.detections = Detections()
         self.bb.detections_time = None
         self._last_image = None
@@ -69,6 +72,9 @@ class Perceive(FranklinBehaviour):
         self.map.add_view(detections, pose)
         pillars, points = detections.placed_in(pose)
         self.bb.garage = self.garage.add_view(pillars, points, pose)
+        if detections.yellow_u is not None:  # remembered for when the view has turned away
+            cam = self.perception.camera
+            self.bb.garage_heading = pose.yaw + math.atan2(cam.cx - detections.yellow_u, cam.fx)
         self.bb.detections = detections
         self.bb.detections_time = self.now()
         self.bb.map = self.map

@@ -29,6 +29,8 @@ KEYS: dict[str, Key] = {
     "detections_time": Key("float", "Perceive", "time (s) of the frame behind `detections`"),
     "map": Key("WorldMap", "Perceive", "obstacles remembered over the mission"),
     "garage": Key("GarageEstimate | None", "Perceive", "fused garage pose, odometry frame"),
+    "garage_heading": Key("float | None", "Perceive",
+                          "heading (rad, odometry frame) to the garage's yellow, last seen"),
     "goal": Key("tuple[float, float] | None", "SetApproachGoal", "where GoToGoal drives"),
     "path": Key("ndarray | None", "GoToGoal, Park", "the path being followed, world metres"),
     "bumper": Key("BumperState", "runner", "bumper presses from the robot's callback"),

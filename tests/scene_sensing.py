@@ -23,6 +23,6 @@ def sensing_tree(config, sim):
     tree = py_trees.trees.BehaviourTree(root)
     tree.setup(robot=sim, clock=sim.clock, config=config)
     reader = py_trees.blackboard.Client(name="reader")
-    for key in ("pose", "garage", "map", "detections"):
+    for key in ("pose", "garage", "map", "detections", "garage_heading"):
         reader.register_key(key=key, access=py_trees.common.Access.READ)
     return tree, root, reader

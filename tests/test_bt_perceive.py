@@ -22,3 +22,5 @@ def test_perceive_fills_map_and_garage_from_the_camera(config):
     g = reader.garage
     assert g.gate_known
     assert math.hypot(g.pose.x - 1.6, g.pose.y - 0.1) < 0.03
+    # The yellow's centroid is near the garage's centre, 3.6 deg left.
+    assert abs(math.degrees(reader.garage_heading) - 3.6) < 3.0
