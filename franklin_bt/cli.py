@@ -25,7 +25,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from franklin_bt.commands import bench, detect, perf, run, trees, worlds
+    from franklin_bt.commands import bench, detect, perf, replay, run, trees, worlds
 
     parser = _Parser(prog="franklin", description="TurtleBot garage-parking missions as "
                      "behaviour trees, on the simulated or the lab robot.")
@@ -34,6 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     worlds.add_parser(sub)
     run.add_parser(sub)
+    replay.add_parser(sub)
     trees.add_parsers(sub)
     bench.add_parsers(sub)
     detect.add_parser(sub)

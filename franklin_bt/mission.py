@@ -13,6 +13,8 @@ import numpy as np
 
 from franklin_bt.config import Config
 from franklin_bt.robot.drawing import BGR, TopDownCanvas
+from franklin_bt.robot.interface import Turtlebot
+from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
 from franklin_bt.robot.simulated import SimulatedTurtlebot
 from franklin_bt.robot.world import World, load_world
 from franklin_bt.runner import MissionRunner, RunOutcome
@@ -33,6 +35,7 @@ class MissionResult:
 def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config, *,
                   seed: int | None = None, time_limit: float | None = None,
                   realtime: bool = False, out_dir: Path | None = None,
+                  record_dir: Path | None = None,
                   show_tree: bool = False, stream: IO[str] | None = None,
                   world: World | None = None) -> MissionResult:
     """Load (and so validate) tree and world first; only then start the robot."""
@@ -47,13 +50,14 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
             pressed.append(now)
             sim.press_button(0)
 
-    log_path = out_dir / "ticks.jsonl" if out_dir else None
     if out_dir:
         out_dir.mkdir(parents=True, exist_ok=True)
-    runner = MissionRunner(tree, sim, config, time_limit=time_limit, realtime=realtime,
-                           log_path=log_path, show_tree=show_tree, out=stream,
-                           before_tick=press_button)
-    outcome = runner.run()
+    with Recorder(sim, record_dir, config, tree_path, "sim", world=str(world_path),
+                  seed=sim.seed) as recorder:
+        runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
+                               realtime=realtime, log_paths=_logs(out_dir, record_dir),
+                               show_tree=show_tree, out=stream, before_tick=press_button)
+        outcome = recorder.outcome = runner.run()
     sim.advance(0.5)  # let the base come to rest before judging "stopped"
     data = result_json(sim, outcome, str(tree_path), str(world_path))
     result = MissionResult(data, sim, outcome)
@@ -65,6 +69,70 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
         if picture is not None:
             cv2.imwrite(str(out_dir / "map.png"), picture)
     return result
+
+
+def _logs(*folders: Path | None) -> tuple[Path, ...]:
+    return tuple(folder / "ticks.jsonl" for folder in folders if folder)
+
+
+class Recorder:
+    """The robot a mission drives (`.robot`): the robot itself, or, with a record folder,
+    the robot wrapped so that everything it reads and does is written there. Set
+    `.outcome` before leaving; the manifest gets it."""
+
+    def __init__(self, robot: Turtlebot, record_dir: Path | None, config: Config,
+                 tree_path: str | Path, kind: str, **meta: Any) -> None:
+        self.robot = robot
+        self.outcome: RunOutcome | None = None
+        self.writer = None
+        if record_dir is not None:
+            self.writer = RecordingWriter(record_dir, config, {
+                "robot": kind, "tree": str(tree_path), "start_time": robot.clock.now(),
+                "tick_rate": config.runner.tick_rate, **intrinsics(robot), **meta},
+                drop_when_behind=kind != "sim")
+            self.robot = RecordingTurtlebot(robot, self.writer)
+
+    def __enter__(self) -> Recorder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.writer is not None:
+            o = self.outcome
+            self.writer.close(outcome=o.status if o else "interrupted",
+                              reason=o.reason if o else "", ticks=o.ticks if o else 0)
+
+
+def run_on_lab_robot(tree_path: str | Path, config: Config, *,
+                     time_limit: float | None = None, out_dir: Path | None = None,
+                     record_dir: Path | None = None, show_tree: bool = False,
+                     stream: IO[str] | None = None) -> RunOutcome:
+    """The tree on the real TurtleBot: the adapter is built only after the tree loaded,
+    and closed (watchdog off, base stopped) whatever happens."""
+    from franklin_bt.robot.lab import LabTurtlebot
+
+    tree = load_tree(tree_path, config)
+    lab = LabTurtlebot(config)
+    try:
+        if out_dir:
+            out_dir.mkdir(parents=True, exist_ok=True)
+        with Recorder(lab, record_dir, config, tree_path, "turtlebot") as recorder:
+            runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
+                                   log_paths=_logs(out_dir, record_dir),
+                                   show_tree=show_tree, out=stream)
+            outcome = recorder.outcome = runner.run()
+            robot_summary = {"outcome": "parked" if outcome.status == "success" else "failed",
+                             "reason": outcome.reason, "ticks": outcome.ticks,
+                             "time_s": round(outcome.sim_time_s, 3),
+                             "wall_time_s": round(outcome.wall_time_s, 3),
+                             "watchdog_stops": lab.watchdog.trips,
+                             "tree": str(tree_path), "robot": "turtlebot"}
+            if out_dir:
+                import json
+                (out_dir / "result.json").write_text(json.dumps(robot_summary, indent=2)
+                                                     + "\n")
+    finally:
+        lab.close()
+    return outcome
 
 
 def map_picture(result: MissionResult) -> np.ndarray | None:

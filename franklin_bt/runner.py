@@ -35,38 +35,44 @@ class RunOutcome:
 class MissionRunner:
     def __init__(self, tree: Tree, robot: Turtlebot, config: Config, *,
                  time_limit: float | None = None, realtime: bool = False,
-                 log_path: Path | None = None, show_tree: bool = False,
+                 log_paths: tuple[Path, ...] = (), show_tree: bool = False,
                  out: IO[str] | None = sys.stdout,
-                 before_tick: Callable[[float], None] | None = None) -> None:
+                 before_tick: Callable[[float], None] | None = None,
+                 after_tick: Callable[[int, float, str], None] | None = None) -> None:
+        """`before_tick(now)` and `after_tick(tick, now, active_path)` are hooks for the
+        simulator's button and for drawing a replay."""
         self.tree = tree
         self.robot = robot
         self.config = config
         self.clock = robot.clock
         self.time_limit = config.runner.time_limit if time_limit is None else time_limit
         self.realtime = realtime
-        self.log_path = log_path
+        self.log_paths = tuple(log_paths)
         self.show_tree = show_tree
         self.out = out
         self.before_tick = before_tick
+        self.after_tick = after_tick
         limits = config.robot
         self.max_linear, self.max_angular = limits.max_linear_speed, limits.max_angular_speed
+        self._start = 0.0
 
     def _say(self, text: str) -> None:
         if self.out is not None:
-            print(f"[{self.clock.now():7.2f} s] {text}", file=self.out, flush=True)
+            print(f"[{self.clock.now() - self._start:7.2f} s] {text}", file=self.out,
+                  flush=True)
 
     def run(self) -> RunOutcome:
         board = blackboard.reset()
+        self._start = self.clock.now()  # a lab robot's clock is ROS time, not 0 at launch
         self.robot.register_bumper_event_cb(lambda m: board.bumper.event(m.bumper, m.state))
         self.robot.register_button_event_cb(lambda m: board.button.event(m.button, m.state))
         bt = py_trees.trees.BehaviourTree(self.tree.root)
-        log = TickLog(self.log_path, self.tree.root)
+        log = TickLog(self.log_paths, self.tree.root)
         names = node_paths(self.tree.root)
         period = 1.0 / self.config.runner.tick_rate
         ticks, reason, status = 0, "", "failure"
         paths: list[np.ndarray] = []
         wall_start = time.perf_counter()
-        self._sim_start = self.clock.now()
         last_tip = None
         try:
             bt.setup(robot=self.robot, clock=self.clock, config=self.config)
@@ -84,6 +90,8 @@ class MissionRunner:
                 if path is not None and (not paths or paths[-1] is not path):
                     paths.append(path)
                 tip = bt.root.tip()
+                if self.after_tick:
+                    self.after_tick(ticks, now, names[tip.id] if tip is not None else "")
                 if tip is not None and tip.id != last_tip:
                     last_tip = tip.id
                     message = f" — {tip.feedback_message}" if tip.feedback_message else ""
@@ -97,13 +105,13 @@ class MissionRunner:
                 if bt.root.status == Status.FAILURE:
                     reason = board.failure_reason or _failed_leaf(bt.root) or "tree failed"
                     break
-                if now + period > self.time_limit + 1e-9:
+                if now - self._start + period > self.time_limit + 1e-9:
                     reason = "time limit"
                     break
                 if self.robot.is_shutting_down():
                     reason = "shutdown"
                     break
-                self._wait(period, wall_start, now)
+                self._wait(now + period, wall_start)
         except KeyboardInterrupt:
             reason = "interrupted"
         except Exception as exc:
@@ -113,7 +121,7 @@ class MissionRunner:
             self._stop(bt)
             log.close()
             self._say(f"mission {'succeeded' if status == 'success' else 'failed'}: {reason}")
-        return RunOutcome(status, reason, ticks, self.clock.now(),
+        return RunOutcome(status, reason, ticks, self.clock.now() - self._start,
                           time.perf_counter() - wall_start, paths)
 
     def _send(self, command: tuple[float, float]) -> tuple[float, float]:
@@ -125,11 +133,15 @@ class MissionRunner:
         self.robot.cmd_velocity(linear, angular)
         return linear, angular
 
-    def _wait(self, period: float, wall_start: float, now: float) -> None:
-        """One period of the robot's clock; with --realtime also of the wall clock."""
-        self.clock.sleep(period)
+    def _wait(self, next_tick: float, wall_start: float) -> None:
+        """Until the next tick is due on the robot's clock (a simulated clock has not moved
+        while the tree ticked; a real one has); with --realtime also on the wall clock. A
+        late tick is not made up by a burst: the next one is due a period after it."""
+        remaining = next_tick - self.clock.now()
+        if remaining > 0:
+            self.clock.sleep(remaining)
         if self.realtime:
-            ahead = (self.clock.now() - self._sim_start) - (time.perf_counter() - wall_start)
+            ahead = (self.clock.now() - self._start) - (time.perf_counter() - wall_start)
             if ahead > 0:
                 time.sleep(ahead)
 

@@ -60,16 +60,16 @@ def node_paths(root: py_trees.behaviour.Behaviour) -> dict[Any, str]:
 
 
 class TickLog:
-    def __init__(self, path: Path | None, root: py_trees.behaviour.Behaviour) -> None:
-        self.file: IO[str] | None = path.open("w", encoding="utf-8") if path else None
-        if self.file is not None:  # blackboard writes are recorded only when logged
+    def __init__(self, paths: tuple[Path, ...], root: py_trees.behaviour.Behaviour) -> None:
+        self.files: list[IO[str]] = [path.open("w", encoding="utf-8") for path in paths]
+        if self.files:  # blackboard writes are recorded only when logged
             py_trees.blackboard.Blackboard.enable_activity_stream(maximum_size=100000)
         self.paths = node_paths(root)
         self.root = root
         self.last: dict[Any, str] = {}
 
     def record(self, tick: int, time: float, command: tuple[float, float]) -> None:
-        if self.file is None:
+        if not self.files:
             return
         statuses = {}
         for node in self.root.iterate():
@@ -85,8 +85,10 @@ class TickLog:
         writes.pop("cmd_vel", None)  # logged as `cmd`
         line = {"tick": tick, "t": round(time, 3), "cmd": [round(c, 4) for c in command],
                 "status": statuses, "blackboard": writes}
-        self.file.write(json.dumps(line) + "\n")
+        text = json.dumps(line) + "\n"
+        for file in self.files:
+            file.write(text)
 
     def close(self) -> None:
-        if self.file:
-            self.file.close()
+        for file in self.files:
+            file.close()

@@ -205,6 +205,21 @@ runner:
   time_limit: {value: 300.0, unit: s, why: "a mission still running after this much time fails (cli.md default)"}
   button_delay: {value: 0.5, unit: s, why: "in the simulator the start button is pressed this long after launch, once the tree is waiting for it"}
 
+# The lab robot (franklin run --robot turtlebot).
+lab:
+  watchdog_late: {value: 0.3, unit: s, why: "a tick later than its period by this much stops the base (issue 6): the tree is no longer in control"}
+  watchdog_poll: {value: 0.02, unit: s, why: "how often the watchdog checks; a small share of its 0.3 s allowance"}
+  stop_repeats: {value: 3, unit: count, why: "zero velocities sent on a stop, so one lost message cannot leave the base driving"}
+  startup_timeout: {value: 10.0, unit: s, why: "waiting longer than this for the first odometry and camera messages means the driver is not running"}
+
+# Recording a mission (--record DIR) and replaying it (franklin replay).
+recording:
+  compress_level: {value: 1, unit: zlib level, why: "level 1 keeps a frame's compression near 0.1 s of one core, off the control loop; level 6 saves only 5 %"}
+  cloud_unit: {value: 0.001, unit: m, why: "clouds are stored as int16 in this unit: the D435's own depth unit, so nothing it measured is lost"}
+  queue_frames: {value: 60, unit: frames, why: "frames waiting for the writer thread; beyond this the oldest waiting frame is dropped (and counted), never the control loop"}
+  video_fps: {value: 10.0, unit: Hz, why: "one picture per tick of the 10 Hz tree: the replay plays at real speed"}
+  video_width: {value: 1280, unit: px, why: "camera view (640 px) beside the map, each 640 px wide"}
+
 # The benchmark (franklin bench).
 bench:
   lateral_tolerance: {value: 0.03, unit: m, why: "a parked run counts as well placed within this of the garage axis (issue 5 target)"}

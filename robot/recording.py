@@ -1,0 +1,232 @@
+"""A mission's recording: what the robot saw and did, in open files (docs/recording-format.md).
+
+`RecordingTurtlebot` wraps any robot (simulated or lab) and writes every reading the tree
+takes, every command, event and sound, with its time stamp on the robot's clock:
+
+    manifest.json      format, version, robot, tree, intrinsics, counts
+    events.jsonl       one JSON object a line, in time order
+    images/NNNNNN.npz  colour frames (`bgr`, uint8 480x640x3)
+    clouds/NNNNNN.npz  organised clouds (`xyz`, int16 3x480x640 in `unit` metres, -32768 = none)
+    ticks.jsonl        the tree's statuses and blackboard writes per tick (franklin run's log)
+
+Frames are compressed by a writer thread so the control loop never waits on zlib. On the
+real robot, if the writer falls behind by more than the configured queue, the oldest
+waiting frame is dropped and counted in the manifest rather than delaying a tick; the
+simulator waits for the writer instead and keeps every frame.
+"""
+
+from __future__ import annotations
+
+import json
+import queue
+import threading
+import zipfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Turtlebot
+
+from franklin_bt.config import Config
+from franklin_bt.errors import InputError
+
+FORMAT = "franklin-recording"
+VERSION = 1
+NO_POINT = np.iinfo(np.int16).min
+
+
+def encode_cloud(cloud: np.ndarray, unit: float) -> np.ndarray:
+    """(h, w, 3) float metres to (3, h, w) int16 in `unit`; NaN to NO_POINT. Planes, not
+    interleaved: each compresses on its own far better."""
+    planes = np.moveaxis(np.asarray(cloud, dtype=np.float32), -1, 0)
+    scaled = np.rint(planes / unit)
+    limit = np.iinfo(np.int16).max
+    return np.where(np.isfinite(scaled) & (np.abs(scaled) <= limit), scaled,
+                    NO_POINT).astype(np.int16)
+
+
+def decode_cloud(xyz: np.ndarray, unit: float) -> np.ndarray:
+    planes = np.where(xyz == NO_POINT, np.nan, xyz.astype(np.float32) * np.float32(unit))
+    return np.ascontiguousarray(np.moveaxis(planes, 0, -1), dtype=np.float32)
+
+
+def write_npz(path: Path, level: int, **arrays: np.ndarray) -> None:
+    """np.savez_compressed at a chosen zlib level (numpy's own is fixed at 6)."""
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED, compresslevel=level) as archive:
+        for name, array in arrays.items():
+            with archive.open(f"{name}.npy", "w") as handle:
+                array = np.asarray(array)  # (ascontiguousarray would make a scalar 1-D)
+                np.lib.format.write_array(handle, array if array.flags.c_contiguous else
+                                          np.ascontiguousarray(array), allow_pickle=False)
+
+
+def require_empty(folder: Path) -> None:
+    """A recording never mixes with another: checked before the robot is touched."""
+    if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
+        raise InputError(str(folder), "--record", "expected a new or empty folder for the "
+                         "recording")
+
+
+class RecordingWriter:
+    def __init__(self, folder: Path, config: Config, meta: dict[str, Any], *,
+                 drop_when_behind: bool) -> None:
+        """`drop_when_behind`: a real robot's loop must never wait for the disk; a
+        simulated one can, and then every frame is kept."""
+        self.folder = Path(folder)
+        self.drop_when_behind = drop_when_behind
+        require_empty(self.folder)
+        for sub in ("images", "clouds"):
+            (self.folder / sub).mkdir(parents=True, exist_ok=True)
+        rec = config.recording
+        self.level = int(rec.compress_level)
+        self.unit = float(rec.cloud_unit)
+        self.meta = {"format": FORMAT, "version": VERSION, "cloud_unit": self.unit, **meta}
+        self.counts = {"images": 0, "clouds": 0, "dropped": 0}
+        self._events = (self.folder / "events.jsonl").open("w", encoding="utf-8")
+        self._lock = threading.Lock()
+        self._queue: queue.Queue = queue.Queue(maxsize=int(rec.queue_frames))
+        self._thread = threading.Thread(target=self._write_frames, name="franklin-recorder",
+                                        daemon=True)
+        self._thread.start()
+        self._write_manifest()
+
+    def event(self, t: float, kind: str, **fields: Any) -> None:
+        with self._lock:
+            self._events.write(json.dumps({"t": round(t, 6), "kind": kind, **fields}) + "\n")
+
+    def frame(self, t: float, kind: str, array: np.ndarray) -> None:
+        """A new colour image (kind "image") or cloud ("cloud"), seen at time t."""
+        with self._lock:
+            index = self.counts[kind + "s"]
+            self.counts[kind + "s"] += 1
+        name = f"{kind}s/{index:06d}.npz"
+        self.event(t, kind, file=name)
+        item = (name, kind, np.array(array, copy=True))
+        if not self.drop_when_behind:
+            self._queue.put(item)
+            return
+        while True:
+            try:
+                self._queue.put_nowait(item)
+                return
+            except queue.Full:
+                try:
+                    self._queue.get_nowait()
+                    self.counts["dropped"] += 1
+                except queue.Empty:
+                    pass
+
+    def _write_frames(self) -> None:
+        while (item := self._queue.get()) is not None:
+            name, kind, array = item
+            if kind == "image":
+                write_npz(self.folder / name, self.level, bgr=array)
+            else:
+                write_npz(self.folder / name, self.level, xyz=encode_cloud(array, self.unit),
+                          unit=np.float64(self.unit))
+
+    def _write_manifest(self) -> None:
+        manifest = {**self.meta, "counts": self.counts}
+        (self.folder / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+
+    def close(self, **summary: Any) -> None:
+        self._queue.put(None)
+        self._thread.join()
+        with self._lock:
+            self._events.close()
+        self.meta.update(summary)
+        self._write_manifest()
+
+
+class RecordingTurtlebot(Turtlebot):
+    """Any robot, with everything the tree reads and does written to a recording."""
+
+    def __init__(self, inner: Turtlebot, writer: RecordingWriter) -> None:
+        self.inner = inner
+        self.clock = inner.clock
+        self.writer = writer
+        self._last: dict[str, Any] = {}
+        self._shutdown_logged = False
+
+    def _now(self) -> float:
+        return self.clock.now()
+
+    def _new(self, kind: str, value: Any) -> bool:
+        """True the first time a reading is handed out (the same array object, or the same
+        odometry, is one reading)."""
+        last = self._last.get(kind)
+        same = last is value if kind != "odometry" else (
+            last is not None and value is not None and np.array_equal(last, value))
+        if same or value is None:
+            return False
+        self._last[kind] = value
+        return True
+
+    def cmd_velocity(self, linear: float = 0.0, angular: float = 0.0) -> None:
+        self.inner.cmd_velocity(linear, angular)
+        self.writer.event(self._now(), "cmd", linear=float(linear), angular=float(angular))
+
+    def get_odometry(self) -> np.ndarray | None:
+        odometry = self.inner.get_odometry()
+        if self._new("odometry", odometry):
+            self.writer.event(self._now(), "odometry", value=[float(v) for v in odometry])
+        return odometry
+
+    def reset_odometry(self) -> None:
+        self.inner.reset_odometry()
+        self.writer.event(self._now(), "reset_odometry")
+
+    def get_rgb_image(self) -> np.ndarray | None:
+        image = self.inner.get_rgb_image()
+        if self._new("image", image):
+            self.writer.frame(self._now(), "image", image)
+        return image
+
+    def get_point_cloud(self) -> np.ndarray | None:
+        cloud = self.inner.get_point_cloud()
+        if self._new("cloud", cloud):
+            self.writer.frame(self._now(), "cloud", cloud)
+        return cloud
+
+    def get_depth_image(self) -> np.ndarray | None:
+        return self.inner.get_depth_image()
+
+    def get_rgb_K(self) -> np.ndarray | None:
+        return self.inner.get_rgb_K()
+
+    def get_depth_K(self) -> np.ndarray | None:
+        return self.inner.get_depth_K()
+
+    def register_bumper_event_cb(self, cb: Callable[[BumperEvent], None]) -> None:
+        def recorded(event: BumperEvent) -> None:
+            self.writer.event(self._now(), "bumper", bumper=event.bumper, state=event.state)
+            cb(event)
+
+        self.inner.register_bumper_event_cb(recorded)
+
+    def register_button_event_cb(self, cb: Callable[[ButtonEvent], None]) -> None:
+        def recorded(event: ButtonEvent) -> None:
+            self.writer.event(self._now(), "button", button=event.button, state=event.state)
+            cb(event)
+
+        self.inner.register_button_event_cb(recorded)
+
+    def play_sound(self, sound_id: int = 0) -> None:
+        self.inner.play_sound(sound_id)
+        self.writer.event(self._now(), "sound", id=int(sound_id))
+
+    def is_shutting_down(self) -> bool:
+        down = self.inner.is_shutting_down()
+        if down and not self._shutdown_logged:
+            self._shutdown_logged = True
+            self.writer.event(self._now(), "shutdown")
+        return down
+
+
+def intrinsics(robot: Turtlebot) -> dict[str, Any]:
+    """The camera matrices for the manifest (None where the robot gives none)."""
+    def listed(K: np.ndarray | None) -> list | None:
+        return None if K is None else np.asarray(K, dtype=float).round(6).tolist()
+
+    return {"rgb_K": listed(robot.get_rgb_K()), "depth_K": listed(robot.get_depth_K())}

@@ -1,0 +1,199 @@
+"""The lab adapter against a fake `robolab_turtlebot` with the real one's API and units."""
+
+from __future__ import annotations
+
+import importlib
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from franklin_bt.robot.interface import BumperEvent, ButtonEvent
+
+FAKE = Path(__file__).parent / "fake_robolab"
+
+
+@pytest.fixture
+def ros(monkeypatch):
+    """The fake module, importable as robolab_turtlebot, fresh for each test."""
+    monkeypatch.syspath_prepend(str(FAKE))
+    sys.modules.pop("robolab_turtlebot", None)
+    module = importlib.import_module("robolab_turtlebot")
+    yield module
+    sys.modules.pop("robolab_turtlebot", None)
+
+
+@pytest.fixture
+def lab(ros, config):
+    from franklin_bt.robot.lab import LabTurtlebot
+
+    robot = LabTurtlebot(config)
+    yield robot
+    robot.close()
+
+
+def fake(ros):
+    return ros.instances[-1]
+
+
+def test_missing_module_is_one_clear_line_and_exit_code_2(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "run", "park_visible",
+                             "--robot", "turtlebot"], capture_output=True, text=True)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "robolab_turtlebot" in lines[0] and "Singularity" in lines[0]
+
+
+def test_adapter_subscribes_to_colour_and_cloud_and_converts_types(lab, ros):
+    bot = fake(ros)
+    assert bot.flags == {"rgb": True, "depth": False, "pc": True}
+    odometry = lab.get_odometry()
+    assert odometry.dtype == float and odometry.shape == (3,)
+    cloud = lab.get_point_cloud()
+    assert cloud.dtype == np.float32 and cloud.shape == (480, 640, 3)
+    assert np.isnan(cloud[0, 0, 2]) and cloud[300, 10, 2] == pytest.approx(1.5)
+    bot.odometry = None
+    assert lab.get_odometry() is None
+    assert lab.get_rgb_K()[0, 0] == 610.0
+
+
+def test_camera_intrinsics_from_the_robot_override_the_config(lab, config):
+    from franklin_bt.robot.camera_model import CameraModel
+
+    camera = CameraModel.from_config(config, lab.get_rgb_K())
+    assert (camera.fx, camera.fy, camera.cx, camera.cy) == (610.0, 611.0, 318.0, 243.0)
+
+
+def test_speed_is_clamped_and_acceleration_limited_but_a_stop_is_immediate(lab, ros, config):
+    bot = fake(ros)
+    period = 1.0 / config.runner.tick_rate
+    accel = config.robot.max_linear_accel
+    ros.sleep(period)
+    lab.cmd_velocity(5.0, 0.0)  # far above the Kobuki's 0.7 m/s
+    ros.sleep(period)
+    lab.cmd_velocity(5.0, 0.0)
+    speeds = [c[1] for c in bot.commands]
+    assert speeds[-1] <= config.robot.max_linear_speed
+    assert speeds[-1] - speeds[-2] == pytest.approx(accel * period)
+    lab.cmd_velocity(0.0, 0.0)
+    assert bot.commands[-1][1:] == (0.0, 0.0)
+    lab.cmd_velocity(float("nan"), 1.0)
+    assert bot.commands[-1][1:] == (0.0, 0.0)
+
+
+def test_bumper_press_stops_the_base_before_the_tree_hears_of_it(lab, ros):
+    bot = fake(ros)
+    heard: list[tuple[BumperEvent, tuple]] = []
+    lab.register_bumper_event_cb(lambda e: heard.append((e, bot.commands[-1])))
+    ros.sleep(0.1)
+    lab.cmd_velocity(0.05, 0.0)
+    bot.press_bumper(1)
+    event, last_command = heard[0]
+    assert event == BumperEvent(1, 1)
+    assert last_command[1:] == (0.0, 0.0)
+
+
+def test_button_events_arrive_as_interface_events(lab, ros):
+    events: list[ButtonEvent] = []
+    lab.register_button_event_cb(events.append)
+    fake(ros).press_button(0)
+    assert events == [ButtonEvent(0, 1)]
+
+
+def test_watchdog_stops_the_base_when_a_tick_is_late(lab, ros, config):
+    bot = fake(ros)
+    lab.watchdog.close()  # checked here by hand, on the fake clock
+    ros.sleep(0.1)
+    lab.cmd_velocity(0.1, 0.0)
+    late = config.lab.watchdog_late
+    ros.sleep(1.0 / config.runner.tick_rate + late - 0.05)
+    assert not lab.watchdog.check()
+    assert bot.commands[-1][1] > 0
+    ros.sleep(0.1)
+    assert lab.watchdog.check()
+    assert bot.commands[-1][1:] == (0.0, 0.0)
+    assert lab.watchdog.trips == 1
+    ros.sleep(0.1)
+    lab.cmd_velocity(0.1, 0.0)  # the loop is back: driving again is allowed, from rest
+    assert bot.commands[-1][1] > 0
+
+
+def test_no_driver_is_a_clear_error_after_the_startup_timeout(ros, config):
+    from franklin_bt.robot.lab import LabTurtlebot, RobotUnavailable
+
+    original = ros.Turtlebot.__init__
+
+    def silent(self, **flags):
+        original(self, **flags)
+        self.odometry = None
+
+    ros.Turtlebot.__init__ = silent
+    try:
+        with pytest.raises(RobotUnavailable, match=r"no odometry .* bringup_realsense_D435"):
+            LabTurtlebot(config)
+    finally:
+        ros.Turtlebot.__init__ = original
+
+
+# -- whole missions on the fake robot: always stopped at the end ---------------------
+
+def run_on_fake(ros, config, tmp_path, script=None, time_limit=5.0):
+    from franklin_bt.mission import run_on_lab_robot
+    from franklin_bt.tree_paths import resolve_tree
+
+    original = ros.Turtlebot.__init__
+
+    def scripted(self, **flags):
+        original(self, **flags)
+        if script:
+            script(self)
+
+    ros.Turtlebot.__init__ = scripted
+    try:
+        outcome = run_on_lab_robot(resolve_tree("park_visible"), config, time_limit=time_limit,
+                                   out_dir=tmp_path, stream=None)
+    finally:
+        ros.Turtlebot.__init__ = original
+    return outcome, fake(ros)
+
+
+def test_runner_ticks_on_ros_time_and_resends_the_velocity_every_tick(ros, config, tmp_path):
+    outcome, bot = run_on_fake(ros, config, tmp_path, time_limit=2.0)
+    assert outcome.reason == "time limit"
+    assert outcome.ticks == pytest.approx(2.0 * config.runner.tick_rate, abs=1)
+    times = [t for t, _, _ in bot.commands]
+    gaps = np.diff(times[:outcome.ticks])
+    assert np.all(gaps <= 1.0 / config.runner.tick_rate + 1e-6)
+    assert bot.commands[-1][1:] == (0.0, 0.0)
+    assert math.isclose(outcome.sim_time_s, 2.0, abs_tol=0.11)  # relative to the start
+
+
+def test_ros_shutdown_ends_the_mission_stopped(ros, config, tmp_path):
+    def shut_down_soon(bot):
+        bot.scripted.append((ros.get_time() + 1.0, lambda: setattr(bot, "shutting_down", True)))
+
+    outcome, bot = run_on_fake(ros, config, tmp_path, shut_down_soon)
+    assert outcome.reason == "shutdown"
+    assert bot.commands[-1][1:] == (0.0, 0.0)
+
+
+def test_ctrl_c_ends_the_mission_stopped(ros, config, tmp_path):
+    def interrupt_soon(bot):
+        bot.scripted.append((ros.get_time() + 1.0,
+                             lambda: bot.fail_on.update(get_odometry=KeyboardInterrupt())))
+
+    outcome, bot = run_on_fake(ros, config, tmp_path, interrupt_soon)
+    assert outcome.reason == "interrupted"
+    assert bot.commands[-1][1:] == (0.0, 0.0)
+
+
+def test_an_exception_inside_a_tick_leaves_the_base_stopped(ros, config, tmp_path):
+    def break_camera_soon(bot):
+        bot.scripted.append((ros.get_time() + 1.0,
+                             lambda: bot.fail_on.update(get_rgb_image=RuntimeError("usb"))))
+
+    with pytest.raises(RuntimeError, match="usb"):
+        run_on_fake(ros, config, tmp_path, break_camera_soon)
+    assert fake(ros).commands[-1][1:] == (0.0, 0.0)
