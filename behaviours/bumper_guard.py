@@ -23,7 +23,7 @@ class BumperGuard(py_trees.decorators.Decorator):
                     default="config:behaviours.back_off_distance", minimum=0.0, maximum=0.5),
               Param("back_off_speed", float, "m/s", "how fast to back up",
                     default="config:behaviours.back_off_speed", minimum=0.01, maximum=0.3))
-    READS = ("bumper",)
+    READS = ("bumper", "pose", "map")
     WRITES = ("cmd_vel", "failure_reason")
 
     def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
@@ -31,7 +31,8 @@ class BumperGuard(py_trees.decorators.Decorator):
         super().__init__(name=name, child=child)
         self.params = dict(params or {})
         self.bb = self.attach_blackboard_client(name=name)
-        self.bb.register_key(key="bumper", access=Access.READ)
+        for key in self.READS:
+            self.bb.register_key(key=key, access=Access.READ)
         self.bb.register_key(key="cmd_vel", access=Access.WRITE)
         self.bb.register_key(key="failure_reason", access=Access.WRITE)
         self.robot = None
@@ -74,10 +75,19 @@ class BumperGuard(py_trees.decorators.Decorator):
         self.seen_presses = self.bb.bumper.presses
         if self.params.get("recovery") == "back_off" and self.recoveries < self.params["retries"]:
             self.recoveries += 1
-            self.backing_until = self.clock.now() + \
-                self.params["back_off_distance"] / self.params["back_off_speed"]
+            distance = self.params["back_off_distance"]
+            if not self._clear_behind(distance):
+                distance = 0.0  # something known behind: stopped is as far as it goes
+            self.backing_until = self.clock.now() + distance / self.params["back_off_speed"]
         else:
             self.backing_until = -1.0  # failed
+
+    def _clear_behind(self, distance: float) -> bool:
+        try:
+            world_map, pose = self.bb.map, self.bb.pose
+        except KeyError:
+            return True  # no map yet: nothing is known behind
+        return world_map.clear_behind(pose, distance)
 
     def update(self) -> Status:
         if self.backing_until is None and self._pressed():

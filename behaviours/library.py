@@ -3,6 +3,7 @@
 from franklin_bt.behaviours import (  # noqa: F401
     bumper_guard,
     conditions,
+    emergency_stop,
     entrance,
     motion,
     navigation,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import ClassVar
 
-from franklin_bt.behaviours.base import FranklinBehaviour
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
 from py_trees.common import Status
 
 from franklin_bt.control import TurnInPlace
@@ -29,6 +29,36 @@ class TurnBy(FranklinBehaviour):
         cmd = self.turn.step(self.bb.pose, self.now())
         self.drive(cmd.linear, cmd.angular)
         return Status.SUCCESS if cmd.done else Status.RUNNING
+
+
+@register
+class BackUp(FranklinBehaviour):
+    """Reverse straight by a distance (odometry): room to turn and look after a failure.
+    Nothing behind the robot is seen, so the distance is short and the speed slow."""
+
+    PARAMS = (Param("distance", float, "m", "how far to reverse",
+                    default="config:behaviours.back_up_distance", minimum=0.0, maximum=0.5),
+              Param("speed", float, "m/s", "how fast", default="config:behaviours.back_off_speed",
+                    minimum=0.01, maximum=0.3))
+    READS = ("pose", "map")
+    WRITES = ("cmd_vel",)
+
+    def initialise(self) -> None:
+        self.start = self.bb.pose
+        world_map = read_or(self.bb, "map")
+        self.blocked = world_map is not None and not world_map.clear_behind(
+            self.start, self.params["distance"])
+
+    def update(self) -> Status:
+        p = self.bb.pose
+        if self.blocked:  # something known behind: turning and looking will have to do
+            self.feedback_message = "an obstacle behind: not backing up"
+            return Status.SUCCESS
+        if math.hypot(p.x - self.start.x, p.y - self.start.y) >= self.params["distance"]:
+            self.drive(0.0, 0.0)
+            return Status.SUCCESS
+        self.drive(-self.params["speed"], 0.0)
+        return Status.RUNNING
 
 
 @register

@@ -94,3 +94,19 @@ class LookForSecondPillar(TurnAndLook):
         if not self.plan:
             return self.fail("second pillar not found")
         return self.turn_to_offset(self.plan.pop(0))
+
+
+@register
+class LookAround(TurnAndLook):
+    """A full turn in steps, looking after each: the map and the garage estimate are
+    refreshed all round before the task is tried again."""
+
+    PARAMS = (Param("step", float, "deg", "turn between looks",
+                    default="config:behaviours.look_around_step", minimum=10.0, maximum=180.0),
+              SETTLE)
+
+    def after_look(self) -> Status:
+        offset = self.looks * self.params["step"]
+        if offset > 360.0 + 1e-6:
+            return Status.SUCCESS
+        return self.turn_to_offset(offset)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from franklin_bt.behaviours.base import FranklinBehaviour, read_or
 from franklin_bt.robot.camera_model import CameraModel
 from py_trees.common import Status
@@ -58,6 +59,7 @@ class Perceive(FranklinBehaviour):
         self.bb.detections = Detections()
         self.bb.detections_time = None
         self._last_image = None
+        self._last_sample = None
 
     def update(self) -> Status:
         image = self.robot.get_rgb_image()
@@ -65,9 +67,17 @@ class Perceive(FranklinBehaviour):
         if image is None or pose is None:
             self.feedback_message = "waiting for the camera"
             return Status.RUNNING
-        if image is self._last_image:  # the simulator hands out each frame once per period
+        if image is self._last_image:  # the same frame as last tick: nothing new
             return Status.SUCCESS
         self._last_image = image
+        k = int(self.config.safety.freeze_stride)
+        sample = np.asarray(image)[::k, ::k]
+        if self._last_sample is not None and np.array_equal(sample, self._last_sample):
+            # A new message with the very same pixels: a frozen camera (sensor noise makes
+            # two real frames differ). It is not a fresh view: detections_time stays old.
+            self.feedback_message = "camera frozen"
+            return Status.SUCCESS
+        self._last_sample = sample.copy()
         detections = self.perception.detect(image, self.robot.get_point_cloud())
         self.map.add_view(detections, pose)
         pillars, points = detections.placed_in(pose)

@@ -18,6 +18,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from franklin_bt.config import Config, load_config
 
 OBSTACLE_LIKE = ("obstacle", "side_wall", "pillar")
@@ -30,12 +32,12 @@ class Case:
     variant: int | None = None
     seed: int | None = None
     index: int | None = None
+    fault: str | None = None  # a fault of this kind is added to the world (fault suite)
 
     @property
     def label(self) -> str:
-        if self.world_file:
-            return self.world_file
-        return f"variant {self.variant} seed {self.seed} #{self.index}"
+        name = self.world_file or f"variant {self.variant} seed {self.seed} #{self.index}"
+        return f"{name} + {self.fault}" if self.fault else name
 
 
 def _worker_init(config_path: str | None) -> None:
@@ -59,6 +61,12 @@ def run_case(case: Case) -> dict[str, Any]:
         world = load_world(case.world_file, config)
     else:
         world = WorldGenerator(case.variant, case.seed, config).generate(case.index)
+    if case.fault:
+        from franklin_bt.robot.fault_suite import with_fault
+        from franklin_bt.robot.faults import KINDS
+
+        rng = np.random.default_rng([case.seed or 0, case.index or 0, KINDS.index(case.fault)])
+        world = with_fault(world, case.fault, rng, config)
     try:
         result = run_simulated(case.tree, case.label, config, world=world, stream=None)
         data = dict(result.data)
@@ -80,6 +88,8 @@ def run_case(case: Case) -> dict[str, Any]:
     data["garage_pose"] = [g.x, g.y, math.degrees(g.yaw)]
     data["variant"] = case.variant
     data["case"] = case.label
+    if case.fault:
+        data["fault"] = case.fault
     return data
 
 

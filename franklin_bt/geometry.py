@@ -41,6 +41,13 @@ class Pose2D:
         return np.column_stack((self.x + c * points[:, 0] - s * points[:, 1],
                                 self.y + s * points[:, 0] + c * points[:, 1]))
 
+    def inverse_transform_points(self, points: np.ndarray) -> np.ndarray:
+        """Points (N, 2) of the parent frame, in this pose's frame."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        points = np.asarray(points, dtype=float).reshape(-1, 2)
+        dx, dy = points[:, 0] - self.x, points[:, 1] - self.y
+        return np.column_stack((c * dx + s * dy, -s * dx + c * dy))
+
     def compose(self, other: Pose2D) -> Pose2D:
         x, y = self.transform(other.x, other.y)
         return Pose2D(x, y, wrap_angle(self.yaw + other.yaw))

@@ -20,6 +20,8 @@ from franklin_bt.garage_model import GarageShape, default_shape
 from franklin_bt.geometry import Pose2D
 from franklin_bt.perception import Detections
 
+HAZARD = "hazard"  # the colour of a landmark the emergency stop put there
+
 
 @dataclass
 class Landmark:
@@ -115,11 +117,30 @@ class WorldMap:
                 self.version += 1
         self._clear_missed(pose, matched)
 
+    def clear_behind(self, pose: Pose2D, distance: float) -> bool:
+        """Nothing known in the strip the robot sweeps reversing `distance`: the camera
+        looks ahead, so the map is all there is to go on behind."""
+        reach = self.obstacle_radius + self.robot_radius + self.m.obstacle_margin
+        for lm in self.obstacles:
+            x, y = pose.inverse_transform(lm.x, lm.y)
+            if -distance - reach < x < reach and abs(y) < reach:
+                return False
+        return True
+
+    def add_hazard(self, x: float, y: float) -> None:
+        """Something the raw cloud found in the robot's way (the emergency stop): an obstacle
+        of no known colour. Perception cannot re-detect it, so views do not clear it."""
+        for lm in self.obstacles:
+            if lm.colour == HAZARD and math.hypot(lm.x - x, lm.y - y) < self.m.association_gate:
+                return
+        self.obstacles.append(Landmark(HAZARD, x, y))
+        self.version += 1
+
     def _clear_missed(self, pose: Pose2D, matched: set[int]) -> None:
         keep = []
         margin = math.radians(self.m.clear_fov_margin)
         for k, lm in enumerate(self.obstacles):
-            if k not in matched:
+            if k not in matched and lm.colour != HAZARD:
                 lx, ly = pose.inverse_transform(lm.x, lm.y)
                 expected = lx > 0.5 and math.hypot(lx, ly) < self.m.clear_range and \
                     abs(math.atan2(ly, lx)) < self.half_fov - margin

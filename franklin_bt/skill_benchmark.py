@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from franklin_bt.config import Config
+from franklin_bt.danger_zone import DangerZone
 from franklin_bt.geometry import Pose2D
 from franklin_bt.goals import staging_point
 from franklin_bt.mapping import Landmark, WorldMap
@@ -26,6 +27,7 @@ class AccuracyFigures:
     views: int
     errors: dict[str, list[float]]  # by range band
     times_ms: list[float]
+    stop_check_ms: list[float]  # the emergency stop's corridor check at top speed
 
 
 def random_view(world: World, rng: np.random.Generator, sim: SimulatedTurtlebot) -> Pose2D | None:
@@ -46,6 +48,8 @@ def random_view(world: World, rng: np.random.Generator, sim: SimulatedTurtlebot)
 
 def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigures:
     perception = Perception(config)
+    zone = DangerZone(config, perception.camera)
+    stop_times: list[float] = []
     generator = WorldGenerator(3, seed, config)
     rng = np.random.default_rng(seed)
     errors: dict[str, list[float]] = {"<= 2 m": [], "2-3.5 m": []}
@@ -66,6 +70,9 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
             t0 = time.perf_counter()
             detections = perception.detect(frame.bgr, frame.cloud())
             times.append(1000 * (time.perf_counter() - t0))
+            t0 = time.perf_counter()
+            zone.check(frame.cloud(), config.robot.max_linear_speed)
+            stop_times.append(1000 * (time.perf_counter() - t0))
             done += 1
             found = [("violet", p) for p in detections.pillars] + \
                 [(p.colour, p) for p in detections.obstacles]
@@ -87,7 +94,7 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
                     errors["2-3.5 m"].append(err)
             if done >= views:
                 break
-    return AccuracyFigures(done, errors, times)
+    return AccuracyFigures(done, errors, times, stop_times)
 
 
 def planning_maps(config: Config, count: int, seed: int):

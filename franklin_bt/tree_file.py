@@ -189,6 +189,12 @@ class TreeLoader:
                 raise scope.doc.error(path, f"${name} is not a parameter of this file "
                                       f"(declared: {known})")
             return scope.parameters[name]
+        if isinstance(value, str) and value.startswith("config:"):
+            try:
+                return config_value(value, self.config)
+            except AttributeError:
+                raise scope.doc.error(path, f"{value[len('config:'):]} is not a config "
+                                      "parameter (franklin config lists them)") from None
         return value
 
     def _default(self, p: Param) -> Any:
@@ -271,12 +277,18 @@ class TreeLoader:
 def parameter_default(p: Param, config: Config) -> Any:
     """A parameter's default: its value, or the config parameter it names."""
     if isinstance(p.default, str) and p.default.startswith("config:"):
-        section, _, name = p.default[len("config:"):].rpartition(".")
-        node = config
-        for part in section.split("."):
-            node = getattr(node, part)
-        return getattr(node, name)
+        return config_value(p.default, config)
     return p.default
+
+
+def config_value(reference: str, config: Config) -> Any:
+    """The value of "config:section.name"; AttributeError when there is none."""
+    node: Any = config
+    for part in reference[len("config:"):].split("."):
+        node = getattr(node, part)
+    if isinstance(node, Config):
+        raise AttributeError(reference)
+    return node
 
 
 def _describe(p: Param) -> str:

@@ -21,6 +21,8 @@ class ClockTimeout(py_trees.decorators.Decorator):
         self.duration = duration
         self.clock = None
         self.deadline = 0.0
+        self.bb = self.attach_blackboard_client(name=name)
+        self.bb.register_key(key="failure_reason", access=py_trees.common.Access.WRITE)
 
     def setup(self, **kwargs) -> None:
         self.clock = kwargs["clock"]
@@ -31,9 +33,58 @@ class ClockTimeout(py_trees.decorators.Decorator):
     def update(self) -> Status:
         if self.decorated.status == Status.RUNNING and self.clock.now() > self.deadline:
             self.feedback_message = f"timed out after {self.duration:g} s"
+            self.bb.failure_reason = f"{self.name}: {self.feedback_message}"
             self.decorated.stop(Status.INVALID)
             return Status.FAILURE
         return self.decorated.status
+
+
+class RecoveryNode(py_trees.composites.Composite):
+    """Nav2's recovery node: the first child is the task, the second its recovery. When
+    the task fails, the recovery runs, then the task again from the start, at most
+    `retries` times; a failed recovery, or a task failing once more, fails the node."""
+
+    def __init__(self, name: str, children: list, retries: int) -> None:
+        if len(children) != 2:
+            raise ValueError("a Recovery node has two children: the task and its recovery")
+        super().__init__(name=name, children=children)
+        self.retries = retries
+        self.attempts = 0
+        self.recovering = False
+
+    def tick(self):
+        if self.status != Status.RUNNING:
+            self.attempts, self.recovering = 0, False
+        task, recovery = self.children
+        if not self.recovering:
+            self.current_child = task
+            yield from task.tick()
+            if task.status != Status.FAILURE:
+                yield from self._finish(task.status)
+                return
+            if self.attempts >= self.retries:
+                self.feedback_message = f"failed after {self.attempts} recoveries"
+                yield from self._finish(Status.FAILURE)
+                return
+            self.attempts += 1
+            self.recovering = True
+        self.current_child = recovery
+        yield from recovery.tick()
+        if recovery.status == Status.SUCCESS:
+            self.recovering = False  # the task restarts on the next tick
+            yield from self._finish(Status.RUNNING)
+        else:
+            yield from self._finish(recovery.status)
+
+    def _finish(self, status: Status):
+        if status != Status.RUNNING:
+            self.stop(status)
+        self.status = status
+        yield self
+
+
+def _recovery(name, children, retries):
+    return RecoveryNode(name, children, retries)
 
 
 def _sequence(name, children, memory=True):
@@ -80,6 +131,9 @@ COMPOSITES = [
               choices=tuple(_PARALLEL_POLICIES)),
         Param("synchronise", bool, "", "with success_on_all: children that succeeded are "
               "not ticked again", default=True)), "All children every tick"),
+    NodeSpec("Recovery", "composite", _recovery, (
+        Param("retries", int, "count", "recoveries before failing", required=True, minimum=0,
+              maximum=20),), "The task; on failure its recovery, then the task again"),
 ]
 
 DECORATORS = [

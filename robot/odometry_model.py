@@ -34,6 +34,11 @@ class OdometryModel:
         self._pose = Pose2D(self._pose.x + d * math.cos(mid), self._pose.y + d * math.sin(mid),
                             wrap_angle(self._pose.yaw + dyaw))
 
+    def jump(self, dx: float, dy: float, dyaw: float) -> None:
+        """An encoder glitch: the reading jumps by an offset in the robot's frame."""
+        x, y = self._pose.transform(dx, dy)
+        self._pose = Pose2D(x, y, wrap_angle(self._pose.yaw + dyaw))
+
     def request_reset(self) -> None:
         self._reset_pending = True
 

@@ -66,6 +66,22 @@ class Frame:
             self._cloud = cloud
         return self._cloud
 
+    def repeated(self, index: int, time: float) -> Frame:
+        """A later frame carrying this one's picture and depth (a frozen camera): new array
+        objects over the same data, as a driver republishing a stale image would give."""
+        return Frame(index, time, self.bgr.view(), self.depth.view(), self.camera, self.shift,
+                     None if self._cloud is None else self._cloud.view())
+
+    def with_brightness(self, factor: float) -> Frame:
+        bgr = cv2.convertScaleAbs(self.bgr, alpha=factor)
+        bgr.flags.writeable = False
+        return Frame(self.index, self.time, bgr, self.depth, self.camera, self.shift)
+
+    def with_holes(self, holes: np.ndarray) -> Frame:
+        depth = np.where(holes, np.float32(np.nan), self.depth)
+        depth.flags.writeable = False
+        return Frame(self.index, self.time, self.bgr, depth, self.camera, self.shift)
+
     def depth_image(self) -> np.ndarray:
         mm = np.nan_to_num(self.depth * 1000.0, nan=0.0, posinf=0.0)
         return np.clip(mm, 0, 65535).astype(np.uint16)
@@ -138,6 +154,17 @@ class Renderer:
         self.light = (math.cos(azimuth), math.sin(azimuth))
         self.ambient = sim.ambient
         self.noise_bank = self._noise_bank(int(sim.noise_bank_size), shape, sensors, rng)
+        # Sensor noise of the colour image: no two real frames are the same pixel for pixel.
+        grain = np.rint(rng.standard_normal((int(sim.noise_bank_size), *shape, 3))
+                        * sim.colour_noise)
+        # Kept as the parts above and below zero, each added with saturation by OpenCV.
+        self.colour_noise_bank = [(np.clip(g, 0, 255).astype(np.uint8),
+                                   np.clip(-g, 0, 255).astype(np.uint8)) for g in grain]
+        self.set_world(world)
+
+    def set_world(self, world: World) -> None:
+        """The objects to draw (a fault may add one mid-run); textures and noise stay."""
+        self.world = world
         self._prisms = self._build_prisms()
         self._face_gains = {id(p): self._box_face_gains(p[1]) for p in self._prisms
                             if p[0] == "box"}
@@ -182,12 +209,15 @@ class Renderer:
         boxes, cylinders = self._scene_rows(ox, oy, cam.mount_z, pose.yaw)
         bgr = np.empty((cam.height, cam.width, 3), dtype=np.uint8)
         depth = np.empty((cam.height, cam.width), dtype=_FLOAT)
-        noise = self.noise_bank[np.random.default_rng([self.seed, 2, index]).integers(
-            len(self.noise_bank))]
+        pick = np.random.default_rng([self.seed, 2, index]).integers(len(self.noise_bank), size=2)
+        noise, colour_noise = self.noise_bank[pick[0]], self.colour_noise_bank[pick[1]]
         _raycast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
                  self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
                  boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
                  self.textures, noise, float(self.world.sensors.depth_max), bgr, depth)
+        brighter, darker = colour_noise
+        cv2.add(bgr, brighter, dst=bgr)  # saturating, as a sensor's counts are
+        cv2.subtract(bgr, darker, dst=bgr)
         bgr.flags.writeable = False
         depth.flags.writeable = False
         return Frame(index, time, bgr, depth, cam, self.world.sensors.registration_shift)
@@ -266,7 +296,7 @@ class Renderer:
 
 # -- the kernel ----------------------------------------------------------------------
 # Compiled passes over the pixels: floor and room walls everywhere, then each object inside
-# its pixel box (nearest hit wins, as in a z-buffer), then paint, shade and depth noise.
+# its pixel box (nearest hit wins, as in a z-buffer), then paint, shade and sensor noise.
 # Rows of `boxes`: v0 v1 u0 u1, camera (lx, ly) and ray rotation (cos, sin) in the box's
 # frame, x0 x1 y0 y1, height, x where the pillar's paint starts, the gains of its -x +x -y
 # +y faces. Rows of `cylinders`: v0 v1 u0 u1, camera minus centre (px, py), yaw (cos, sin),

@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from franklin_bt.robot.contacts import ContactGeometry, bumper_for
 from franklin_bt.robot.dynamics import BaseDynamics, BaseLimits
+from franklin_bt.robot.faults import FaultSchedule
 from franklin_bt.robot.interface import (
     PRESSED,
     RELEASED,
@@ -26,9 +27,9 @@ from franklin_bt.robot.interface import (
 from franklin_bt.robot.odometry_model import OdometryModel
 from franklin_bt.robot.rendering import Frame, Renderer
 from franklin_bt.robot.scoring import garage_offset, is_parked
-from franklin_bt.robot.world import World
+from franklin_bt.robot.world import Obstacle, World
 
-from franklin_bt.config import Config, load_config
+from franklin_bt.config import Config, load_config, world_defaults
 from franklin_bt.geometry import Pose2D, wrap_angle
 
 
@@ -72,6 +73,10 @@ class SimulatedTurtlebot(Turtlebot):
         self.geometry = ContactGeometry(world, self.radius)
         self.odometry_model = OdometryModel(world.odometry, np.random.default_rng([self.seed, 0]))
         self.renderer = Renderer(world, self.config, self.seed)
+        self.faults = FaultSchedule(world.faults)
+        self._fault_rng = np.random.default_rng([self.seed, 6])
+        self._frozen: Frame | None = None
+        self._glitch_release: dict[int, int] = {}  # bumper -> step of its release
 
         self._odometry: np.ndarray | None = None
         self._frame_index = 0
@@ -106,6 +111,7 @@ class SimulatedTurtlebot(Turtlebot):
         self.step_index += 1
         self._update_contacts()
         self._release_buttons()
+        self._inject_faults()
         if self.step_index % self._steps_per_odometry == 0:
             self._odometry = self.odometry_model.sample()
         frame_index = math.floor(self.time * self._frame_rate + 1e-9)
@@ -139,7 +145,9 @@ class SimulatedTurtlebot(Turtlebot):
             x, y = self._pose_after(lo, linear, mid_yaw)
             self.dynamics.halt()
         travelled = linear * self.dt * fraction
-        self.odometry_model.integrate(travelled, wrap_angle(new_yaw - self.pose.yaw))
+        slip = self.faults.holding("odometry_slip", self.time)
+        reported = travelled * (slip.settings["factor"] if slip else 1.0)
+        self.odometry_model.integrate(reported, wrap_angle(new_yaw - self.pose.yaw))
         self.distance += abs(travelled)
         self.pose = Pose2D(x, y, new_yaw)
 
@@ -195,9 +203,75 @@ class SimulatedTurtlebot(Turtlebot):
         if self._frame_index == 0:
             return None
         if self._frame is None or self._frame.index != self._frame_index:
-            self._frame = self.renderer.render(self._frame_pose, self._frame_index,
-                                               self._frame_index / self._frame_rate)
+            now = self.time
+            if self.faults.holding("camera_drop", now) and self._frame is not None:
+                return self._frame  # no new frame: the last one stays the newest
+            frozen = self.faults.holding("camera_freeze", now)
+            if frozen and self._frame is not None:
+                self._frozen = self._frozen or self._frame
+                self._frame = self._frozen.repeated(self._frame_index,
+                                                    self._frame_index / self._frame_rate)
+                return self._frame
+            self._frozen = None
+            frame = self.renderer.render(self._frame_pose, self._frame_index,
+                                         self._frame_index / self._frame_rate)
+            self._frame = self._degraded(frame, now)
         return self._frame
+
+    def _degraded(self, frame: Frame, now: float) -> Frame:
+        """The lighting and depth faults holding now, applied to a fresh frame."""
+        light = self.faults.holding("lighting", now)
+        if light:
+            frame = frame.with_brightness(light.settings["brightness"])
+        holes = self.faults.holding("depth_holes", now)
+        if holes:
+            frame = frame.with_holes(self._fault_rng.random(frame.depth.shape)
+                                     < holes.settings["fraction"])
+        return frame
+
+    # -- faults --------------------------------------------------------------------
+
+    def _inject_faults(self) -> None:
+        for bumper, step in list(self._glitch_release.items()):
+            if self.step_index >= step:
+                del self._glitch_release[bumper]
+                self._emit_bumper(bumper, RELEASED)
+        for fault in self.faults.trigger(self.time, self.pose.x, self.pose.y):
+            if fault.kind == "bumper_glitch":
+                bumper = fault.settings["bumper"]
+                self._emit_bumper(bumper, PRESSED)
+                self._glitch_release[bumper] = self.step_index + max(
+                    1, round(fault.duration / self.dt))
+            elif fault.kind == "odometry_jump":
+                self.odometry_model.jump(*fault.settings["offset"])
+            elif fault.kind == "push":
+                self._push(*fault.settings["offset"])
+            elif fault.kind == "obstacle":
+                self._add_obstacle(fault.settings)
+
+    def _push(self, dx: float, dy: float, dyaw: float) -> None:
+        """Moved in its own frame without the wheels knowing; only as far as is free."""
+        for share in (1.0, 0.5, 0.25):
+            x, y = self.pose.transform(dx * share, dy * share)
+            if not self.geometry.penetrates(x, y):
+                self.pose = Pose2D(x, y, wrap_angle(self.pose.yaw + dyaw * share))
+                return
+
+    def _add_obstacle(self, settings: dict) -> None:
+        if "position" in settings:
+            x, y = settings["position"]
+        else:
+            x, y = self.pose.transform(settings["ahead"], 0.0)
+        defaults = world_defaults().obstacle
+        radius = settings.get("radius", defaults.radius)
+        height = settings.get("height", defaults.height)
+        obstacle = Obstacle(x, y, settings["colour"], radius, height)
+        if math.hypot(x - self.pose.x, y - self.pose.y) < radius + self.radius or \
+                self.world.garage.footprint(self.world.garage_pose).distance(x, y) < radius:
+            return  # it would stand inside the robot or the garage: it does not appear
+        self.world = replace(self.world, obstacles=(*self.world.obstacles, obstacle))
+        self.geometry = ContactGeometry(self.world, self.radius)
+        self.renderer.set_world(self.world)
 
     # Frame arrays are shared between reads of the same frame and read-only: writing into
     # one raises at once instead of corrupting what the next reader sees.

@@ -12,13 +12,14 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from franklin_bt.robot.faults import Fault, fault_to_dict, parse_faults
+from franklin_bt.robot.world_reader import COLOURS, Reader
 
 from franklin_bt.config import Config, load_config, world_defaults
 from franklin_bt.garage_model import GarageShape
 from franklin_bt.geometry import Pose2D, Rectangle
 from franklin_bt.yamlfile import KeyPath, YamlDocument, load_yaml_file, load_yaml_text
 
-COLOURS = ("red", "green", "blue")
 FORMAT_VERSION = 1
 
 
@@ -71,51 +72,13 @@ class World:
     seed: int | None = None
     name: str = ""
     source: str = "<world>"
+    faults: tuple[Fault, ...] = ()
 
     def garage_parts(self) -> dict[str, Rectangle]:
         return self.garage.parts(self.garage_pose)
 
 
 # --- reading -------------------------------------------------------------------------
-
-
-class _Reader:
-    """Typed access to one YAML document, raising errors that point at the key."""
-
-    def __init__(self, doc: YamlDocument) -> None:
-        self.doc = doc
-
-    def mapping(self, value: Any, path: KeyPath, allowed: set[str],
-                required: tuple[str, ...] = ()) -> dict[str, Any]:
-        if not isinstance(value, dict):
-            raise self.doc.error(path, "expected a mapping")
-        for key in value:
-            if key not in allowed:
-                raise self.doc.error((*path, key),
-                                     f"unknown key (expected one of: {', '.join(sorted(allowed))})")
-        for key in required:
-            if key not in value:
-                raise self.doc.error((*path, key), "required key is missing")
-        return value
-
-    def number(self, value: Any, path: KeyPath, unit: str, minimum: float | None = None,
-               exclusive: bool = False, maximum: float | None = None) -> float:
-        if isinstance(value, bool) or not isinstance(value, int | float) \
-                or not math.isfinite(value):
-            raise self.doc.error(path, f"expected a number in {unit}, got {value!r}")
-        if minimum is not None and (value <= minimum if exclusive else value < minimum):
-            word = "more than" if exclusive else "at least"
-            raise self.doc.error(path, f"expected {word} {minimum} {unit}, got {value!r}")
-        if maximum is not None and value > maximum:
-            raise self.doc.error(path, f"expected at most {maximum} {unit}, got {value!r}")
-        return float(value)
-
-    def vector(self, value: Any, path: KeyPath, length: int, unit: str) -> list[float]:
-        if not isinstance(value, list) or len(value) != length:
-            raise self.doc.error(path,
-                                 f"expected a list of {length} numbers ({unit}), got {value!r}")
-        return [self.number(v, (*path, i), unit) for i, v in enumerate(value)]
-
 
 def _defaults_of(section: Config) -> dict[str, Any]:
     return {name: p.value for name, p in section.items()}
@@ -124,9 +87,9 @@ def _defaults_of(section: Config) -> dict[str, Any]:
 def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
     config = config or load_config()
     defaults = world_defaults()
-    r = _Reader(doc)
+    r = Reader(doc)
     top = r.mapping(doc.data, (), {"version", "name", "robot", "garage", "obstacles", "room",
-                                   "sensors", "odometry", "seed"},
+                                   "sensors", "odometry", "seed", "faults"},
                     required=("version", "robot", "garage"))
     if top["version"] != FORMAT_VERSION or isinstance(top["version"], bool):
         raise doc.error(("version",), f"expected {FORMAT_VERSION}, got {top['version']!r}")
@@ -188,12 +151,13 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
 
     world = World(robot_pose=robot_pose, garage_pose=Pose2D(gx, gy, math.radians(gyaw)),
                   garage=shape, obstacles=tuple(obstacles), room=room, sensors=sensors,
-                  odometry=odometry, seed=seed, name=name, source=doc.source)
+                  odometry=odometry, seed=seed, name=name, source=doc.source,
+                  faults=parse_faults(r, top.get("faults", []), defaults.faults))
     _check_physical(world, doc, robot_radius)
     return world
 
 
-def _parse_obstacles(r: _Reader, items: Any, defaults: Config) -> list[Obstacle]:
+def _parse_obstacles(r: Reader, items: Any, defaults: Config) -> list[Obstacle]:
     if not isinstance(items, list):
         raise r.doc.error(("obstacles",), "expected a list of obstacles")
     out = []
@@ -218,7 +182,7 @@ def _parse_obstacles(r: _Reader, items: Any, defaults: Config) -> list[Obstacle]
     return out
 
 
-def _parse_room(r: _Reader, value: Any) -> Room:
+def _parse_room(r: Reader, value: Any) -> Room:
     room = r.mapping(value, ("room",), {"size", "centre"}, required=("size",))
     sx, sy = r.vector(room["size"], ("room", "size"), 2, "m")
     for i, v in enumerate((sx, sy)):
@@ -299,6 +263,8 @@ def world_to_dict(world: World) -> dict[str, Any]:
     data["odometry"] = {"scale_error": o.scale_error, "yaw_drift": o.yaw_drift}
     if world.seed is not None:
         data["seed"] = world.seed
+    if world.faults:
+        data["faults"] = [fault_to_dict(f) for f in world.faults]
     return data
 
 

@@ -55,3 +55,17 @@ def test_back_off_recovery_reverses_then_restarts_the_child(config):
     assert child.status == Status.RUNNING and h.command[1] != 0.0  # child again
     h.board.bumper.event(1, 1)  # second contact: no retries left
     assert h.tick() == Status.FAILURE
+
+
+def test_back_off_is_skipped_when_the_map_knows_something_behind(config):
+    from tests.harness import with_map
+
+    g, _ = guard(config, recovery="back_off", retries=1)
+    h = Harness(g, config, Pose2D(0, 0, 0))
+    with_map(h, [("red", -0.3, 0.0)])  # a cylinder just behind the robot
+    h.tick(2)
+    h.board.bumper.event(1, 1)
+    h.board.bumper.event(1, 0)
+    h.tick(5)
+    assert all(linear >= 0.0 for linear, _ in [*h.robot.commands, h.command])
+    assert h.pose.x >= -1e-9

@@ -94,7 +94,7 @@ def test_the_tick_log_records_statuses_and_blackboard_writes(config, tmp_path):
     assert len(lines) == result.data["ticks"]
     assert lines[0]["status"]["Franklin"] == "RUNNING"
     assert any("pose" in line["blackboard"] for line in lines)
-    assert any("Franklin/BumperGuard/Mission/WaitForButton" in line["status"] for line in lines)
+    assert any("Franklin/Mission/WaitForButton" in line["status"] for line in lines)
     assert all(set(line) == {"tick", "t", "cmd", "status", "blackboard"} for line in lines)
 
 

@@ -6,16 +6,22 @@ description: >
 root:
   Sequence:
     name: Franklin
-    memory: false
+    memory: false          # sense on every tick, then carry on with the mission
     children:
       - Localise
       - Perceive
-      - BumperGuard:
-          child:
-            Sequence:
-              name: Mission
-              children:
-                - WaitForButton
-                - include: subtrees/find_garage.yaml
-                - include: subtrees/reach_entrance.yaml
-                - include: subtrees/park.yaml
+      - Sequence:
+          name: Mission
+          children:
+            - WaitForButton
+            - BumperGuard:   # a press stops the base at once; then back off and start the
+                recovery: back_off   # phases again (they skip what is done), twice at most
+                child:
+                  EmergencyStop:     # nothing ahead in the cloud, and never driving blind
+                    child:
+                      Sequence:
+                        name: Phases
+                        children:
+                          - include: subtrees/find_garage.yaml
+                          - include: subtrees/reach_entrance.yaml
+                          - include: subtrees/park.yaml

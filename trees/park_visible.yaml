@@ -10,11 +10,17 @@ root:
     children:
       - Localise
       - Perceive
-      - BumperGuard:
-          child:
-            Sequence:
-              name: Mission
-              children:
-                - WaitForButton
-                - include: subtrees/reach_entrance.yaml
-                - include: subtrees/park.yaml
+      - Sequence:
+          name: Mission
+          children:
+            - WaitForButton
+            - BumperGuard:   # a press stops the base at once; then back off and start the
+                recovery: back_off   # phases again (they skip what is done), twice at most
+                child:
+                  EmergencyStop:     # nothing ahead in the cloud, and never driving blind
+                    child:
+                      Sequence:
+                        name: Phases
+                        children:
+                          - include: subtrees/reach_entrance.yaml
+                          - include: subtrees/park.yaml

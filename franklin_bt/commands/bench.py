@@ -20,6 +20,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     src.add_argument("--variant", type=int, choices=(1, 2, 3))
     b.add_argument("--count", type=int, default=None, help="with --variant: how many worlds")
     b.add_argument("--seed", type=int, default=None, help="with --variant: generator seed")
+    b.add_argument("--fault", default=None, help="with --variant: add one fault of this kind "
+                   "to every world (docs/world-faults.md), or `all`: each kind in turn")
     b.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
     b.add_argument("--out", type=Path, default=None, help="JSON of every run and the summary")
     b.add_argument("--plots", type=Path, default=None, help="folder for the PNG plots "
@@ -33,6 +35,19 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     t.add_argument("results", nargs="+", type=Path)
     t.add_argument("--readme", type=Path, default=None)
     t.set_defaults(handler=bench_table)
+
+
+def _fault_kinds(name: str | None) -> list[str | None]:
+    from franklin_bt.robot.faults import KINDS
+
+    if name is None:
+        return [None]
+    if name == "all":
+        return list(KINDS)
+    if name not in KINDS:
+        raise InputError("franklin bench", "--fault", f"expected all or one of "
+                         f"{', '.join(KINDS)}, got {name!r}")
+    return [name]
 
 
 def _world_files(paths: list[Path]) -> list[str]:
@@ -60,10 +75,15 @@ def bench(args: argparse.Namespace, config: Config) -> int:
         if args.count is None or args.seed is None or args.count < 1:
             raise InputError("franklin bench", "--count/--seed",
                              "--variant needs --count N (1 or more) and --seed S")
-        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i)
-                 for i in range(args.count)]
-        title = args.title or f"variant {args.variant}"
+        faults = _fault_kinds(args.fault)
+        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind)
+                 for kind in faults for i in range(args.count)]
+        title = args.title or f"variant {args.variant}" + (f" + {args.fault}" if args.fault
+                                                             else "")
     else:
+        if args.fault is not None:
+            raise InputError("franklin bench", "--fault", "only with --variant: a world file "
+                             "says its own faults")
         files = _world_files(args.worlds)
         for f in files:
             load_world(f, config)  # every world checked before anything runs
@@ -83,6 +103,13 @@ def bench(args: argparse.Namespace, config: Config) -> int:
     summary["title"] = title
     summary["tree"] = args.tree
     print(table(summary, f"{title} ({tree}, {jobs} jobs)"))
+    kinds = sorted({r["fault"] for r in runs if r.get("fault")})
+    if len(kinds) > 1:
+        summary["by_fault"] = {}
+        for kind in kinds:
+            part = summarise([r for r in runs if r.get("fault") == kind], 0.0, config)
+            summary["by_fault"][kind] = part
+            print(table(part, f"fault: {kind}"))
     if args.out:
         write(args.out, runs, summary)
         print(f"wrote {args.out}")

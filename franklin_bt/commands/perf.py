@@ -77,6 +77,9 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
     print(f"perception views:           {acc.views} (generated variant-3 worlds)")
     print(f"perception time median:     {statistics.median(acc.times_ms):.2f} ms per frame "
           "with its cloud  (target <= 10)")
+    stop = sorted(acc.stop_check_ms)
+    print(f"emergency stop check:       median {statistics.median(stop):.2f} ms, 90th pct "
+          f"{stop[int(0.9 * (len(stop) - 1))]:.2f} ms per frame at top speed  (target <= 2)")
     for band, target in (("<= 2 m", 0.03), ("2-3.5 m", 0.06)):
         errs = acc.errors[band]
         med = statistics.median(errs) * 100 if errs else float("nan")

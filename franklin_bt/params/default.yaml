@@ -38,6 +38,7 @@ simulator:
   parked_speed: {value: 0.01, unit: m/s, why: "below this the robot counts as stopped for the parked rule"}
   back_wall_tolerance: {value: 0.01, unit: m, why: "a light touch of the back wall is tolerated (task.md): the footprint may reach this far into it"}
   noise_bank_size: {value: 8, unit: frames, why: "pre-drawn depth-noise frames, cycled at random offsets: per-frame noise at the cost of a lookup"}
+  colour_noise: {value: 1.0, unit: levels, why: "per-frame sensor noise of the colour image (std, each pixel): no two real frames are equal, which is how a frozen camera is told apart"}
   light_azimuth: {value: 40.0, unit: deg, why: "direction the room light comes from; faces toward it are brightest"}
   ambient: {value: 0.72, unit: ratio, why: "share of brightness a face gets with its back to the light; real walls differ by about 25 %"}
 
@@ -196,7 +197,12 @@ behaviours:
   verify_turns: {value: 10, unit: count, why: "verify-entrance gives up after this many turns (write-up)"}
   back_off_distance: {value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}
   back_off_speed: {value: 0.08, unit: m/s, why: "bumper-guard recovery backs up this slowly"}
-  bumper_retries: {value: 0, unit: count, why: "recoveries the bumper guard may try before failing; 0: stop and fail at once, as task.md asks"}
+  bumper_retries: {value: 2, unit: count, why: "a press may be a glitch or a nudge (issue 7): the guard stops at once, backs off and restarts the phases, at most twice, then fails"}
+  back_up_distance: {value: 0.10, unit: m, why: "a failed approach reverses this far before looking round: room to turn, short because nothing behind is seen"}
+  look_around_step: {value: 60.0, unit: deg, why: "six looks make a full turn; the 54 deg view overlaps a little each time"}
+  find_time_limit: {value: 60.0, unit: s, why: "finding the garage: 18 looks of 20 deg with settling take about 40 s"}
+  reach_time_limit: {value: 150.0, unit: s, why: "one attempt at the entrance: the slowest hard-suite runs need about 100 s"}
+  park_time_limit: {value: 60.0, unit: s, why: "the last 0.5 m at the slow speed with alignment stops take about 20 s"}
   stopped_speed: {value: 0.005, unit: m/s, why: "Stop succeeds once the filtered speed is below this"}
 
 # The runner (franklin_bt/runner.py).
@@ -204,6 +210,20 @@ runner:
   tick_rate: {value: 10.0, unit: Hz, why: "the Kobuki wants a velocity command about every 0.1 s (task.md)"}
   time_limit: {value: 300.0, unit: s, why: "a mission still running after this much time fails (cli.md default)"}
   button_delay: {value: 0.5, unit: s, why: "in the simulator the start button is pressed this long after launch, once the tree is waiting for it"}
+
+# The emergency stop from the raw cloud (behaviours/emergency_stop.py).
+safety:
+  cloud_stride: {value: 4, unit: px, why: "every 4th row and column: a 5 cm cylinder at 1 m is still 8 samples wide, and the check costs a sixteenth"}
+  floor_clearance: {value: 0.04, unit: m, why: "points lower than this are floor: depth noise at 1.5 m is about 1 cm, and the Kobuki climbs 1.2 cm"}
+  top: {value: 0.40, unit: m, why: "points higher than the robot (0.385 m) cannot hit it"}
+  side_margin: {value: 0.02, unit: m, why: "the swept corridor is the robot's width plus this on each side"}
+  front_margin: {value: 0.04, unit: m, why: "stop with at least this between bumper and object"}
+  latency: {value: 0.2, unit: s, why: "a frame's age plus one tick plus the base's response, driven at full speed before braking starts"}
+  deceleration: {value: 1.0, unit: m/s^2, why: "the base's braking, as the velocity smoother's limit (robot.max_linear_accel)"}
+  min_points: {value: 12, unit: count, why: "fewer points in the corridor are noise or flying pixels at depth edges, not an object"}
+  garage_margin: {value: 0.05, unit: m, why: "points this close to the believed garage are its walls (the estimate is good to about 1 cm): parking drives toward them"}
+  freeze_stride: {value: 8, unit: px, why: "a repeated frame (a frozen camera) is found comparing every 8th row and column: 4800 pixels, never all equal in two real frames"}
+  camera_timeout: {value: 0.5, unit: s, why: "no new cloud for this long (15 frames at 30 Hz) and the robot is blind: it holds still"}
 
 # The lab robot (franklin run --robot turtlebot).
 lab:
@@ -224,4 +244,7 @@ recording:
 bench:
   lateral_tolerance: {value: 0.03, unit: m, why: "a parked run counts as well placed within this of the garage axis (issue 5 target)"}
   yaw_tolerance: {value: 5.0, unit: deg, why: "and within this of the garage heading"}
+  fault_window: {value: [3.0, 25.0], unit: s, why: "fault suite: a timed fault starts at a time drawn from this window, from the first search to the approach of the entrance (missions park after 20-60 s)"}
+  fault_obstacle_fraction: {value: [0.35, 0.65], unit: ratio, why: "fault suite: an appearing obstacle stands this far along the straight line from the start to the staging point"}
+  fault_obstacle_trigger: {value: 0.9, unit: m, why: "fault suite: it appears when the robot comes this close, inside the 1.2 m the camera sees it from"}
   trajectory_step: {value: 0.2, unit: s, why: "failed runs keep their trajectory at this spacing for the failure plot"}

@@ -19,3 +19,14 @@ sensors:
 odometry:
   scale_error: {value: 0.01, unit: ratio, why: "distance error; e is drawn once per run from [-scale_error, scale_error]"}
   yaw_drift: {value: 0.5, unit: deg/m, why: "heading error per metre driven, its sign drawn once per run"}
+# Fault injection (docs/world-faults.md): the defaults of each kind's settings.
+faults:
+  duration: {value: 2.0, unit: s, why: "how long a lasting fault lasts: twenty ticks, long enough to matter, short of a whole phase"}
+  depth_holes_fraction: {value: 0.5, unit: ratio, why: "half the cloud missing: a sunlit patch or an IR-absorbing surface on a real D435"}
+  lighting_brightness: {value: 0.6, unit: ratio, why: "a lamp switched off: the value channel drops by 40 %"}
+  odometry_slip_factor: {value: 1.3, unit: ratio, why: "wheels spinning on a smooth floor report 30 % more distance than driven"}
+  odometry_jump: {value: [0.05, 0.0, 3.0], unit: "m, m, deg", why: "a wheel-encoder glitch: the reading jumps 5 cm and 3 deg at once"}
+  push: {value: [0.0, 0.04, 5.0], unit: "m, m, deg", why: "a person nudging the robot 4 cm sideways and 5 deg round, in the robot's frame"}
+  obstacle_ahead: {value: 0.6, unit: m, why: "a cylinder placed this far in front of the robot's centre, inside the stopping distance of careless driving"}
+  bumper: {value: 1, unit: index, why: "the centre bumper glitches"}
+  bumper_duration: {value: 0.1, unit: s, why: "a glitch is a short press"}

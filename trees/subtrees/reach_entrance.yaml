@@ -2,19 +2,30 @@ version: 1
 name: reach_entrance
 description: >
   Phase 3. Once the gate is known, drive around obstacles to the staging point in front
-  of the entrance and check the gate is where the map says. Retried as a whole.
+  of the entrance and check the gate is where the map says. An attempt that fails or
+  runs out of time is followed by a recovery (back up, look all round: the map and the
+  garage estimate are refreshed), then tried again, `recoveries` times at most.
 parameters:
-  attempts: 3
+  recoveries: 2
 root:
-  Retry:
+  Recovery:
     name: Reach the entrance
-    num_failures: $attempts
-    child:
-      Sequence:
-        name: To the entrance
-        children:
-          - include: see_the_gate.yaml
-          - GateKnown              # two pillars seen is not enough: they must form the gate
-          - SetApproachGoal
-          - GoToGoal
-          - VerifyEntrance
+    retries: $recoveries
+    children:
+      - Timeout:
+          name: One attempt
+          duration: config:behaviours.reach_time_limit
+          child:
+            Sequence:
+              name: To the entrance
+              children:
+                - include: see_the_gate.yaml
+                - GateKnown              # two pillars seen is not enough: they must form the gate
+                - SetApproachGoal
+                - GoToGoal
+                - VerifyEntrance
+      - Sequence:
+          name: Back up and look around
+          children:
+            - BackUp
+            - LookAround

@@ -1,0 +1,73 @@
+"""The emergency stop from the cloud: nothing drives into what the camera sees ahead, and
+nothing drives blind."""
+
+from __future__ import annotations
+
+import py_trees
+from franklin_bt.behaviours.base import read_or
+from franklin_bt.robot.camera_model import CameraModel
+from py_trees.common import Access
+
+from franklin_bt.danger_zone import DangerZone
+from franklin_bt.registry import register
+
+
+@register
+class EmergencyStop(py_trees.decorators.Decorator):
+    """After its child's tick, checks the newest cloud for anything inside the corridor the
+    robot would sweep before it can stop at the commanded speed (`DangerZone`), the walls
+    of the believed garage aside (parking drives toward them). If so, the
+    forward command is cancelled (turning in place stays allowed: a disc sweeps nothing new
+    turning), and the spot goes into the map as a hazard, so the child's next plan goes
+    round it. With no fresh frame for `safety.camera_timeout` the robot holds still.
+    The child's status passes through: the guard only vetoes motion."""
+
+    KIND = "decorator"
+    PARAMS = ()
+    READS = ("pose", "velocity", "detections_time", "map", "garage")
+
+    def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
+                 params: dict | None = None) -> None:
+        super().__init__(name=name, child=child)
+        self.bb = self.attach_blackboard_client(name=name)
+        for key in self.READS:
+            self.bb.register_key(key=key, access=Access.READ)
+        self.bb.register_key(key="cmd_vel", access=Access.WRITE)
+        self.stops = 0
+        self.blind_ticks = 0
+
+    def setup(self, **kwargs) -> None:
+        self.robot = kwargs["robot"]
+        self.clock = kwargs["clock"]
+        config = kwargs["config"]
+        self.timeout = config.safety.camera_timeout
+        camera = CameraModel.from_config(config, self.robot.get_rgb_K())
+        self.zone = DangerZone(config, camera)
+
+    def update(self):
+        linear, angular = read_or(self.bb, "cmd_vel", (0.0, 0.0))
+        if (linear, angular) == (0.0, 0.0):
+            return self.decorated.status
+        frame_time = read_or(self.bb, "detections_time")
+        if frame_time is None or self.clock.now() - frame_time > self.timeout:
+            self.bb.cmd_vel = (0.0, 0.0)
+            self.blind_ticks += 1
+            self.feedback_message = "no fresh camera frame: holding still"
+            return self.decorated.status
+        if linear <= 0.0:
+            return self.decorated.status
+        measured = read_or(self.bb, "velocity", (0.0, 0.0))[0]
+        pose, world_map = read_or(self.bb, "pose"), read_or(self.bb, "map")
+        garage = read_or(self.bb, "garage")
+        known_garage = None
+        if garage is not None and pose is not None and world_map is not None:
+            known_garage = (garage.pose.relative_to(pose), world_map.garage_shape)
+        danger = self.zone.check(self.robot.get_point_cloud(), max(linear, measured),
+                                 known_garage)
+        if danger is not None:
+            self.bb.cmd_vel = (0.0, angular)
+            self.stops += 1
+            self.feedback_message = f"something {danger.gap:.2f} m ahead: stopped"
+            if pose is not None and world_map is not None:
+                world_map.add_hazard(*pose.transform(danger.x, danger.y))
+        return self.decorated.status

@@ -1,0 +1,107 @@
+"""The emergency stop from the raw cloud: the corridor check, and the decorator stopping a
+robot that drives straight at a cylinder, whatever the map says."""
+
+from __future__ import annotations
+
+import py_trees
+import pytest
+from franklin_bt.behaviours.base import FranklinBehaviour
+from franklin_bt.behaviours.emergency_stop import EmergencyStop
+from franklin_bt.behaviours.sensing import Localise, Perceive
+from franklin_bt.robot.camera_model import CameraModel
+from py_trees.common import Status
+
+from franklin_bt import blackboard
+from franklin_bt.danger_zone import DangerZone
+from franklin_bt.garage_model import default_shape
+from franklin_bt.geometry import Pose2D
+from tests.conftest import NOISELESS
+
+
+def scene(make_sim, obstacle_at=None, garage="[3.0, 2.5, 180]"):
+    text = f"version: 1\nrobot: {{pose: [0, 0, 0]}}\ngarage: {{pose: {garage}}}\n"
+    if obstacle_at:
+        text += f"obstacles:\n  - {{position: {list(obstacle_at)}, colour: blue}}\n"
+    sim = make_sim(text + NOISELESS)
+    sim.advance(0.1)
+    return sim
+
+
+@pytest.fixture
+def zone(config):
+    return DangerZone(config, CameraModel.from_config(config))
+
+
+def test_something_inside_the_stopping_distance_is_danger(make_sim, zone):
+    sim = scene(make_sim, (0.45, 0.0))
+    danger = zone.check(sim.get_point_cloud(), 0.5)
+    assert danger is not None
+    surface_gap = 0.45 - 0.0265 - 0.177
+    assert danger.gap == pytest.approx(surface_gap, abs=0.02)
+    assert zone.check(sim.get_point_cloud(), 0.05) is None  # crawling, it stops in time
+    assert zone.check(sim.get_point_cloud(), 0.0) is None
+
+
+def test_floor_and_things_beside_the_corridor_are_not_danger(make_sim, zone):
+    assert zone.check(scene(make_sim).get_point_cloud(), 0.7) is None
+    assert zone.check(scene(make_sim, (0.5, 0.3)).get_point_cloud(), 0.7) is None
+
+
+def test_the_known_garage_is_not_danger(make_sim, zone, config):
+    sim = scene(make_sim, garage="[0.6, 0.0, 0]")  # its back wall 0.35 m ahead
+    cloud = sim.get_point_cloud()
+    assert zone.check(cloud, 0.5) is not None
+    believed = Pose2D(0.6, 0.0, 0.0)  # the robot is at the origin: robot frame = world
+    assert zone.check(cloud, 0.5, (believed, default_shape())) is None
+
+
+class DriveOn(FranklinBehaviour):
+    """Drives straight at a fixed speed, blind to everything (a broken planner)."""
+
+    WRITES = ("cmd_vel",)
+
+    def update(self) -> Status:
+        self.drive(0.3, 0.0)
+        return Status.RUNNING
+
+
+def drive_at(make_sim, config, faults=""):
+    sim = make_sim("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3.0, 2.5, 180]}\n"
+                   "obstacles:\n  - {position: [1.2, 0.0], colour: red}\n" + NOISELESS + faults)
+    blackboard.reset()
+    guard = EmergencyStop("EmergencyStop", DriveOn("DriveOn"))
+    root = py_trees.composites.Sequence("Franklin", memory=False,
+                                        children=[Localise("Localise"), Perceive("Perceive"),
+                                                  guard])
+    tree = py_trees.trees.BehaviourTree(root)
+    tree.setup(robot=sim, clock=sim.clock, config=config)
+    board = py_trees.blackboard.Client(name="test")
+    for key in ("cmd_vel", "map"):
+        board.register_key(key=key, access=py_trees.common.Access.WRITE)
+    trail = []
+    for _ in range(80):
+        board.cmd_vel = (0.0, 0.0)
+        tree.tick()
+        sim.cmd_velocity(*board.cmd_vel)
+        sim.advance(0.1)
+        trail.append((sim.time, sim.pose.x))
+    return sim, guard, board, trail
+
+
+def test_the_robot_stops_short_of_a_cylinder_and_maps_it(make_sim, config):
+    sim, guard, board, _ = drive_at(make_sim, config)
+    assert sim.contacts == []
+    assert guard.stops > 0
+    gap = 1.2 - 0.0265 - config.robot.radius - sim.pose.x
+    assert 0.0 < gap < 0.2
+    hazards = [lm for lm in board.map.obstacles if lm.colour == "hazard"]
+    assert hazards and min(abs(lm.x - 1.17) for lm in hazards) < 0.06
+
+
+def test_without_fresh_frames_the_robot_holds_still(make_sim, config):
+    _, guard, _, trail = drive_at(make_sim, config, "faults:\n  - {kind: camera_drop, "
+                                    "at: 1.0, duration: 2.0}\n")
+    x_at = dict((round(t, 1), x) for t, x in trail)
+    assert x_at[2.9] - x_at[1.6] < 0.01  # blind from 1.5 s (0.5 s without a frame) to 3 s
+    assert x_at[3.6] > x_at[2.9] + 0.05  # and on again once frames come back
+    assert guard.blind_ticks > 10
