@@ -7,6 +7,7 @@ same names. Lookups are attribute-style: `config.robot.radius`.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -159,6 +160,21 @@ def _apply_overrides(params: dict[str, Any], doc: YamlDocument) -> None:
         walk(doc.data, params, ())
 
 
+@functools.cache
+def _parsed_package_file(name: str) -> dict[str, Any]:
+    return _parse_defaults(_packaged(name))
+
+
+def _packaged_defaults(name: str) -> dict[str, Any]:
+    """A fresh copy of a packaged file's parameters: read and checked once per process,
+    since every world file and command needs them. Parameters are frozen, so copying the
+    sections is enough for overrides not to leak between configs."""
+    def copy(node: dict[str, Any]) -> dict[str, Any]:
+        return {k: copy(v) if isinstance(v, dict) else v for k, v in node.items()}
+
+    return copy(_parsed_package_file(name))
+
+
 def _packaged(name: str) -> YamlDocument:
     text = resources.files("franklin_bt.params").joinpath(name).read_text(encoding="utf-8")
     return load_yaml_text(text, f"franklin_bt/params/{name}")
@@ -166,7 +182,7 @@ def _packaged(name: str) -> YamlDocument:
 
 def load_config(path: str | Path | None = None) -> Config:
     """The default parameters, with a user file's values laid over them."""
-    params = _parse_defaults(_packaged("default.yaml"))
+    params = _packaged_defaults("default.yaml")
     if path is not None:
         _apply_overrides(params, load_yaml_file(path))
     return Config(params)
@@ -174,7 +190,7 @@ def load_config(path: str | Path | None = None) -> Config:
 
 def world_defaults() -> Config:
     """The world format's own defaults (not user-configurable)."""
-    return Config(_parse_defaults(_packaged("world_defaults.yaml")))
+    return Config(_packaged_defaults("world_defaults.yaml"))
 
 
 def describe(config: Config) -> str:

@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass, field
 
 import cv2
+import numba
 import numpy as np
 
 from franklin_bt.config import Config
@@ -91,9 +92,7 @@ class Perception:
         when each channel is in the band's range; a lookup per channel gives the bands
         holding that channel's value (one bit each), and the AND of the three the bands
         holding the pixel."""
-        per_channel = cv2.LUT(hsv, self._band_lut)
-        return cv2.bitwise_and(cv2.bitwise_and(per_channel[..., 0], per_channel[..., 1]),
-                               per_channel[..., 2])
+        return _band_bits(hsv, self._band_lut)
 
     def mask(self, bits: np.ndarray, colour: str) -> np.ndarray:
         """Non-zero where the pixel is in one of the colour's bands."""
@@ -233,7 +232,7 @@ class Perception:
 
 
 def _band_tables(bands_by_colour: dict[str, list]) -> tuple[np.ndarray, dict[str, int]]:
-    """The per-channel lookup (1, 256, 3) of band bits, and each colour's bits."""
+    """The per-channel lookup (256, 3) of band bits, and each colour's bits."""
     lut = np.zeros((256, 3), dtype=np.uint8)
     colour_bits: dict[str, int] = {}
     bit = 0
@@ -248,4 +247,14 @@ def _band_tables(bands_by_colour: dict[str, list]) -> tuple[np.ndarray, dict[str
                 lut[lower[channel]:upper[channel] + 1, channel] |= 1 << bit
             colour_bits[colour] |= 1 << bit
             bit += 1
-    return lut.reshape(1, 256, 3), colour_bits
+    return lut, colour_bits
+
+
+@numba.njit(cache=True, nogil=True)
+def _band_bits(hsv: np.ndarray, lut: np.ndarray) -> np.ndarray:  # pragma: no cover
+    h, w = hsv.shape[:2]
+    out = np.empty((h, w), dtype=np.uint8)
+    for v in range(h):
+        for u in range(w):
+            out[v, u] = lut[hsv[v, u, 0], 0] & lut[hsv[v, u, 1], 1] & lut[hsv[v, u, 2], 2]
+    return out

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from statistics import NormalDist
 
 import cv2
 import numba
@@ -108,7 +109,7 @@ def _texture(config: Config, material: str, shape: tuple[int, int], scale: float
     std = np.array(getattr(colours, material + "_std"), dtype=np.float32) * scale
     channels = []
     for k in range(3):
-        white = rng.standard_normal(shape).astype(np.float32)
+        white = rng.standard_normal(shape, dtype=np.float32)
         blotch = cv2.GaussianBlur(white, (0, 0), 3.0)
         blotch /= blotch.std() + 1e-6
         noise = 0.7 * blotch + 0.7 * white  # paint blotches plus grain, unit variance
@@ -120,6 +121,21 @@ def _texture(config: Config, material: str, shape: tuple[int, int], scale: float
     return cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR)
 
 
+def _grain_bank(n: int, shape: tuple[int, ...], std: float, rng) -> list:
+    """Rounded Gaussian grain, as its parts above and below zero (uint8 each, added with
+    saturation by OpenCV). Drawn as random bytes through the normal's inverse CDF: a
+    tenth of the cost of drawing seven million normals."""
+    quantiles = (np.arange(256) + 0.5) / 256
+    table = np.rint(np.array([NormalDist(0.0, std).inv_cdf(q) for q in quantiles]))
+    plus = np.clip(table, 0, 255).astype(np.uint8)
+    minus = np.clip(-table, 0, 255).astype(np.uint8)
+    out = []
+    for _ in range(n):
+        codes = rng.integers(0, 256, size=shape, dtype=np.uint8)
+        out.append((plus[codes], minus[codes]))
+    return out
+
+
 class Renderer:
     """Renders the frames of one world; textures and noise are drawn once, from the seed."""
 
@@ -129,6 +145,7 @@ class Renderer:
         self.seed = seed
         cam = self.camera
         xn, yn = cam.normalised_columns(), cam.normalised_rows()
+        self.xn, self.yn = xn, yn
         s, c = math.sin(cam.pitch), math.cos(cam.pitch)
         # Ray components in the camera's level frame: forward(v), left(u), up(v).
         self.ray_fwd = (c - s * yn).astype(_FLOAT)
@@ -146,25 +163,34 @@ class Renderer:
         shape = (cam.height, cam.width)
         rng = np.random.default_rng([seed, 1])
         sensors = world.sensors
-        scale = sensors.colour_jitter / config.colours.texture_reference_jitter
-        self.textures = np.stack([_texture(config, m, shape, scale, sensors.brightness, rng)
-                                  for m in MATERIALS])
+        self._config = config
+        self._texture_scale = sensors.colour_jitter / config.colours.texture_reference_jitter
+        # Painted on first use (a world has few of the materials): each from its own random
+        # stream, so which are used does not change the others.
+        self.textures = np.zeros((len(MATERIALS), *shape, 3), dtype=np.uint8)
+        self._painted: set[str] = set()
         sim = config.simulator
         azimuth = math.radians(sim.light_azimuth)
         self.light = (math.cos(azimuth), math.sin(azimuth))
         self.ambient = sim.ambient
         self.noise_bank = self._noise_bank(int(sim.noise_bank_size), shape, sensors, rng)
         # Sensor noise of the colour image: no two real frames are the same pixel for pixel.
-        grain = np.rint(rng.standard_normal((int(sim.noise_bank_size), *shape, 3))
-                        * sim.colour_noise)
-        # Kept as the parts above and below zero, each added with saturation by OpenCV.
-        self.colour_noise_bank = [(np.clip(g, 0, 255).astype(np.uint8),
-                                   np.clip(-g, 0, 255).astype(np.uint8)) for g in grain]
+        self.colour_noise_bank = _grain_bank(int(sim.noise_bank_size), (*shape, 3),
+                                             sim.colour_noise, rng)
         self.set_world(world)
 
     def set_world(self, world: World) -> None:
         """The objects to draw (a fault may add one mid-run); textures and noise stay."""
         self.world = world
+        used = {"floor", "background", "yellow", "violet", *(o.colour for o in world.obstacles)}
+        if world.room is not None:
+            used.add("room_wall")
+        for material in used - self._painted:
+            k = MATERIALS.index(material)
+            self.textures[k] = _texture(self._config, material, self.textures.shape[1:3],
+                                        self._texture_scale, world.sensors.brightness,
+                                        np.random.default_rng([self.seed, 1, k]))
+            self._painted.add(material)
         self._prisms = self._build_prisms()
         self._face_gains = {id(p): self._box_face_gains(p[1]) for p in self._prisms
                             if p[0] == "box"}
@@ -174,7 +200,7 @@ class Renderer:
     @staticmethod
     def _noise_bank(n: int, shape: tuple[int, int], sensors, rng) -> np.ndarray:
         """Unit depth noise already scaled by the sensor's std at 1 m, NaN at dropouts."""
-        bank = rng.standard_normal((n, *shape)).astype(_FLOAT) * _FLOAT(sensors.depth_noise)
+        bank = rng.standard_normal((n, *shape), dtype=_FLOAT) * _FLOAT(sensors.depth_noise)
         bank[rng.random((n, *shape)) < sensors.depth_dropout] = np.nan
         return bank
 
@@ -209,18 +235,23 @@ class Renderer:
         boxes, cylinders = self._scene_rows(ox, oy, cam.mount_z, pose.yaw)
         bgr = np.empty((cam.height, cam.width, 3), dtype=np.uint8)
         depth = np.empty((cam.height, cam.width), dtype=_FLOAT)
+        shift = self.world.sensors.registration_shift
+        planes = np.empty((3, cam.height, cam.width), dtype=_FLOAT)  # the cloud, x y z
+        for plane in planes:
+            _fill_border(plane, _overlap(cam.height, shift[1])[1], _overlap(cam.width, shift[0])[1])
         pick = np.random.default_rng([self.seed, 2, index]).integers(len(self.noise_bank), size=2)
-        noise, colour_noise = self.noise_bank[pick[0]], self.colour_noise_bank[pick[1]]
+        noise, (brighter, darker) = self.noise_bank[pick[0]], self.colour_noise_bank[pick[1]]
         _raycast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
                  self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
                  boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
                  self.textures, noise, float(self.world.sensors.depth_max), bgr, depth)
-        brighter, darker = colour_noise
-        cv2.add(bgr, brighter, dst=bgr)  # saturating, as a sensor's counts are
+        _cloud_planes(depth, self.xn, self.yn, shift[0], shift[1], planes)
+        cv2.add(bgr, brighter, dst=bgr)  # the sensor's grain, saturating as its counts do
         cv2.subtract(bgr, darker, dst=bgr)
-        bgr.flags.writeable = False
-        depth.flags.writeable = False
-        return Frame(index, time, bgr, depth, cam, self.world.sensors.registration_shift)
+        cloud = np.moveaxis(planes, 0, -1)
+        for array in (bgr, depth, cloud):
+            array.flags.writeable = False
+        return Frame(index, time, bgr, depth, cam, shift, cloud)
 
     def _room_planes(self, ox: float, oy: float, yaw: float) -> np.ndarray:
         """Each room wall as (a, b): its inverse depth along a ray is a*fwd + b*left, since
@@ -430,3 +461,19 @@ def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth
                 lam = nx * light_x + ny * light_y
                 gain[v, u] = int(255.0 * (ambient + (1.0 - ambient) * (0.5 + 0.5 * lam)))
                 material[v, u] = int(c[10])
+
+
+@numba.njit(**_JIT)
+def _cloud_planes(depth, xn, yn, du, dv, planes):  # pragma: no cover - compiled
+    """The organised cloud from the depth image: the point behind colour pixel (u, v) sits
+    at (u + du, v + dv), offset by the registration shift."""
+    h, w = depth.shape
+    u0, u1 = max(0, -du), min(w, w - du)
+    for v in range(max(0, -dv), min(h, h - dv)):
+        x_row, y_row, z_row = planes[0, v + dv], planes[1, v + dv], planes[2, v + dv]
+        d_row, y_factor = depth[v], yn[v]
+        for u in range(u0, u1):
+            z = d_row[u]
+            x_row[u + du] = z * xn[u]
+            y_row[u + du] = z * y_factor
+            z_row[u + du] = z

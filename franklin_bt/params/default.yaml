@@ -6,14 +6,14 @@
 # Unknown names and values of the wrong kind are refused with the file, key and line.
 
 robot:
-  radius: {value: 0.177, unit: m, why: "Kobuki base disc (task.md)"}
-  height: {value: 0.385, unit: m, why: "TurtleBot 2 with the camera plate (task.md)"}
-  max_linear_speed: {value: 0.7, unit: m/s, why: "Kobuki hardware top speed (task.md)"}
-  max_angular_speed: {value: 3.14159, unit: rad/s, why: "Kobuki top turn rate, 180 deg/s (task.md)"}
-  max_linear_accel: {value: 1.0, unit: m/s^2, why: "TurtleBot velocity smoother default (task.md)"}
-  max_angular_accel: {value: 2.0, unit: rad/s^2, why: "TurtleBot velocity smoother default (task.md)"}
-  command_timeout: {value: 0.5, unit: s, why: "the Kobuki stops when no velocity command arrives for this long"}
-  odometry_rate: {value: 50.0, unit: Hz, why: "Kobuki driver publishes odometry at 50 Hz"}
+  radius: {min: 0.05, max: 0.5, value: 0.177, unit: m, why: "Kobuki base disc (task.md)"}
+  height: {min: 0.05, max: 2.0, value: 0.385, unit: m, why: "TurtleBot 2 with the camera plate (task.md)"}
+  max_linear_speed: {min: 0.01, max: 0.7, value: 0.7, unit: m/s, why: "Kobuki hardware top speed (task.md)"}
+  max_angular_speed: {min: 0.1, max: 3.14159, value: 3.14159, unit: rad/s, why: "Kobuki top turn rate, 180 deg/s (task.md)"}
+  max_linear_accel: {min: 0.05, max: 5.0, value: 1.0, unit: m/s^2, why: "TurtleBot velocity smoother default (task.md)"}
+  max_angular_accel: {min: 0.1, max: 10.0, value: 2.0, unit: rad/s^2, why: "TurtleBot velocity smoother default (task.md)"}
+  command_timeout: {min: 0.05, max: 5.0, value: 0.5, unit: s, why: "the Kobuki stops when no velocity command arrives for this long"}
+  odometry_rate: {min: 1.0, max: 1000.0, value: 50.0, unit: Hz, why: "Kobuki driver publishes odometry at 50 Hz"}
   bumper_arc: {value: 180.0, unit: deg, why: "Kobuki bumpers cover the front half of the disc; contacts behind press nothing"}
   bumper_centre_arc: {value: 60.0, unit: deg, why: "the centre bumper covers +-30 deg around the heading"}
 
@@ -124,19 +124,19 @@ control:
   subgoal_step: {value: 7, unit: points, why: "every 7th path point is a sub-goal (write-up)"}
   switch_radius: {value: 0.07, unit: m, why: "a sub-goal within this distance is passed to the next (write-up)"}
   goal_tolerance: {value: 0.01, unit: m, why: "the last point counts as reached within this distance (write-up)"}
-  cruise_speed: {value: 0.2, unit: m/s, why: "default travel speed: four times the write-up's 0.05, still stops within 2 cm"}
-  fast_speed: {value: 0.35, unit: m/s, why: "on straight clear stretches; at most 0.5, the lab library's named maximum"}
-  final_speed: {value: 0.05, unit: m/s, why: "slow final approach into the garage, where clearance is 6 cm a side"}
-  approach_speed: {value: 0.12, unit: m/s, why: "along the garage axis before the slow zone: a stop within 1 cm at the 1 m/s^2 smoother"}
+  cruise_speed: {min: 0.01, max: 0.7, value: 0.2, unit: m/s, why: "default travel speed: four times the write-up's 0.05, still stops within 2 cm"}
+  fast_speed: {min: 0.01, max: 0.7, value: 0.35, unit: m/s, why: "on straight clear stretches; at most 0.5, the lab library's named maximum"}
+  final_speed: {min: 0.01, max: 0.7, value: 0.05, unit: m/s, why: "slow final approach into the garage, where clearance is 6 cm a side"}
+  approach_speed: {min: 0.01, max: 0.7, value: 0.12, unit: m/s, why: "along the garage axis before the slow zone: a stop within 1 cm at the 1 m/s^2 smoother"}
   straight_lookahead: {value: 0.6, unit: m, why: "path length checked for straightness before speeding up"}
   straight_tolerance: {value: 0.02, unit: m, why: "a path that strays less than this from its chord counts as straight"}
-  decel: {value: 0.5, unit: m/s^2, why: "speed is capped by sqrt(2 a d) to the goal, so the robot arrives slowly"}
-  min_speed: {value: 0.03, unit: m/s, why: "never crawl slower than this before the goal: the base ignores tinier commands"}
+  decel: {min: 0.01, max: 5.0, value: 0.5, unit: m/s^2, why: "speed is capped by sqrt(2 a d) to the goal, so the robot arrives slowly"}
+  min_speed: {min: 0.0, max: 0.7, value: 0.03, unit: m/s, why: "never crawl slower than this before the goal: the base ignores tinier commands"}
   turn_first: {value: 60.0, unit: deg, why: "with a larger heading error the robot turns in place before driving"}
   max_turn_rate: {value: 1.2, unit: rad/s, why: "turn-rate cap while following: sharp enough for sub-goals, gentle on the camera"}
   turn_p: {value: 2.5, unit: 1/s, why: "turn-in-place gain"}
   turn_min_rate: {value: 0.15, unit: rad/s, why: "turning slower than this stalls the Kobuki"}
-  turn_max_rate: {value: 1.5, unit: rad/s, why: "turn-in-place speed limit, a third below the base's maximum to keep frames sharp"}
+  turn_max_rate: {min: 0.05, max: 3.14159, value: 1.5, unit: rad/s, why: "turn-in-place speed limit, a third below the base's maximum to keep frames sharp"}
   turn_tolerance: {value: 1.5, unit: deg, why: "heading error accepted at the end of a turn"}
 
 # The mission's map (franklin_bt/mapping.py): landmarks in the odometry frame, rasterised.
@@ -195,50 +195,50 @@ behaviours:
   max_fruitless_plans: {value: 5, unit: count, why: "paths in a row that end short of the goal before GoToGoal fails: no loop is unbounded"}
   verify_turn: {value: 30.0, unit: deg, why: "verify-entrance turn when no pillar is in view (write-up)"}
   verify_turns: {value: 10, unit: count, why: "verify-entrance gives up after this many turns (write-up)"}
-  back_off_distance: {value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}
-  back_off_speed: {value: 0.08, unit: m/s, why: "bumper-guard recovery backs up this slowly"}
-  bumper_retries: {value: 2, unit: count, why: "a press may be a glitch or a nudge (issue 7): the guard stops at once, backs off and restarts the phases, at most twice, then fails"}
-  back_up_distance: {value: 0.10, unit: m, why: "a failed approach reverses this far before looking round: room to turn, short because nothing behind is seen"}
+  back_off_distance: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}
+  back_off_speed: {min: 0.01, max: 0.3, value: 0.08, unit: m/s, why: "bumper-guard recovery backs up this slowly"}
+  bumper_retries: {min: 0, max: 10, value: 2, unit: count, why: "a press may be a glitch or a nudge (issue 7): the guard stops at once, backs off and restarts the phases, at most twice, then fails"}
+  back_up_distance: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "a failed approach reverses this far before looking round: room to turn, short because nothing behind is seen"}
   look_around_step: {value: 60.0, unit: deg, why: "six looks make a full turn; the 54 deg view overlaps a little each time"}
-  find_time_limit: {value: 60.0, unit: s, why: "finding the garage: 18 looks of 20 deg with settling take about 40 s"}
-  reach_time_limit: {value: 150.0, unit: s, why: "one attempt at the entrance: the slowest hard-suite runs need about 100 s"}
-  park_time_limit: {value: 60.0, unit: s, why: "the last 0.5 m at the slow speed with alignment stops take about 20 s"}
+  find_time_limit: {min: 1.0, max: 3600.0, value: 60.0, unit: s, why: "finding the garage: 18 looks of 20 deg with settling take about 40 s"}
+  reach_time_limit: {min: 1.0, max: 3600.0, value: 150.0, unit: s, why: "one attempt at the entrance: the slowest hard-suite runs need about 100 s"}
+  park_time_limit: {min: 1.0, max: 3600.0, value: 60.0, unit: s, why: "the last 0.5 m at the slow speed with alignment stops take about 20 s"}
   stopped_speed: {value: 0.005, unit: m/s, why: "Stop succeeds once the filtered speed is below this"}
 
 # The runner (franklin_bt/runner.py).
 runner:
-  tick_rate: {value: 10.0, unit: Hz, why: "the Kobuki wants a velocity command about every 0.1 s (task.md)"}
-  time_limit: {value: 300.0, unit: s, why: "a mission still running after this much time fails (cli.md default)"}
-  button_delay: {value: 0.5, unit: s, why: "in the simulator the start button is pressed this long after launch, once the tree is waiting for it"}
+  tick_rate: {min: 1.0, max: 100.0, value: 10.0, unit: Hz, why: "the Kobuki wants a velocity command about every 0.1 s (task.md)"}
+  time_limit: {min: 0.1, max: 86400.0, value: 300.0, unit: s, why: "a mission still running after this much time fails (cli.md default)"}
+  button_delay: {min: 0.0, max: 60.0, value: 0.5, unit: s, why: "in the simulator the start button is pressed this long after launch, once the tree is waiting for it"}
 
 # The emergency stop from the raw cloud (behaviours/emergency_stop.py).
 safety:
-  cloud_stride: {value: 4, unit: px, why: "every 4th row and column: a 5 cm cylinder at 1 m is still 8 samples wide, and the check costs a sixteenth"}
-  floor_clearance: {value: 0.04, unit: m, why: "points lower than this are floor: depth noise at 1.5 m is about 1 cm, and the Kobuki climbs 1.2 cm"}
-  top: {value: 0.40, unit: m, why: "points higher than the robot (0.385 m) cannot hit it"}
-  side_margin: {value: 0.02, unit: m, why: "the swept corridor is the robot's width plus this on each side"}
-  front_margin: {value: 0.04, unit: m, why: "stop with at least this between bumper and object"}
-  latency: {value: 0.2, unit: s, why: "a frame's age plus one tick plus the base's response, driven at full speed before braking starts"}
-  deceleration: {value: 1.0, unit: m/s^2, why: "the base's braking, as the velocity smoother's limit (robot.max_linear_accel)"}
-  min_points: {value: 12, unit: count, why: "fewer points in the corridor are noise or flying pixels at depth edges, not an object"}
-  garage_margin: {value: 0.05, unit: m, why: "points this close to the believed garage are its walls (the estimate is good to about 1 cm): parking drives toward them"}
-  freeze_stride: {value: 8, unit: px, why: "a repeated frame (a frozen camera) is found comparing every 8th row and column: 4800 pixels, never all equal in two real frames"}
-  camera_timeout: {value: 0.5, unit: s, why: "no new cloud for this long (15 frames at 30 Hz) and the robot is blind: it holds still"}
+  cloud_stride: {min: 1, max: 16, value: 4, unit: px, why: "every 4th row and column: a 5 cm cylinder at 1 m is still 8 samples wide, and the check costs a sixteenth"}
+  floor_clearance: {min: 0.0, max: 0.3, value: 0.04, unit: m, why: "points lower than this are floor: depth noise at 1.5 m is about 1 cm, and the Kobuki climbs 1.2 cm"}
+  top: {min: 0.05, max: 3.0, value: 0.40, unit: m, why: "points higher than the robot (0.385 m) cannot hit it"}
+  side_margin: {min: 0.0, max: 0.5, value: 0.02, unit: m, why: "the swept corridor is the robot's width plus this on each side"}
+  front_margin: {min: 0.0, max: 1.0, value: 0.04, unit: m, why: "stop with at least this between bumper and object"}
+  latency: {min: 0.0, max: 2.0, value: 0.2, unit: s, why: "a frame's age plus one tick plus the base's response, driven at full speed before braking starts"}
+  deceleration: {min: 0.05, max: 10.0, value: 1.0, unit: m/s^2, why: "the base's braking, as the velocity smoother's limit (robot.max_linear_accel)"}
+  min_points: {min: 1, max: 10000, value: 12, unit: count, why: "fewer points in the corridor are noise or flying pixels at depth edges, not an object"}
+  garage_margin: {min: 0.0, max: 0.5, value: 0.05, unit: m, why: "points this close to the believed garage are its walls (the estimate is good to about 1 cm): parking drives toward them"}
+  freeze_stride: {min: 1, max: 64, value: 8, unit: px, why: "a repeated frame (a frozen camera) is found comparing every 8th row and column: 4800 pixels, never all equal in two real frames"}
+  camera_timeout: {min: 0.05, max: 10.0, value: 0.5, unit: s, why: "no new cloud for this long (15 frames at 30 Hz) and the robot is blind: it holds still"}
 
 # The lab robot (franklin run --robot turtlebot).
 lab:
-  watchdog_late: {value: 0.3, unit: s, why: "a tick later than its period by this much stops the base (issue 6): the tree is no longer in control"}
-  watchdog_poll: {value: 0.02, unit: s, why: "how often the watchdog checks; a small share of its 0.3 s allowance"}
-  stop_repeats: {value: 3, unit: count, why: "zero velocities sent on a stop, so one lost message cannot leave the base driving"}
-  startup_timeout: {value: 10.0, unit: s, why: "waiting longer than this for the first odometry and camera messages means the driver is not running"}
+  watchdog_late: {min: 0.05, max: 2.0, value: 0.3, unit: s, why: "a tick later than its period by this much stops the base (issue 6): the tree is no longer in control"}
+  watchdog_poll: {min: 0.001, max: 0.5, value: 0.02, unit: s, why: "how often the watchdog checks; a small share of its 0.3 s allowance"}
+  stop_repeats: {min: 1, max: 20, value: 3, unit: count, why: "zero velocities sent on a stop, so one lost message cannot leave the base driving"}
+  startup_timeout: {min: 0.5, max: 120.0, value: 10.0, unit: s, why: "waiting longer than this for the first odometry and camera messages means the driver is not running"}
 
 # Recording a mission (--record DIR) and replaying it (franklin replay).
 recording:
-  compress_level: {value: 1, unit: zlib level, why: "level 1 keeps a frame's compression near 0.1 s of one core, off the control loop; level 6 saves only 5 %"}
-  cloud_unit: {value: 0.001, unit: m, why: "clouds are stored as int16 in this unit: the D435's own depth unit, so nothing it measured is lost"}
-  queue_frames: {value: 60, unit: frames, why: "frames waiting for the writer thread; beyond this the oldest waiting frame is dropped (and counted), never the control loop"}
-  video_fps: {value: 10.0, unit: Hz, why: "one picture per tick of the 10 Hz tree: the replay plays at real speed"}
-  video_width: {value: 1280, unit: px, why: "camera view (640 px) beside the map, each 640 px wide"}
+  compress_level: {min: 0, max: 9, value: 1, unit: zlib level, why: "level 1 keeps a frame's compression near 0.1 s of one core, off the control loop; level 6 saves only 5 %"}
+  cloud_unit: {min: 0.0001, max: 0.1, value: 0.001, unit: m, why: "clouds are stored as int16 in this unit: the D435's own depth unit, so nothing it measured is lost"}
+  queue_frames: {min: 1, max: 10000, value: 60, unit: frames, why: "frames waiting for the writer thread; beyond this the oldest waiting frame is dropped (and counted), never the control loop"}
+  video_fps: {min: 0.1, max: 120.0, value: 10.0, unit: Hz, why: "one picture per tick of the 10 Hz tree: the replay plays at real speed"}
+  video_width: {min: 64, max: 7680, value: 1280, unit: px, why: "camera view (640 px) beside the map, each 640 px wide"}
 
 # The benchmark (franklin bench).
 bench:
