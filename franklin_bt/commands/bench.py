@@ -34,6 +34,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                        "written into a marked section of a README")
     t.add_argument("results", nargs="+", type=Path)
     t.add_argument("--readme", type=Path, default=None)
+    t.add_argument("--section", default=None, help="fill <!-- bench-table SECTION --> "
+                   "instead of <!-- bench-table -->")
     t.set_defaults(handler=bench_table)
 
 
@@ -123,13 +125,28 @@ def bench(args: argparse.Namespace, config: Config) -> int:
     return 0
 
 
-_MARK = re.compile(r"(<!-- bench-table -->\n).*?(<!-- /bench-table -->)", re.S)
+def _marks(section: str | None) -> re.Pattern:
+    name = f"bench-table {section}" if section else "bench-table"
+    return re.compile(rf"(<!-- {re.escape(name)} -->\n).*?(<!-- /{re.escape(name)} -->)", re.S)
+
+
+def _columns(results: list[dict]) -> list[dict]:
+    """One column per result; a fault suite's result gives one per fault kind."""
+    out = []
+    for r in results:
+        by_fault = r["summary"].get("by_fault")
+        if by_fault:
+            out += [{"summary": {**part, "title": kind}} for kind, part in by_fault.items()]
+        else:
+            out.append(r)
+    return out
 
 
 def markdown_table(results: list[dict]) -> str:
     def pct(x):
         return f"{100 * x:.1f} %"
 
+    results = _columns(results)
     head = "| | " + " | ".join(r["summary"].get("title", "?") for r in results) + " |"
     rule = "|---|" + "---|" * len(results)
     rows = [
@@ -141,7 +158,8 @@ def markdown_table(results: list[dict]) -> str:
         ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
         ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
          else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),
-        ("wall time (2 cores)", lambda s: f"{s['wall_time_s']:.0f} s"),
+        ("wall time (2 cores)", lambda s: f"{s['wall_time_s']:.0f} s" if s["wall_time_s"]
+         else "-"),
     ]
     lines = [head, rule]
     for name, cell in rows:
@@ -161,9 +179,11 @@ def bench_table(args: argparse.Namespace, config: Config) -> int:
         print(text, end="")
         return 0
     readme = args.readme.read_text()
-    if not _MARK.search(readme):
-        raise InputError(str(args.readme), "--readme", "no <!-- bench-table --> ... "
-                         "<!-- /bench-table --> section to fill")
-    args.readme.write_text(_MARK.sub(lambda m: m.group(1) + text + m.group(2), readme))
+    marks = _marks(args.section)
+    if not marks.search(readme):
+        name = f"bench-table {args.section}" if args.section else "bench-table"
+        raise InputError(str(args.readme), "--readme", f"no <!-- {name} --> ... "
+                         f"<!-- /{name} --> section to fill")
+    args.readme.write_text(marks.sub(lambda m: m.group(1) + text + m.group(2), readme))
     print(f"updated {args.readme}")
     return 0
