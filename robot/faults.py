@@ -150,6 +150,8 @@ class FaultSchedule:
 
     def trigger(self, now: float, x: float, y: float) -> list[Fault]:
         """Faults that start at this step; lasting ones become active."""
+        if not self.pending and not self.active:  # most worlds: nothing to do, every step
+            return []
         started = [f for f in self.pending if _due(f, now, x, y)]
         for fault in started:
             self.pending.remove(fault)
