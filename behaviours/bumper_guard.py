@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import py_trees
+from franklin_bt.behaviours.base import read_or
 from py_trees.common import Access, Status
 
 from franklin_bt.registry import Param, register
@@ -83,9 +84,8 @@ class BumperGuard(py_trees.decorators.Decorator):
             self.backing_until = -1.0  # failed
 
     def _clear_behind(self, distance: float) -> bool:
-        try:
-            world_map, pose = self.bb.map, self.bb.pose
-        except KeyError:
+        world_map, pose = read_or(self.bb, "map"), read_or(self.bb, "pose")
+        if world_map is None or pose is None:
             return True  # no map yet: nothing is known behind
         return world_map.clear_behind(pose, distance)
 

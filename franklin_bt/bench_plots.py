@@ -46,10 +46,7 @@ def _success(runs, path, title):
     ax.set_ylim(0, 110)
     ax.set_ylabel("parked (%)")
     ax.set_title(f"{title}: success")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path, dpi=110)
 
 
 def _times(runs, path, title):
@@ -67,10 +64,7 @@ def _times(runs, path, title):
     else:
         ax.text(0.5, 0.5, "no run parked", ha="center", transform=ax.transAxes)
     ax.set_title(f"{title}: time to park")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path, dpi=110)
 
 
 def _final_poses(runs, path, title):
@@ -91,10 +85,7 @@ def _final_poses(runs, path, title):
     ax.set_xlabel("lateral offset (m)")
     ax.set_ylabel("depth (m, back wall up)")
     ax.set_title(f"{title}: final poses in the garage", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path, dpi=110)
 
 
 def _failures(failures, path, title):
@@ -121,7 +112,12 @@ def _failures(failures, path, title):
     for ax in list(axes.flat)[n:]:
         ax.axis("off")
     fig.suptitle(f"{title}: failures", fontsize=9)
+    return _save(fig, path, dpi=100)
+
+
+def _save(fig, path: Path, dpi: int) -> Path:
+    """Lay out, write and free one figure (pyplot keeps every open figure otherwise)."""
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=dpi)
     plt.close(fig)
     return path

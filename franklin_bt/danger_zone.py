@@ -49,6 +49,7 @@ class DangerZone:
         if cloud is None or speed <= 0.0:
             return None
         k = self.stride
+        reach = self.reach(speed)
         sample = cloud[::k, ::k]
         xo, yo, zo = sample[..., 0], sample[..., 1], sample[..., 2]
         cam = self.camera
@@ -59,7 +60,7 @@ class DangerZone:
             up = cam.mount_z - sp * zo - cp * yo
             half_width = self.radius + self.s.side_margin
             # Nearest possible candidates first: a cheap box before the disc's front edge.
-            near = (forward > 0.0) & (forward < self.radius + self.reach(speed)) & \
+            near = (forward > 0.0) & (forward < self.radius + reach) & \
                 (np.abs(left) < half_width) & (up > self.s.floor_clearance) & (up < self.s.top)
         if np.count_nonzero(near) < self.s.min_points:
             return None
@@ -73,7 +74,7 @@ class DangerZone:
             fx, lx = fx[off], lx[off]
         edge = np.sqrt(np.maximum(self.radius ** 2 - np.minimum(lx * lx, self.radius ** 2), 0))
         gap = fx - edge
-        inside = gap < self.reach(speed)
+        inside = gap < reach
         if np.count_nonzero(inside) < self.s.min_points:
             return None
         nearest = int(np.argmin(np.where(inside, gap, np.inf)))

@@ -83,10 +83,6 @@ class RecoveryNode(py_trees.composites.Composite):
         yield self
 
 
-def _recovery(name, children, retries):
-    return RecoveryNode(name, children, retries)
-
-
 def _sequence(name, children, memory=True):
     return py_trees.composites.Sequence(name=name, memory=memory, children=children)
 
@@ -131,7 +127,7 @@ COMPOSITES = [
               choices=tuple(_PARALLEL_POLICIES)),
         Param("synchronise", bool, "", "with success_on_all: children that succeeded are "
               "not ticked again", default=True)), "All children every tick"),
-    NodeSpec("Recovery", "composite", _recovery, (
+    NodeSpec("Recovery", "composite", RecoveryNode, (
         Param("retries", int, "count", "recoveries before failing", required=True, minimum=0,
               maximum=20),), "The task; on failure its recovery, then the task again"),
 ]
