@@ -10,7 +10,9 @@ from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
 from py_trees.common import Status
 
 from franklin_bt.control import PathFollower
+from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.garage_model import default_shape
+from franklin_bt.geometry import Pose2D
 from franklin_bt.goals import parking_approach
 from franklin_bt.planning import densify
 from franklin_bt.registry import Param, register
@@ -46,7 +48,8 @@ class VerifyEntrance(TurnAndLook):
 @register
 class Park(FranklinBehaviour):
     """From in front of the entrance along the garage axis to its centre, slowly; the path
-    is rebuilt while the garage estimate still improves."""
+    is rebuilt while the garage estimate still moves, except over the last
+    `goals.final_straight`, where a new path would only turn the robot."""
 
     READS = ("pose", "garage")
     WRITES = ("cmd_vel", "path", "failure_reason")
@@ -60,8 +63,7 @@ class Park(FranklinBehaviour):
         if garage is None or not garage.gate_known:
             return self.fail("garage entrance unknown")
         pose = self.bb.pose
-        if self.follower is None or math.hypot(garage.pose.x - self.garage_pose.x,
-                                               garage.pose.y - self.garage_pose.y) > 0.01:
+        if self.follower is None or self._rebuild_due(garage, pose):
             self.garage_pose = garage.pose
             axis = parking_approach(garage.pose, default_shape(), self.config)
             # Join the axis at its nearest point ahead of the robot, then follow it in.
@@ -78,3 +80,9 @@ class Park(FranklinBehaviour):
         cmd = self.follower.step(pose, self.now())
         self.drive(cmd.linear, cmd.angular)
         return Status.SUCCESS if cmd.done else Status.RUNNING
+
+    def _rebuild_due(self, garage: GarageEstimate, pose: Pose2D) -> bool:
+        moved = math.hypot(garage.pose.x - self.garage_pose.x, garage.pose.y - self.garage_pose.y)
+        goal = self.follower.goal
+        return moved > self.config.goals.park_replan_shift and \
+            math.hypot(goal[0] - pose.x, goal[1] - pose.y) > self.config.goals.final_straight

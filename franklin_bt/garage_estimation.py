@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from franklin_bt.config import Config
+from franklin_bt.garage_alignment import align_to_walls, sees_inner_faces
 from franklin_bt.garage_model import GarageShape, default_shape
 from franklin_bt.geometry import Pose2D, wrap_angle
 
@@ -22,7 +23,7 @@ class GarageEstimate:
     pose: Pose2D  # garage frame: centre of the footprint, yaw out of the entrance
     sigma_xy: float  # metres
     sigma_yaw: float  # radians
-    source: str  # "pillars", "walls", "wall", or "fused"
+    source: str  # "pillars", "walls", "wall", "fused" or "aligned"
     views: int = 1
     gate_views: int = 0  # how many of the fused views saw the gate (both pillars)
 
@@ -221,4 +222,25 @@ class GarageEstimator:
                 len(garage_points_world) >= self.g.ransac_min_inliers:
             # Once the gate is known a wall estimate would weigh ~4 % against it: skip it.
             estimate = self.from_walls(garage_points_world, robot)
-        return self.add(estimate)
+        self.add(estimate)
+        if known and len(garage_points_world):
+            self._align(garage_points_world, robot)
+        return self.estimate
+
+    def _align(self, points: np.ndarray, robot: Pose2D) -> None:
+        """In front of the gate, the inner walls correct what the odometry got wrong since
+        the gate was last seen (garage_alignment.py)."""
+        g, old = self.g, self.estimate
+        if not sees_inner_faces(old.pose, robot, self.shape, g.align_range):
+            return
+        aligned = align_to_walls(old.pose, old.sigma_xy, old.sigma_yaw, points, self.shape,
+                                 g.align_gate, g.align_face_sigma, int(g.align_min_points),
+                                 int(g.align_iterations))
+        if aligned is None:
+            return
+        # Like fused views, aligned ones share their errors: the spread keeps its floor.
+        floor_xy, floor_yaw = g.pillar_sigma
+        self.estimate = GarageEstimate(
+            aligned.pose, max(aligned.sigma_xy, g.fusion_floor * floor_xy),
+            max(aligned.sigma_yaw, g.fusion_floor * math.radians(floor_yaw)), "aligned",
+            old.views + 1, old.gate_views)

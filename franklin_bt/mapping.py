@@ -30,6 +30,8 @@ class Landmark:
     y: float
     seen: int = 1
     missed: int = 0
+    variance: float = 0.0  # m^2, of the position in the odometry frame, per axis
+    odometer: float = 0.0  # m the robot had driven when it was last seen
 
 
 @dataclass(frozen=True)
@@ -86,11 +88,22 @@ class WorldMap:
         self.garage_shape = garage or default_shape()
         self.obstacles: list[Landmark] = []
         self.version = 0  # bumped whenever the grid would change
+        self.odometer = 0.0  # m driven, as the views' poses tell
+        self._last_pose: Pose2D | None = None
         c = config.camera
         self.half_fov = math.atan2(c.width / 2, c.fx)
 
     def add_view(self, detections: Detections, pose: Pose2D) -> None:
-        """Fuse one view's placed obstacles, seen from the robot at `pose`."""
+        """Fuse one view's placed obstacles, seen from the robot at `pose`.
+
+        Each landmark is a Kalman filter of a point that stands still in the world but
+        drifts in the odometry frame: its variance grows by `landmark_drift`^2 per metre
+        driven (odometry error is a random walk in distance), so after a wheel slip a few
+        views move it to where it now is, while at rest views average the noise away."""
+        if self._last_pose is not None:
+            self.odometer += math.hypot(pose.x - self._last_pose.x, pose.y - self._last_pose.y)
+        self._last_pose = pose
+        measured = self.m.landmark_sigma ** 2
         matched: set[int] = set()
         for ob in detections.obstacles:
             if not ob.placed:
@@ -102,14 +115,17 @@ class WorldMap:
                 if lm.colour == ob.colour and d < best_d and k not in matched:
                     best, best_d = k, d
             if best is None:
-                self.obstacles.append(Landmark(ob.colour, x, y))
+                self.obstacles.append(Landmark(ob.colour, x, y, variance=measured,
+                                               odometer=self.odometer))
                 matched.add(len(self.obstacles) - 1)
                 self.version += 1
                 continue
             lm = self.obstacles[best]
-            weight = 1.0 / min(lm.seen + 1, 20)  # a running mean that stays responsive
-            lm.x += weight * (x - lm.x)
-            lm.y += weight * (y - lm.y)
+            predicted = lm.variance + self.m.landmark_drift ** 2 * (self.odometer - lm.odometer)
+            gain = predicted / (predicted + measured)
+            lm.x += gain * (x - lm.x)
+            lm.y += gain * (y - lm.y)
+            lm.variance, lm.odometer = (1.0 - gain) * predicted, self.odometer
             lm.seen += 1
             lm.missed = 0
             matched.add(best)
@@ -143,13 +159,33 @@ class WorldMap:
             if k not in matched and lm.colour != HAZARD:
                 lx, ly = pose.inverse_transform(lm.x, lm.y)
                 expected = lx > 0.5 and math.hypot(lx, ly) < self.m.clear_range and \
-                    abs(math.atan2(ly, lx)) < self.half_fov - margin
+                    abs(math.atan2(ly, lx)) < self.half_fov - margin and \
+                    not self._hidden(pose, lm)
                 lm.missed = lm.missed + 1 if expected else lm.missed
             if lm.missed < self.m.clear_after:
                 keep.append(lm)
             else:
                 self.version += 1
         self.obstacles = keep
+
+    def _hidden(self, pose: Pose2D, landmark: Landmark) -> bool:
+        """Behind a nearer known obstacle: not seeing it then is no evidence it is gone."""
+        lx, ly = pose.inverse_transform(landmark.x, landmark.y)
+        far, bearing = math.hypot(lx, ly), math.atan2(ly, lx)
+        for other in self.obstacles:
+            if other is landmark:
+                continue
+            ox, oy = pose.inverse_transform(other.x, other.y)
+            near = math.hypot(ox, oy)
+            if near >= far or near <= self.obstacle_radius:
+                continue
+            # Angular half-widths of both cylinders, and a margin for placing errors.
+            reach = math.asin(min(1.0, self.obstacle_radius / near)) + \
+                math.asin(min(1.0, self.obstacle_radius / far)) + \
+                math.radians(self.m.occlusion_margin)
+            if abs(math.atan2(oy, ox) - bearing) < reach:
+                return True
+        return False
 
     def grid(self, pose: Pose2D, garage_pose: Pose2D | None,
              extra_points: tuple[tuple[float, float], ...] = (),

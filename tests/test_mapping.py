@@ -52,6 +52,35 @@ def test_views_fuse_into_one_landmark_in_the_odometry_frame(config):
     assert math.hypot(green.x - 1.5, green.y - 0.3) < 0.01 and green.seen == 20
 
 
+def test_after_a_wheel_slip_a_few_views_move_the_landmark_to_where_it_now_is(config):
+    """Seen 30 times at rest, then the odometry over-counts 12 cm over a metre driven: in
+    the odometry frame the obstacle now sits 12 cm farther on, and the map must follow
+    (a plain running mean would stay 11 cm behind)."""
+    m = WorldMap(config)
+    for _ in range(30):
+        m.add_view(view(("red", 1.5, 0.0)), Pose2D(0, 0, 0))
+    for k in range(1, 11):  # 1 m driven in odometry, 0.88 m really: the slip
+        m.add_view(view(), Pose2D(0.1 * k, 0.0, math.pi))  # looking away meanwhile
+    pose = Pose2D(1.0, 0.0, 0.0)
+    for _ in range(3):  # really 1.5 - 0.88 = 0.62 m ahead: it shows at 1.62 in odometry
+        m.add_view(view(("red", 0.62, 0.0)), pose)
+    (red,) = m.obstacles
+    assert red.x == pytest.approx(1.62, abs=0.02)
+
+
+def test_an_obstacle_hidden_behind_a_nearer_one_is_not_cleared(config):
+    m = WorldMap(config)
+    m.add_view(view(("red", 0.4, 0.0), ("blue", 1.2, 0.01)), Pose2D(0, 0, 0))
+    for _ in range(config.mapping.clear_after + 2):  # only the near one shows now
+        m.add_view(view(("red", 0.4, 0.0)), Pose2D(0, 0, 0))
+    assert sorted(lm.colour for lm in m.obstacles) == ["blue", "red"]
+    beside = WorldMap(config)  # 14 deg off the near one's line of sight: in the open
+    beside.add_view(view(("red", 0.4, 0.0), ("blue", 1.2, 0.3)), Pose2D(0, 0, 0))
+    for _ in range(config.mapping.clear_after):
+        beside.add_view(view(("red", 0.4, 0.0)), Pose2D(0, 0, 0))
+    assert [lm.colour for lm in beside.obstacles] == ["red"]
+
+
 def test_inflation_and_growth(config):
     m = WorldMap(config)
     m.add_view(view(("red", 2.0, 0.0)), Pose2D(0, 0, 0))

@@ -34,3 +34,21 @@ def test_same_world_and_seed_same_mission(config):
     b = run_simulated(TREES[3], "<w>", config, world=world, time_limit=15).data
     for key in ("final_pose", "garage_offset", "ticks", "distance_m", "reason"):
         assert a[key] == b[key]
+
+
+@pytest.mark.parametrize(("kind", "index"), [("odometry_slip", 2), ("push", 2)])
+def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, index):
+    """Fault-suite worlds where the wheels slip, or the robot is pushed, as it drives into
+    the garage with the pillars out of view: the inner walls must put it right."""
+    import numpy as np
+    from franklin_bt.robot.fault_suite import with_fault
+    from franklin_bt.robot.faults import KINDS
+
+    world = WorldGenerator(3, seed=11, config=config).generate(index)
+    world = with_fault(world, kind, np.random.default_rng([11, index, KINDS.index(kind)]),
+                       config)
+    d = run_simulated(TREES[3], f"<{kind} #{index}>", config, world=world).data
+    assert d["outcome"] == "parked", (d["reason"], d["garage_offset"])
+    assert not d["contacts"]
+    lateral, depth, yaw = d["garage_offset"]
+    assert abs(lateral) < 0.03 and abs(depth) < 0.03 and abs(yaw) < 5

@@ -144,9 +144,12 @@ mapping:
   resolution: {value: 0.01, unit: m, why: "1 cm cells, as the write-up's map"}
   border: {value: 1.0, unit: m, why: "the grid covers everything known plus this much, and grows with it"}
   association_gate: {value: 0.15, unit: m, why: "a detection this close to a known obstacle of its colour is the same obstacle (obstacles stand >= 0.35 m apart)"}
+  landmark_sigma: {min: 0.001, max: 0.5, value: 0.02, unit: m, why: "spread of one view's placing of an obstacle (perception's 1-2 cm at 1-2 m)"}
+  landmark_drift: {min: 0.0, max: 1.0, value: 0.05, unit: m/sqrt(m), why: "odometry error as a random walk: a landmark's spread in the odometry frame grows by this after one metre driven, 10 cm after four; wheel slip makes it real"}
   clear_after: {value: 3, unit: views, why: "an obstacle expected in view but missed this many times in a row is cleared"}
   clear_range: {value: 2.5, unit: m, why: "only obstacles nearer than this can be cleared by not being seen: farther ones are too small to trust a miss"}
   clear_fov_margin: {value: 6.0, unit: deg, why: "the expected-in-view test keeps this far inside the image edges"}
+  occlusion_margin: {min: 0.0, max: 30.0, value: 3.0, unit: deg, why: "an obstacle within the angular width of a nearer one, plus this, counts as hidden and is not cleared for being missed"}
   obstacle_margin: {value: 0.05, unit: m, why: "clearance kept from obstacles beyond the robot radius: odometry drift plus tracking error (the write-up's 0.13 made 0.5 m gaps impassable)"}
   garage_margin: {value: 0.06, unit: m, why: "clearance kept from the garage's outside while driving to or around it"}
   goal_search: {value: 0.6, unit: m, why: "a goal inside a forbidden area moves to the nearest free cell within this distance"}
@@ -165,6 +168,11 @@ garage_model:
   fusion_gate: {value: [0.35, 40.0], unit: "m, deg", why: "an estimate farther than this from the fused one is not fused with it"}
   replace_after: {value: 3, unit: views, why: "a rival estimate replaces the fused one once it has at least this many consistent views and more than the fused one: a few bad views cannot, a wrong estimate cannot last"}
   fusion_floor: {value: 0.5, unit: ratio, why: "the fused spread stays above this share of one view's: successive views of the same walls share their errors"}
+  align_range: {min: 0.0, max: 3.0, value: 1.2, unit: m, why: "the inner walls correct the gate estimate while the robot centre is this close to the garage centre, in front of the entrance: from the staging point (0.9 m) in"}
+  align_gate: {min: 0.005, max: 0.2, value: 0.06, unit: m, why: "a yellow point is matched to an inner face this close to it: a 4 cm push plus 5 deg of heading over half a metre, still short of the 0.485 m between the side faces"}
+  align_face_sigma: {min: 0.001, max: 0.5, value: 0.005, unit: m, why: "all of one face's points weigh as one measurement this precise: half a 1 cm cell of the garage points; the depth noise (5 mm at 1 m) averages out over a face's cells"}
+  align_min_points: {min: 3, max: 1000, value: 10, unit: points, why: "a face is used with at least this many 1 cm cells on it: 10 cm of wall"}
+  align_iterations: {min: 1, max: 20, value: 3, unit: count, why: "Gauss-Newton steps per view with the points matched anew: a 6 cm error settles in two"}
 
 # Goals (franklin_bt/goals.py), by the task's rules.
 goals:
@@ -172,6 +180,8 @@ goals:
   slow_zone: {value: 0.30, unit: m, why: "the final approach at final_speed starts when the robot centre is this far in front of the gate (its front 12 cm short of it)"}
   short_of_pillar: {value: 0.40, unit: m, why: "with one pillar seen, stop this far short of it on the line from the robot (write-up)"}
   short_of_garage: {value: 0.40, unit: m, why: "with no pillar, stop this far short of the nearest garage point (write-up)"}
+  park_replan_shift: {min: 0.001, max: 0.2, value: 0.01, unit: m, why: "Park rebuilds its path when the garage estimate has moved this far since: the clearance is 6 cm a side"}
+  final_straight: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "the last stretch into the garage is driven on the path as it stands: a path rebuilt this close would turn the robot more than it gains, and the camera sees no wall nearer than 0.28 m"}
   approach_points: {value: 5, unit: count, why: "points interpolated from the staging point to the garage centre for the final approach (write-up)"}
 
 # Planner (franklin_bt/planning.py).
