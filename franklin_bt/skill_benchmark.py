@@ -1,5 +1,6 @@
-"""Figures of the skills library: perception time and accuracy, planning time and the
-speed-up over the same A* run as plain Python. Printed by `franklin perf skills`."""
+"""Figures of the skills library: perception time and accuracy, the garage alignment's
+accuracy and cost, planning time and the speed-up over the same A* run as plain Python.
+Printed by `franklin perf skills`."""
 
 from __future__ import annotations
 
@@ -12,7 +13,8 @@ import numpy as np
 
 from franklin_bt.config import Config
 from franklin_bt.danger_zone import DangerZone
-from franklin_bt.geometry import Pose2D
+from franklin_bt.garage_alignment import align_to_walls
+from franklin_bt.geometry import Pose2D, wrap_angle
 from franklin_bt.goals import staging_point
 from franklin_bt.mapping import Landmark, WorldMap
 from franklin_bt.perception import Perception
@@ -95,6 +97,52 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
             if done >= views:
                 break
     return AccuracyFigures(done, errors, times, stop_times)
+
+
+@dataclass
+class AlignmentFigures:
+    views: int
+    before_cm: list[float]  # the estimate's error handed to the alignment
+    after_cm: list[float]
+    after_deg: list[float]
+    times_ms: list[float]
+
+
+def alignment_figures(config: Config, views: int, seed: int) -> AlignmentFigures:
+    """In front of the entrance, 0.45-1.2 m from the garage centre, an estimate off by up
+    to 6 cm and 5 deg (a slip or a push the odometry missed): one frame's alignment."""
+    g = config.garage_model
+    perception = Perception(config)
+    generator = WorldGenerator(1, seed, config)
+    rng = np.random.default_rng(seed)
+    figures = AlignmentFigures(0, [], [], [], [])
+    for index in range(views):
+        world = generator.generate(index)
+        sim = SimulatedTurtlebot(world, config)
+        truth = world.garage_pose
+        x, y = truth.transform(float(rng.uniform(0.45, 1.2)), float(rng.uniform(-0.04, 0.04)))
+        pose = Pose2D(x, y, wrap_angle(truth.yaw + math.pi + float(rng.normal(0, 0.05))))
+        _, points = perception.detect(*_frame(sim, pose, index)).placed_in(pose)
+        off = rng.uniform(-1, 1, 3) * (0.06, 0.06, math.radians(5))
+        start = truth.compose(Pose2D(*off))
+        t0 = time.perf_counter()
+        aligned = align_to_walls(start, g.pillar_sigma[0], math.radians(g.pillar_sigma[1]),
+                                 points, world.garage, g.align_gate, g.align_face_sigma,
+                                 int(g.align_min_points), int(g.align_iterations))
+        figures.times_ms.append(1000 * (time.perf_counter() - t0))
+        if aligned is None:
+            continue
+        figures.views += 1
+        figures.before_cm.append(100 * math.hypot(off[0], off[1]))
+        figures.after_cm.append(100 * math.hypot(aligned.pose.x - truth.x,
+                                                 aligned.pose.y - truth.y))
+        figures.after_deg.append(abs(math.degrees(wrap_angle(aligned.pose.yaw - truth.yaw))))
+    return figures
+
+
+def _frame(sim: SimulatedTurtlebot, pose: Pose2D, index: int):
+    frame = sim.renderer.render(pose, index + 1)
+    return frame.bgr, frame.cloud()
 
 
 def planning_maps(config: Config, count: int, seed: int):

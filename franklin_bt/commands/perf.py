@@ -25,6 +25,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     sim.set_defaults(handler=bench_sim)
     skills = psub.add_parser("skills", help="perception time and accuracy, A* time and ratio")
     skills.add_argument("--views", type=int, default=300, help="simulated views to measure on")
+    skills.add_argument("--alignment-views", type=int, default=60,
+                        help="views in front of the entrance for the garage alignment")
     skills.add_argument("--maps", type=int, default=30, help="planning maps")
     skills.add_argument("--reference-maps", type=int, default=5,
                         help="maps also planned by the plain-Python A* (slow)")
@@ -63,28 +65,38 @@ def bench_sim(args: argparse.Namespace, config: Config) -> int:
         sim_s += sim.time
     print(f"frames rendered:            {len(render_ms)} (colour + cloud, 640x480, one core)")
     print(f"render time median:         {statistics.median(render_ms):.2f} ms  (target <= 10)")
-    print(f"render time 90th pct:       {sorted(render_ms)[int(0.9 * len(render_ms))]:.2f} ms")
+    print(f"render time 90th pct:       {_pct(render_ms, 0.9):.2f} ms")
     print(f"simulated / wall time:      {sim_s / wall_s:.1f}x  (target >= 20x; "
           f"{sim_s:.0f} s simulated in {wall_s:.1f} s, frame every 0.1 s)")
     return 0
 
 
 def bench_skills(args: argparse.Namespace, config: Config) -> int:
-    from franklin_bt.skill_benchmark import perception_accuracy, planning_figures
+    from franklin_bt.skill_benchmark import (
+        alignment_figures,
+        perception_accuracy,
+        planning_figures,
+    )
 
     one_core()
     acc = perception_accuracy(config, args.views, args.seed)
     print(f"perception views:           {acc.views} (generated variant-3 worlds)")
     print(f"perception time median:     {statistics.median(acc.times_ms):.2f} ms per frame "
           "with its cloud  (target <= 10)")
-    stop = sorted(acc.stop_check_ms)
+    stop = acc.stop_check_ms
     print(f"emergency stop check:       median {statistics.median(stop):.2f} ms, 90th pct "
-          f"{stop[int(0.9 * (len(stop) - 1))]:.2f} ms per frame at top speed  (target <= 2)")
+          f"{_pct(stop, 0.9):.2f} ms per frame at top speed  (target <= 2)")
     for band, target in (("<= 2 m", 0.03), ("2-3.5 m", 0.06)):
         errs = acc.errors[band]
         med = statistics.median(errs) * 100 if errs else float("nan")
         print(f"floor position error {band:8s} median {med:.1f} cm over {len(errs)} objects  "
               f"(target <= {target * 100:.0f} cm)")
+    al = alignment_figures(config, args.alignment_views, args.seed)
+    print(f"garage alignment:           {al.views} of {len(al.times_ms)} views in front of the "
+          "entrance aligned; error from "
+          f"{statistics.median(al.before_cm):.1f} cm to {statistics.median(al.after_cm):.1f} cm "
+          f"(median), 90th pct {_pct(al.after_cm, 0.9):.1f} cm / {_pct(al.after_deg, 0.9):.1f} "
+          f"deg; {statistics.median(al.times_ms):.2f} ms per frame")
     fast, slow, found, ratio, shape = planning_figures(config, args.maps, args.reference_maps,
                                                        args.seed)
     print(f"planning maps:              {len(fast)} of {shape[1]}x{shape[0]} cells (1 cm), "
@@ -93,3 +105,8 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
     print(f"plain-Python A* median:     {statistics.median(slow):.0f} ms on "
           f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
     return 0
+
+
+def _pct(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[int(q * (len(ordered) - 1))]
