@@ -77,25 +77,23 @@ def align_to_walls(garage: Pose2D, sigma_xy: float, sigma_yaw: float, points: np
         matched = _matched(pose.inverse_transform_points(points), faces, gate, min_points)
         if not matched:
             return None
-        jacobian = np.vstack([rows for rows, _, _ in matched])
-        residual = np.concatenate([r for _, r, _ in matched])
+        jacobian = np.vstack([rows for rows, _ in matched])
+        residual = np.concatenate([r for _, r in matched])
         weight = np.concatenate([np.full(len(r), 1.0 / (len(r) * face_sigma ** 2))
-                                 for _, r, _ in matched])
+                                 for _, r in matched])
         # The prior holds the start pose, not this iterate: `moved` is the way gone so far.
         moved = np.array([*garage.inverse_transform(pose.x, pose.y),
                           wrap_angle(pose.yaw - garage.yaw)])
         information = jacobian.T @ (jacobian * weight[:, None]) + prior
         step = np.linalg.solve(information, jacobian.T @ (weight * residual) - prior @ moved)
         pose = pose.compose(Pose2D(float(step[0]), float(step[1]), float(step[2])))
-        if math.hypot(step[0], step[1]) < 1e-4 and abs(step[2]) < 1e-4:
-            break
     covariance = np.linalg.inv(information)
     return Alignment(pose, math.sqrt((covariance[0, 0] + covariance[1, 1]) / 2),
                      math.sqrt(covariance[2, 2]), len(matched))
 
 
 def _matched(local: np.ndarray, faces: tuple[Face, ...], gate: float,
-             min_points: int) -> list[tuple[np.ndarray, np.ndarray, Face]]:
+             min_points: int) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per face with enough points: the Jacobian rows and residuals of its points.
 
     A point's signed distance to a face is r = n.p - c. Moving the garage by
@@ -116,5 +114,5 @@ def _matched(local: np.ndarray, faces: tuple[Face, ...], gate: float,
         turn = p[:, 0] * face.normal[1] - p[:, 1] * face.normal[0]  # n . perp(p)
         rows = np.column_stack((np.full(len(p), face.normal[0]),
                                 np.full(len(p), face.normal[1]), turn))
-        matched.append((rows, distance[i, picked], face))
+        matched.append((rows, distance[i, picked]))
     return matched
