@@ -16,7 +16,8 @@ from franklin_bt.registry import register
 class EmergencyStop(py_trees.decorators.Decorator):
     """After its child's tick, checks the newest cloud for anything inside the corridor the
     robot would sweep before it can stop at the commanded speed (`DangerZone`), the walls
-    of the believed garage aside (parking drives toward them). If so, the
+    of the believed garage aside once the gate has placed it (parking drives toward them;
+    a walls-only estimate may be off by more than the clearance kept). If so, the
     forward command is cancelled (turning in place stays allowed: a disc sweeps nothing new
     turning), and the spot goes into the map as a hazard, so the child's next plan goes
     round it. With no fresh frame for `safety.camera_timeout` the robot holds still.
@@ -60,7 +61,8 @@ class EmergencyStop(py_trees.decorators.Decorator):
         pose, world_map = read_or(self.bb, "pose"), read_or(self.bb, "map")
         garage = read_or(self.bb, "garage")
         known_garage = None
-        if garage is not None and pose is not None and world_map is not None:
+        if garage is not None and garage.gate_known and pose is not None and \
+                world_map is not None:
             known_garage = (garage.pose.relative_to(pose), world_map.garage_shape)
         danger = self.zone.check(self.robot.get_point_cloud(), max(linear, measured),
                                  known_garage)

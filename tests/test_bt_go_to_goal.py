@@ -54,3 +54,27 @@ def test_go_to_goal_fails_with_no_path(config):
     h.writer.goal = (2.0, 0.0)
     assert h.run() == Status.FAILURE
     assert h.behaviour.feedback_message in ("no path", "goal unreachable")
+
+
+def test_an_uncertain_garage_is_passed_farther_off(config):
+    """Past a garage known from its walls alone (spread 7.5 cm) the path keeps that much
+    more clearance than past one the gate has placed (1 cm)."""
+    from franklin_bt.garage_estimation import GarageEstimate
+    from franklin_bt.garage_model import default_shape
+    from franklin_bt.geometry import Pose2D
+
+    garage = Pose2D(1.2, 0.45, 0.0)
+    footprint = default_shape().footprint(garage)
+    clearance = {}
+    for sigma, gate_views in ((0.01, 1), (0.075, 0)):
+        h = Harness(node("GoToGoal"), config)
+        with_map(h)
+        h.writer.garage = GarageEstimate(garage, sigma, math.radians(4), "fused",
+                                         gate_views=gate_views)
+        h.writer.goal = (2.4, 0.0)
+        h.tick()
+        clearance[sigma] = min(footprint.distance(x, y) for x, y in h.writer.path)
+    margin = config.mapping.garage_margin + config.robot.radius
+    assert clearance[0.01] >= margin + 0.01 - 0.015
+    assert clearance[0.075] >= margin + 0.075 - 0.015
+    assert clearance[0.075] > clearance[0.01] + 0.04

@@ -65,9 +65,10 @@ class DriveOn(FranklinBehaviour):
         return Status.RUNNING
 
 
-def drive_at(make_sim, config, faults=""):
-    sim = make_sim("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3.0, 2.5, 180]}\n"
-                   "obstacles:\n  - {position: [1.2, 0.0], colour: red}\n" + NOISELESS + faults)
+def drive_at(make_sim, config, faults="", garage="[3.0, 2.5, 180]",
+             obstacles="obstacles:\n  - {position: [1.2, 0.0], colour: red}\n"):
+    sim = make_sim(f"version: 1\nrobot: {{pose: [0, 0, 0]}}\ngarage: {{pose: {garage}}}\n"
+                   + obstacles + NOISELESS + faults)
     blackboard.reset()
     guard = EmergencyStop("EmergencyStop", DriveOn("DriveOn"))
     root = py_trees.composites.Sequence("Franklin", memory=False,
@@ -76,7 +77,7 @@ def drive_at(make_sim, config, faults=""):
     tree = py_trees.trees.BehaviourTree(root)
     tree.setup(robot=sim, clock=sim.clock, config=config)
     board = py_trees.blackboard.Client(name="test")
-    for key in ("cmd_vel", "map"):
+    for key in ("cmd_vel", "map", "garage"):
         board.register_key(key=key, access=py_trees.common.Access.WRITE)
     trail = []
     for _ in range(80):
@@ -105,3 +106,13 @@ def test_without_fresh_frames_the_robot_holds_still(make_sim, config):
     assert x_at[2.9] - x_at[1.6] < 0.01  # blind from 1.5 s (0.5 s without a frame) to 3 s
     assert x_at[3.6] > x_at[2.9] + 0.05  # and on again once frames come back
     assert guard.blind_ticks > 10
+
+
+def test_a_garage_known_from_its_walls_alone_still_stops_the_robot(make_sim, config):
+    """Driving at the garage's back: no pillar in view, so the estimate comes from the wall
+    and may be off by more than the clearance; its walls must count as danger."""
+    sim, guard, board, _ = drive_at(make_sim, config, garage="[1.2, 0.0, 0]", obstacles="")
+    assert board.garage is not None and not board.garage.gate_known
+    assert sim.contacts == [] and guard.stops > 0
+    back_wall = 1.2 - default_shape().outer_depth / 2
+    assert 0.0 < back_wall - config.robot.radius - sim.pose.x < 0.2

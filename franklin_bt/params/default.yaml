@@ -152,6 +152,7 @@ mapping:
   occlusion_margin: {min: 0.0, max: 30.0, value: 3.0, unit: deg, why: "an obstacle within the angular width of a nearer one, plus this, counts as hidden and is not cleared for being missed"}
   obstacle_margin: {value: 0.05, unit: m, why: "clearance kept from obstacles beyond the robot radius: odometry drift plus tracking error (the write-up's 0.13 made 0.5 m gaps impassable)"}
   garage_margin: {value: 0.06, unit: m, why: "clearance kept from the garage's outside while driving to or around it"}
+  garage_sigma_margin: {min: 0.0, max: 5.0, value: 1.0, unit: sigmas, why: "on top of garage_margin, this many times the garage estimate's spread: 1 cm once the gate is seen, 5-7.5 cm from walls alone, whose error the pillars beside the robot, out of the camera's view, would otherwise meet"}
   goal_search: {value: 0.6, unit: m, why: "a goal inside a forbidden area moves to the nearest free cell within this distance"}
 
 # Garage model (franklin_bt/garage_estimation.py).
@@ -169,7 +170,7 @@ garage_model:
   replace_after: {value: 3, unit: views, why: "a rival estimate replaces the fused one once it has at least this many consistent views and more than the fused one: a few bad views cannot, a wrong estimate cannot last"}
   fusion_floor: {value: 0.5, unit: ratio, why: "the fused spread stays above this share of one view's: successive views of the same walls share their errors"}
   align_range: {min: 0.0, max: 3.0, value: 1.2, unit: m, why: "the inner walls correct the gate estimate while the robot centre is this close to the garage centre, in front of the entrance: from the staging point (0.9 m) in"}
-  align_gate: {min: 0.005, max: 0.2, value: 0.06, unit: m, why: "a yellow point is matched to an inner face this close to it: a 4 cm push plus 5 deg of heading over half a metre, still short of the 0.485 m between the side faces"}
+  align_gate: {min: 0.005, max: 0.3, value: 0.15, unit: m, why: "a yellow point is matched to an inner face this close to it: a 5 deg turn the odometry missed moves a garage 1.4 m away by 12 cm; seen through the entrance the yellow is inner faces only, each point is matched to the nearest face within its extent, and the side faces are 0.485 m apart"}
   align_face_sigma: {min: 0.001, max: 0.5, value: 0.005, unit: m, why: "all of one face's points weigh as one measurement this precise: half a 1 cm cell of the garage points; the depth noise (5 mm at 1 m) averages out over a face's cells"}
   align_min_points: {min: 3, max: 1000, value: 10, unit: points, why: "a face is used with at least this many 1 cm cells on it: 10 cm of wall"}
   align_iterations: {min: 1, max: 20, value: 3, unit: count, why: "Gauss-Newton steps per view with the points matched anew: a 6 cm error settles in two"}
