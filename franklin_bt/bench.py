@@ -181,7 +181,7 @@ def table(summary: dict[str, Any], title: str = "") -> str:
             ("90th pct |lateral offset|", _fmt(summary["p90_abs_lateral_m"], " m")),
             ("90th pct |heading offset|", _fmt(summary["p90_abs_yaw_deg"], " deg")),
             ("parked within 3 cm and 5 deg", f"{100 * summary['well_placed_rate']:.1f} %"),
-            ("wall time", f"{summary['wall_time_s']:.0f} s")]
+            ("wall time", f"{summary['wall_time_s']:.0f} s" + stolen_note(summary))]
     width = max(len(r[0]) for r in rows)
     lines = [title] if title else []
     lines += [f"  {name:<{width}}  {value}" for name, value in rows]
@@ -189,6 +189,12 @@ def table(summary: dict[str, Any], title: str = "") -> str:
         lines.append("  failures: " + ", ".join(f"{k} x{v}" for k, v in
                                                 summary["failure_reasons"].items()))
     return "\n".join(lines)
+
+
+def stolen_note(summary: dict[str, Any]) -> str:
+    """The host's share of the CPU, beside a wall time it slowed (host_cpu.py)."""
+    stolen = summary.get("cpu_stolen_share")
+    return f" ({100 * stolen:.0f} % of the CPU taken by the host)" if stolen else ""
 
 
 def _fmt(value: float | None, unit: str) -> str:

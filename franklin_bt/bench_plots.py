@@ -31,6 +31,8 @@ def plot_all(runs: list[dict], out_dir: Path, title: str) -> list[Path]:
     failures = [r for r in runs if r["outcome"] != "parked"]
     if failures:
         paths.append(_failures(failures, out_dir / "failures.png", title))
+    else:  # an earlier run's failures must not outlive it in the same folder
+        (out_dir / "failures.png").unlink(missing_ok=True)
     return paths
 
 

@@ -68,6 +68,7 @@ def _world_files(paths: list[Path]) -> list[str]:
 
 def bench(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.bench import Case, compare, default_jobs, run_cases, summarise, table, write
+    from franklin_bt.host_cpu import cpu_ticks, stolen_share
     from franklin_bt.robot.world import load_world
     from franklin_bt.tree_file import load_tree
 
@@ -99,9 +100,12 @@ def bench(args: argparse.Namespace, config: Config) -> int:
             raise InputError(str(args.compare), "--compare", f"not a bench JSON ({exc})") \
                 from None
     jobs = args.jobs or default_jobs()
+    ticks_before = cpu_ticks()
     runs, wall = run_cases(cases, jobs, str(args.config) if args.config else None,
                            progress=not args.no_progress)
     summary = summarise(runs, wall, config)
+    stolen = stolen_share(ticks_before, cpu_ticks())
+    summary["cpu_stolen_share"] = None if stolen is None else round(stolen, 3)
     summary["title"] = title
     summary["tree"] = args.tree
     print(table(summary, f"{title} ({tree}, {jobs} jobs)"))
@@ -158,13 +162,19 @@ def markdown_table(results: list[dict]) -> str:
         ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
         ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
          else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),
-        ("wall time (2 cores)", lambda s: f"{s['wall_time_s']:.0f} s" if s["wall_time_s"]
-         else "-"),
+        ("wall time (2 cores)", _wall),
     ]
     lines = [head, rule]
     for name, cell in rows:
         lines.append(f"| {name} | " + " | ".join(cell(r["summary"]) for r in results) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _wall(summary: dict) -> str:
+    from franklin_bt.bench import stolen_note
+
+    return f"{summary['wall_time_s']:.0f} s" + stolen_note(summary) if summary["wall_time_s"] \
+        else "-"
 
 
 def bench_table(args: argparse.Namespace, config: Config) -> int:
