@@ -65,6 +65,22 @@ def test_readme_table_is_written_between_its_markers(tmp_path):
     text = readme.read_text()
     assert "old" not in text and "| parked | 90.0 % |" in text and text.endswith("end\n")
     assert markdown_table([result]).startswith("| | variant 1 |")
+    result["summary"]["cpu_stolen_share"] = 0.4
+    assert "| 60 s (40 % of the CPU taken by the host) |" in markdown_table([result])
+
+
+def test_the_hosts_share_of_the_cpu_comes_from_proc_stat(tmp_path, monkeypatch):
+    from franklin_bt import host_cpu
+
+    stat = tmp_path / "stat"
+    monkeypatch.setattr(host_cpu, "PROC_STAT", stat)
+    stat.write_text("cpu  100 0 50 800 0 0 0 50 0 0\ncpu0 1 2 3\n")
+    before = host_cpu.cpu_ticks()
+    stat.write_text("cpu  160 0 70 900 0 0 0 70 0 0\n")  # 200 jiffies, 20 of them stolen
+    assert before == (50, 1000)
+    assert host_cpu.stolen_share(before, host_cpu.cpu_ticks()) == 0.1
+    stat.unlink()
+    assert host_cpu.cpu_ticks() is None and host_cpu.stolen_share(before, None) is None
 
 
 def test_bench_refuses_bad_input_before_running(tmp_path, capsys):
