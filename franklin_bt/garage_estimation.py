@@ -2,7 +2,9 @@
 
 Three ways to see it (task.md): the gate from two pillars plus the known size; a corner
 from two perpendicular wall lines (RANSAC); a rough guess from one wall. Each gives a pose
-with an uncertainty; the fused estimate is their inverse-variance mean.
+with an uncertainty; the fused estimate is their inverse-variance mean. Once the gate is
+known, the inner walls in view keep it aligned in front of the entrance
+(garage_alignment.py), where the odometry's errors since the last gate view show.
 """
 
 from __future__ import annotations
