@@ -125,7 +125,8 @@ def _progress(done: int, total: int, parked: int, elapsed: float) -> None:
     sys.stderr.flush()
 
 
-def _percentile(values: list[float], q: float) -> float | None:
+def percentile(values: list[float], q: float) -> float | None:
+    """Nearest-rank percentile: the smallest value at or above a share q of the values."""
     if not values:
         return None
     ordered = sorted(values)
@@ -149,9 +150,9 @@ def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str,
             c["object"] in OBSTACLE_LIKE for c in r["contacts"])),
         "median_sim_time_s": _round(statistics.median([r["sim_time_s"] for r in parked])
                                     if parked else None),
-        "p90_abs_lateral_m": _round(_percentile([abs(r["garage_offset"][0]) for r in parked],
+        "p90_abs_lateral_m": _round(percentile([abs(r["garage_offset"][0]) for r in parked],
                                                 0.9)),
-        "p90_abs_yaw_deg": _round(_percentile([abs(r["garage_offset"][2]) for r in parked],
+        "p90_abs_yaw_deg": _round(percentile([abs(r["garage_offset"][2]) for r in parked],
                                               0.9)),
         "well_placed_rate": round(len(placed) / len(parked), 4) if parked else 0.0,
         "failures_stopped_with_reason": all(r["reason"] for r in failures),

@@ -122,7 +122,8 @@ def alignment_figures(config: Config, views: int, seed: int) -> AlignmentFigures
         truth = world.garage_pose
         x, y = truth.transform(float(rng.uniform(0.45, 1.2)), float(rng.uniform(-0.04, 0.04)))
         pose = Pose2D(x, y, wrap_angle(truth.yaw + math.pi + float(rng.normal(0, 0.05))))
-        _, points = perception.detect(*_frame(sim, pose, index)).placed_in(pose)
+        frame = sim.renderer.render(pose, index + 1)
+        _, points = perception.detect(frame.bgr, frame.cloud()).placed_in(pose)
         off = rng.uniform(-1, 1, 3) * (0.06, 0.06, math.radians(5))
         start = truth.compose(Pose2D(*off))
         t0 = time.perf_counter()
@@ -138,11 +139,6 @@ def alignment_figures(config: Config, views: int, seed: int) -> AlignmentFigures
                                                  aligned.pose.y - truth.y))
         figures.after_deg.append(abs(math.degrees(wrap_angle(aligned.pose.yaw - truth.yaw))))
     return figures
-
-
-def _frame(sim: SimulatedTurtlebot, pose: Pose2D, index: int):
-    frame = sim.renderer.render(pose, index + 1)
-    return frame.bgr, frame.cloud()
 
 
 def planning_maps(config: Config, count: int, seed: int):

@@ -9,6 +9,7 @@ import time
 
 import cv2
 
+from franklin_bt.bench import percentile
 from franklin_bt.config import Config
 from franklin_bt.robot.generator import WorldGenerator
 from franklin_bt.robot.simulated import SimulatedTurtlebot
@@ -65,7 +66,7 @@ def bench_sim(args: argparse.Namespace, config: Config) -> int:
         sim_s += sim.time
     print(f"frames rendered:            {len(render_ms)} (colour + cloud, 640x480, one core)")
     print(f"render time median:         {statistics.median(render_ms):.2f} ms  (target <= 10)")
-    print(f"render time 90th pct:       {_pct(render_ms, 0.9):.2f} ms")
+    print(f"render time 90th pct:       {percentile(render_ms, 0.9):.2f} ms")
     print(f"simulated / wall time:      {sim_s / wall_s:.1f}x  (target >= 20x; "
           f"{sim_s:.0f} s simulated in {wall_s:.1f} s, frame every 0.1 s)")
     return 0
@@ -85,7 +86,7 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
           "with its cloud  (target <= 10)")
     stop = acc.stop_check_ms
     print(f"emergency stop check:       median {statistics.median(stop):.2f} ms, 90th pct "
-          f"{_pct(stop, 0.9):.2f} ms per frame at top speed  (target <= 2)")
+          f"{percentile(stop, 0.9):.2f} ms per frame at top speed  (target <= 2)")
     for band, target in (("<= 2 m", 0.03), ("2-3.5 m", 0.06)):
         errs = acc.errors[band]
         med = statistics.median(errs) * 100 if errs else float("nan")
@@ -95,7 +96,8 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
     print(f"garage alignment:           {al.views} of {len(al.times_ms)} views in front of the "
           "entrance aligned; error from "
           f"{statistics.median(al.before_cm):.1f} cm to {statistics.median(al.after_cm):.1f} cm "
-          f"(median), 90th pct {_pct(al.after_cm, 0.9):.1f} cm / {_pct(al.after_deg, 0.9):.1f} "
+          f"(median), 90th pct {percentile(al.after_cm, 0.9):.1f} cm / "
+          f"{percentile(al.after_deg, 0.9):.1f} "
           f"deg; {statistics.median(al.times_ms):.2f} ms per frame")
     fast, slow, found, ratio, shape = planning_figures(config, args.maps, args.reference_maps,
                                                        args.seed)
@@ -106,7 +108,3 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
           f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
     return 0
 
-
-def _pct(values: list[float], q: float) -> float:
-    ordered = sorted(values)
-    return ordered[int(q * (len(ordered) - 1))]
