@@ -71,13 +71,26 @@ class NavStatus:
     failure: str = ""
 
 
+@dataclass
+class Look:
+    """A turn toward ground the path crosses but the camera has not seen."""
+
+    target: tuple[float, float]
+    turn: TurnInPlace
+    turned_at: float | None = None  # when the turn ended
+    views_then: int = 0  # views marked by then: the look is done after a new one
+
+
 class Navigator:
     """Plans with A* on the mission map and follows with the PI controller; replans when
-    the map or the garage estimate changes, periodically, or when the path is blocked."""
+    the map or the garage estimate changes, periodically, or when the path is blocked.
+    Before driving over ground the camera has not looked at (beside the robot at a start,
+    round a sharp bend) it turns to look, so the map knows what stands there."""
 
     def __init__(self, config: Config, tolerance: float, replan_period: float,
-                 garage_margin: float | None = None) -> None:
+                 garage_margin: float | None = None, look: bool = True) -> None:
         self.config = config
+        self.look_first = look
         self.tolerance = tolerance
         self.replan_period = replan_period
         self.garage_margin = garage_margin
@@ -89,6 +102,8 @@ class Navigator:
         self._planned_at = -math.inf
         self._map_version = -1
         self._garage_pose: Pose2D | None = None
+        self.look: Look | None = None
+        self.looks = 0
 
     def set_goal(self, goal: tuple[float, float]) -> None:
         self.goal = (float(goal[0]), float(goal[1]))
@@ -108,6 +123,9 @@ class Navigator:
                 return NavStatus(Command(0.0, 0.0, False), failure=failure)
             if self._distance(pose, self.reachable) <= self.tolerance:
                 return NavStatus(Command(0.0, 0.0, True), arrived=True)
+        look = self._look(pose, now, world_map)
+        if look is not None:
+            return NavStatus(look)
         cmd = self.follower.step(pose, now)
         if not cmd.done:
             return NavStatus(cmd)
@@ -120,6 +138,31 @@ class Navigator:
             return NavStatus(Command(0.0, 0.0, False), failure="no progress toward the goal")
         self.path = None
         return NavStatus(Command(0.0, 0.0, False))
+
+    def _look(self, pose: Pose2D, now: float, world_map: WorldMap) -> Command | None:
+        """The command of a look under way or due, or None to drive on. A look ends with a
+        view taken at rest after the turn (`ViewedArea.add_look`)."""
+        viewed = world_map.viewed
+        if self.look is None:
+            if not self.look_first or self.looks >= self.config.behaviours.look_limit:
+                return None
+            target = viewed.first_unviewed(self.path, pose)
+            if target is None:
+                return None
+            self.looks += 1
+            heading = math.atan2(target[1] - pose.y, target[0] - pose.x)
+            self.look = Look(target, TurnInPlace(heading, self.config))
+        look = self.look
+        if look.turned_at is None:
+            cmd = look.turn.step(pose, now)
+            if not cmd.done:
+                return cmd
+            look.turned_at, look.views_then = now, viewed.views
+        if viewed.views > look.views_then and \
+                now - look.turned_at >= self.config.behaviours.settle_time:
+            viewed.add_look(pose)
+            self.look = None
+        return Command(0.0, 0.0, False)
 
     def _garage_clearance(self, garage: GarageEstimate | None) -> float:
         """The margin kept from the garage grows with how uncertain it is: a walls-only

@@ -19,6 +19,8 @@ TOLERANCE = Param("tolerance", float, "m", "success this close to the goal",
                   default="config:behaviours.goal_tolerance", minimum=0.005, maximum=1.0)
 REPLAN = Param("replan_period", float, "s", "replan at least this often",
                default="config:behaviours.replan_period", minimum=0.1, maximum=30.0)
+LOOK = Param("look", bool, "", "turn to look at ground beside the path the camera has not "
+             "seen before driving over it", default="config:behaviours.look_before_driving")
 
 
 @register
@@ -46,13 +48,13 @@ class SetApproachGoal(FranklinBehaviour):
 class GoToGoal(FranklinBehaviour):
     """Plan with A* over the map and follow the path; replan when the map changes."""
 
-    PARAMS = (TOLERANCE, REPLAN)
+    PARAMS = (TOLERANCE, REPLAN, LOOK)
     READS = ("pose", "map", "garage", "goal")
     WRITES = ("cmd_vel", "path", "failure_reason")
 
     def initialise(self) -> None:
         self.nav = Navigator(self.config, self.params["tolerance"],
-                             self.params["replan_period"])
+                             self.params["replan_period"], look=self.params["look"])
         goal = read_or(self.bb, "goal")
         if goal is not None:
             self.nav.set_goal(goal)
@@ -75,7 +77,7 @@ class DriveAroundGarage(FranklinBehaviour):
                     default="config:behaviours.circle_radius", minimum=0.4, maximum=3.0),
               Param("step", float, "deg", "angle advanced around the garage per look",
                     default="config:behaviours.circle_step", minimum=5.0, maximum=120.0),
-              TOLERANCE, REPLAN, SETTLE)
+              TOLERANCE, REPLAN, LOOK, SETTLE)
     READS = ("pose", "map", "garage", "detections", "detections_time")
     WRITES = ("cmd_vel", "path", "failure_reason")
 
@@ -123,5 +125,6 @@ class DriveAroundGarage(FranklinBehaviour):
         angle = here + self.direction * step
         self.travelled += step
         r = self.params["radius"]
-        self.nav = Navigator(self.config, self.params["tolerance"], self.params["replan_period"])
+        self.nav = Navigator(self.config, self.params["tolerance"], self.params["replan_period"],
+                             look=self.params["look"])
         self.nav.set_goal((g.x + r * math.cos(angle), g.y + r * math.sin(angle)))

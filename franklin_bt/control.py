@@ -55,7 +55,7 @@ class PathFollower:
         while self.index < last and self._distance(pose, self.subgoals[self.index]) < \
                 c.switch_radius:
             self.index += 1
-        target = self.subgoals[self.index]
+        target = self._aim(self.subgoals[self.index], last)
         error = wrap_angle(math.atan2(target[1] - pose.y, target[0] - pose.x) - pose.yaw)
         self._integral += error * dt
         if abs(self._integral) > c.integral_limit:
@@ -65,6 +65,17 @@ class PathFollower:
         if abs(error) > math.radians(c.turn_first):
             return Command(0.0, angular, False)
         return Command(self._speed(pose, error), angular, False)
+
+    def _aim(self, subgoal: np.ndarray, last: int) -> np.ndarray:
+        """On the final approach the last sub-goal is aimed at `aim_beyond` past the goal
+        along the last segment: the heading then settles on the segment's, instead of
+        swinging onto the point as the robot closes in on it."""
+        if self.slow_from is None or self.index < last or len(self.path) < 2:
+            return subgoal
+        before = self.path[max(0, len(self.path) - 1 - int(self.c.subgoal_step))]
+        direction = self.goal - before
+        norm = float(np.hypot(*direction))
+        return subgoal if norm < 1e-9 else self.goal + direction / norm * self.c.aim_beyond
 
     def _distance(self, pose: Pose2D, point: np.ndarray) -> float:
         return math.hypot(point[0] - pose.x, point[1] - pose.y)

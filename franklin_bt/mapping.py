@@ -4,7 +4,8 @@ The write-up rebuilt its map from each single view and so forgot what it had see
 detections are fused into landmarks that persist when out of view; an obstacle is cleared
 only when it should be in view, close, and is missed several times running. The planning
 grid is rasterised from the landmarks and the garage estimate, inflated by the robot's
-radius plus a margin, over an extent that grows with what is known.
+radius plus a margin, over an extent that grows with what is known. Beside it, the area
+the camera has looked at (`viewed_area`): the map knows nothing of the rest.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from franklin_bt.config import Config
 from franklin_bt.garage_model import GarageShape, default_shape
 from franklin_bt.geometry import Pose2D
 from franklin_bt.perception import Detections
+from franklin_bt.viewed_area import ViewedArea
 
 HAZARD = "hazard"  # the colour of a landmark the emergency stop put there
 
@@ -92,6 +94,7 @@ class WorldMap:
         self._last_pose: Pose2D | None = None
         c = config.camera
         self.half_fov = math.atan2(c.width / 2, c.fx)
+        self.viewed = ViewedArea(config)
 
     def add_view(self, detections: Detections, pose: Pose2D) -> None:
         """Fuse one view's placed obstacles, seen from the robot at `pose`.
@@ -132,6 +135,8 @@ class WorldMap:
             if best_d > self.m.resolution:
                 self.version += 1
         self._clear_missed(pose, matched)
+        self.viewed.add_view(pose, [pose.transform(ob.x, ob.y) for ob in detections.obstacles
+                                    if ob.placed])
 
     def clear_behind(self, pose: Pose2D, distance: float) -> bool:
         """Nothing known in the strip the robot sweeps reversing `distance`: the camera

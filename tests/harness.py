@@ -105,6 +105,7 @@ class Harness:
                                       p.y + linear * self.dt * math.sin(mid),
                                       wrap_angle(p.yaw + angular * self.dt))
             self.clock.t += self.dt
+            self._look_with_the_camera()
             if self.view is not None:
                 self.writer.detections = self.view(self.writer.pose)
                 self.writer.detections_time = self.clock.t
@@ -112,6 +113,15 @@ class Harness:
                     self.writer.garage = self.gate
             self.statuses.append(self.behaviour.status)
         return self.behaviour.status
+
+    def _look_with_the_camera(self) -> None:
+        """As Perceive does with each frame: the map's viewed area grows by the view."""
+        try:
+            world_map = self.writer.map
+        except KeyError:
+            return
+        if world_map is not None:
+            world_map.viewed.add_view(self.writer.pose)
 
     def run(self, max_ticks: int = 600) -> Status:
         for _ in range(max_ticks):

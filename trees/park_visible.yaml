@@ -23,4 +23,6 @@ root:
                         name: Phases
                         children:
                           - include: subtrees/reach_entrance.yaml
+                            with: {look: false}  # variant 1: nothing stands between the
+                            # robot and the entrance it sees (task.md), so no looks aside
                           - include: subtrees/park.yaml

@@ -124,6 +124,7 @@ control:
   subgoal_step: {value: 7, unit: points, why: "every 7th path point is a sub-goal (write-up)"}
   switch_radius: {value: 0.07, unit: m, why: "a sub-goal within this distance is passed to the next (write-up)"}
   goal_tolerance: {value: 0.01, unit: m, why: "the last point counts as reached within this distance (write-up)"}
+  aim_beyond: {min: 0.0, max: 1.0, value: 0.15, unit: m, why: "into the garage the last sub-goal is aimed this far past the goal along the path: the heading settles instead of swinging onto the point in the last centimetres"}
   cruise_speed: {min: 0.01, max: 0.7, value: 0.2, unit: m/s, why: "default travel speed: four times the write-up's 0.05, still stops within 2 cm"}
   fast_speed: {min: 0.01, max: 0.7, value: 0.35, unit: m/s, why: "on straight clear stretches; at most 0.5, the lab library's named maximum"}
   final_speed: {min: 0.01, max: 0.7, value: 0.05, unit: m/s, why: "slow final approach into the garage, where clearance is 6 cm a side"}
@@ -154,6 +155,14 @@ mapping:
   garage_margin: {value: 0.06, unit: m, why: "clearance kept from the garage's outside while driving to or around it"}
   garage_sigma_margin: {min: 0.0, max: 5.0, value: 1.0, unit: sigmas, why: "on top of garage_margin, this many times the garage estimate's spread: 1 cm once the gate is seen, 5-7.5 cm from walls alone, whose error the pillars beside the robot, out of the camera's view, would otherwise meet"}
   goal_search: {value: 0.6, unit: m, why: "a goal inside a forbidden area moves to the nearest free cell within this distance"}
+  # Where the camera has looked (franklin_bt/viewed_area.py): the robot drives only over ground it has seen.
+  view_resolution: {min: 0.01, max: 0.5, value: 0.05, unit: m, why: "cells of the viewed-area grid: an obstacle is 5.3 cm across, so a cell never hides one"}
+  view_extent: {min: 2.0, max: 100.0, value: 16.0, unit: m, why: "side of the viewed-area square centred on the start: generated arenas are at most about 6 m across, so a mission stays well inside"}
+  view_near: {min: 0.0, max: 2.0, value: 0.2, unit: m, why: "the D435 measures no depth nearer than about 0.2 m at 640x480, so nearer obstacles cannot be placed"}
+  view_far: {min: 0.3, max: 10.0, value: 2.0, unit: m, why: "ground farther than this counts as unviewed: obstacles are placed within 1-2 cm up to 2 m"}
+  view_fov_margin: {min: 0.0, max: 20.0, value: 3.0, unit: deg, why: "a cylinder cut by the image edge is not placed: the viewed wedge keeps this far inside the 55 deg view"}
+  view_tracking_margin: {min: 0.0, max: 0.3, value: 0.02, unit: m, why: "the robot strays this far from its path: an unseen obstacle this much beyond touching range still matters"}
+  view_lookahead: {min: 0.0, max: 5.0, value: 0.6, unit: m, why: "path checked for unviewed ground before driving on: the corridor's edges (0.22 m out) enter the view 0.56 m ahead, so nearer ground may be unseen"}
 
 # Garage model (franklin_bt/garage_estimation.py).
 garage_model:
@@ -204,13 +213,15 @@ behaviours:
   replan_period: {value: 1.0, unit: s, why: "GoToGoal replans at least this often, and at once when the map changes"}
   goal_tolerance: {value: 0.05, unit: m, why: "GoToGoal succeeds this close to its goal (or to the free cell nearest it when the goal itself is forbidden)"}
   max_fruitless_plans: {value: 5, unit: count, why: "paths in a row that end short of the goal before GoToGoal fails: no loop is unbounded"}
+  look_before_driving: {value: true, unit: flag, why: "GoToGoal and DriveAroundGarage turn to look at ground beside their path that the camera has not seen before driving over it: the 55 deg view misses obstacles beside the robot"}
+  look_limit: {min: 0, max: 50, value: 8, unit: count, why: "turns to look at unviewed ground per goal before driving on regardless: two at a start, one per sharp bend; no loop is unbounded"}
   verify_turn: {value: 30.0, unit: deg, why: "verify-entrance turn when no pillar is in view (write-up)"}
   verify_turns: {value: 10, unit: count, why: "verify-entrance gives up after this many turns (write-up)"}
   back_off_distance: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}
   back_off_speed: {min: 0.01, max: 0.3, value: 0.08, unit: m/s, why: "bumper-guard recovery backs up this slowly"}
   bumper_retries: {min: 0, max: 10, value: 2, unit: count, why: "a press may be a glitch or a nudge (issue 7): the guard stops at once, backs off and restarts the phases, at most twice, then fails"}
   back_up_distance: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "a failed approach reverses this far before looking round: room to turn, short because nothing behind is seen"}
-  look_around_step: {value: 60.0, unit: deg, why: "six looks make a full turn; the 54 deg view overlaps a little each time"}
+  look_around_step: {value: 60.0, unit: deg, why: "six looks make a full turn; the 5 deg between two 55 deg views are seen in the frames taken while turning"}
   find_time_limit: {min: 1.0, max: 3600.0, value: 60.0, unit: s, why: "finding the garage: 18 looks of 20 deg with settling take about 40 s"}
   reach_time_limit: {min: 1.0, max: 3600.0, value: 150.0, unit: s, why: "one attempt at the entrance: the slowest hard-suite runs need about 100 s"}
   park_time_limit: {min: 1.0, max: 3600.0, value: 60.0, unit: s, why: "the last 0.5 m at the slow speed with alignment stops take about 20 s"}

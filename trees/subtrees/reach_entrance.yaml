@@ -7,6 +7,7 @@ description: >
   garage estimate are refreshed), then tried again, `recoveries` times at most.
 parameters:
   recoveries: 2
+  look: true         # look at unviewed ground beside each path before driving over it
 root:
   Recovery:
     name: Reach the entrance
@@ -20,9 +21,10 @@ root:
               name: To the entrance
               children:
                 - include: see_the_gate.yaml
+                  with: {look: $look}
                 - GateKnown              # two pillars seen is not enough: they must form the gate
                 - SetApproachGoal
-                - GoToGoal
+                - GoToGoal: {look: $look}
                 - VerifyEntrance
       - Sequence:
           name: Back up and look around

@@ -3,6 +3,8 @@ name: see_the_gate
 description: >
   Phase 2. Until both pillars have been seen: with one pillar in view, wiggle to find the
   second; otherwise centre on the garage, drive up to it and around it.
+parameters:
+  look: true         # look at unviewed ground beside each path before driving over it
 root:
   Selector:
     name: See the gate
@@ -27,10 +29,10 @@ root:
                       name: Approach the garage
                       children:
                         - SetApproachGoal
-                        - GoToGoal
+                        - GoToGoal: {look: $look}
             - Selector:
                 name: Gate in view
                 memory: true
                 children:
                   - GateKnown
-                  - DriveAroundGarage
+                  - DriveAroundGarage: {look: $look}
