@@ -75,7 +75,6 @@ class NavStatus:
 class Look:
     """A turn toward ground the path crosses but the camera has not seen."""
 
-    target: tuple[float, float]
     turn: TurnInPlace
     turned_at: float | None = None  # when the turn ended
     views_then: int = 0  # views marked by then: the look is done after a new one
@@ -151,7 +150,7 @@ class Navigator:
                 return None
             self.looks += 1
             heading = math.atan2(target[1] - pose.y, target[0] - pose.x)
-            self.look = Look(target, TurnInPlace(heading, self.config))
+            self.look = Look(TurnInPlace(heading, self.config))
         look = self.look
         if look.turned_at is None:
             cmd = look.turn.step(pose, now)

@@ -56,9 +56,17 @@ class ViewedArea:
         self._mark_wedge(pose, 0.0, ())
 
     def is_viewed(self, x: float, y: float) -> bool:
-        i, j = self._cell(x, y)
+        return bool(self.viewed_at(np.array([x]), np.array([y]))[0])
+
+    def viewed_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Whether each point is viewed; outside the grid, every point is."""
         n = self.viewed.shape[0]
-        return not (0 <= i < n and 0 <= j < n) or bool(self.viewed[i, j])
+        i = np.floor((np.asarray(x) + self.half) / self.res).astype(int)
+        j = np.floor((np.asarray(y) + self.half) / self.res).astype(int)
+        inside = (i >= 0) & (i < n) & (j >= 0) & (j < n)
+        out = np.ones(i.shape, dtype=bool)
+        out[inside] = self.viewed[i[inside], j[inside]]
+        return out
 
     def first_unviewed(self, path: np.ndarray, pose: Pose2D) -> tuple[float, float] | None:
         """Where to look before driving on, or None if all is viewed: of the unviewed

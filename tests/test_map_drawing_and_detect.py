@@ -34,6 +34,19 @@ def test_map_picture_shows_obstacles_garage_goal_and_path(config):
     assert (215, 215, 215) in colours  # forbidden cells
 
 
+def test_map_picture_tints_the_ground_the_camera_has_not_looked_at(config):
+    from franklin_bt.robot.drawing import BGR
+
+    m = WorldMap(config)
+    grid = m.grid(Pose2D(0, 0, 0), None)
+    before = draw_map(m, grid, Pose2D(0, 0, 0))
+    m.viewed.add_view(Pose2D(0, 0, 0))
+    after = draw_map(m, grid, Pose2D(0, 0, 0))
+    tinted = lambda image: int(np.all(image == BGR["unviewed"], axis=2).sum())  # noqa: E731
+    assert tinted(before) > 0.9 * grid.free.size
+    assert tinted(before) - tinted(after) > 0.1 * grid.free.size  # the wedge ahead
+
+
 def test_detect_command_reports_json_with_floor_positions(tmp_path, config):
     from franklin_bt.robot.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(
