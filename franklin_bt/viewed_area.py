@@ -78,17 +78,24 @@ class ViewedArea:
         start = int(np.argmin(np.hypot(path[:, 0] - pose.x, path[:, 1] - pose.y)))
         ahead = path[start:]
         along = np.cumsum(np.r_[0.0, np.hypot(*np.diff(ahead, axis=0).T)])
-        for x, y in ahead[along <= self.lookahead]:
-            rows, cols, xs, ys = self._window(x, y, self.reach)
-            swept = (np.hypot(xs - x, ys - y) <= self.reach) & \
-                (np.hypot(xs - pose.x, ys - pose.y) > self.own) & ~self.viewed[rows, cols]
-            if swept.any():
-                i, j = np.nonzero(swept)
-                cx, cy = xs[i, 0], ys[0, j]
-                turn = np.abs(wrap_angles(np.arctan2(cy - pose.y, cx - pose.x) - pose.yaw))
-                k = int(np.argmin(turn))
-                return float(cx[k]), float(cy[k])
-        return None
+        points = ahead[along <= self.lookahead]
+        # One window over all the points; per point, the cells it would newly sweep.
+        lo, hi = points.min(axis=0), points.max(axis=0)
+        centre, half = (lo + hi) / 2.0, float(np.max(hi - lo)) / 2.0 + self.reach
+        rows, cols, xs, ys = self._window(float(centre[0]), float(centre[1]), half)
+        unviewed = ~self.viewed[rows, cols] & (np.hypot(xs - pose.x, ys - pose.y) > self.own)
+        if not unviewed.any():
+            return None
+        swept = (np.hypot(xs[None] - points[:, 0, None, None], ys[None] - points[:, 1, None, None])
+                 <= self.reach) & unviewed[None]
+        hits = np.flatnonzero(swept.any(axis=(1, 2)))
+        if len(hits) == 0:
+            return None
+        i, j = np.nonzero(swept[hits[0]])
+        cx, cy = xs[i, 0], ys[0, j]
+        turn = np.abs(wrap_angles(np.arctan2(cy - pose.y, cx - pose.x) - pose.yaw))
+        k = int(np.argmin(turn))
+        return float(cx[k]), float(cy[k])
 
     def _cell(self, x: float, y: float) -> tuple[int, int]:
         return int(math.floor((x + self.half) / self.res)), \
