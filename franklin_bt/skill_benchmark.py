@@ -22,6 +22,7 @@ from franklin_bt.planning import HEURISTICS, astar_cells, plan_on_grid
 from franklin_bt.robot.generator import WorldGenerator
 from franklin_bt.robot.simulated import SimulatedTurtlebot
 from franklin_bt.robot.world import World
+from franklin_bt.viewed_area import ViewedArea
 
 
 @dataclass
@@ -30,6 +31,8 @@ class AccuracyFigures:
     errors: dict[str, list[float]]  # by range band
     times_ms: list[float]
     stop_check_ms: list[float]  # the emergency stop's corridor check at top speed
+    view_mark_ms: list[float]  # the viewed area's update with one frame
+    view_check_ms: list[float]  # the navigator's check for unviewed ground ahead
 
 
 def random_view(world: World, rng: np.random.Generator, sim: SimulatedTurtlebot) -> Pose2D | None:
@@ -56,6 +59,8 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
     rng = np.random.default_rng(seed)
     errors: dict[str, list[float]] = {"<= 2 m": [], "2-3.5 m": []}
     times: list[float] = []
+    mark_times: list[float] = []
+    check_times: list[float] = []
     done = 0
     index = 0
     while done < views:
@@ -75,6 +80,17 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
             t0 = time.perf_counter()
             zone.check(frame.cloud(), config.robot.max_linear_speed)
             stop_times.append(1000 * (time.perf_counter() - t0))
+            viewed = ViewedArea(config)  # a fresh one per world view, as at a start
+            t0 = time.perf_counter()
+            viewed.add_view(pose, [pose.transform(p.x, p.y) for p in detections.obstacles
+                                   if p.placed])
+            mark_times.append(1000 * (time.perf_counter() - t0))
+            along = np.linspace(0.0, 1.5, 151)
+            ahead = np.column_stack((pose.x + along * math.cos(pose.yaw),
+                                     pose.y + along * math.sin(pose.yaw)))
+            t0 = time.perf_counter()
+            viewed.first_unviewed(ahead, pose)
+            check_times.append(1000 * (time.perf_counter() - t0))
             done += 1
             found = [("violet", p) for p in detections.pillars] + \
                 [(p.colour, p) for p in detections.obstacles]
@@ -96,7 +112,7 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
                     errors["2-3.5 m"].append(err)
             if done >= views:
                 break
-    return AccuracyFigures(done, errors, times, stop_times)
+    return AccuracyFigures(done, errors, times, stop_times, mark_times, check_times)
 
 
 @dataclass

@@ -87,6 +87,9 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
     stop = acc.stop_check_ms
     print(f"emergency stop check:       median {statistics.median(stop):.2f} ms, 90th pct "
           f"{percentile(stop, 0.9):.2f} ms per frame at top speed  (target <= 2)")
+    print(f"viewed area:                {statistics.median(acc.view_mark_ms):.2f} ms per frame "
+          f"to mark, {statistics.median(acc.view_check_ms):.2f} ms per tick to check 1.5 m "
+          "of path")
     for band, target in (("<= 2 m", 0.03), ("2-3.5 m", 0.06)):
         errs = acc.errors[band]
         med = statistics.median(errs) * 100 if errs else float("nan")
