@@ -68,6 +68,21 @@ def test_speed_is_fast_on_straights_and_slow_on_the_final_approach(make_sim, con
     assert max(speeds) <= c.cruise_speed + 1e-9
 
 
+def test_the_final_approach_ends_on_the_path_heading_not_swung_onto_the_point(make_sim,
+                                                                              config):
+    """4 cm short of the garage centre, 1 cm to the side: aiming at the point itself would
+    turn the robot onto it in the last centimetres (0.6 deg here); aiming `aim_beyond` past
+    it along the path keeps the heading on the path's."""
+    sim = make_sim("version: 1\nrobot: {pose: [0.54, 0.01, 0]}\ngarage: {pose: [0, 5, 90]}\n"
+                   + NOISELESS)
+    path = np.array([(x, 0.0) for x in np.linspace(0, 0.6, 61)])
+    done, _ = follow(sim, PathFollower(path, config, slow_from=30))
+    sim.cmd_velocity(0, 0)
+    sim.clock.sleep(0.6)
+    assert done and abs(sim.pose.x - 0.6) < 0.01 and abs(sim.pose.y) < 0.002
+    assert abs(math.degrees(sim.pose.yaw)) < 0.3
+
+
 @pytest.mark.parametrize("target_deg", [-170, -45, 30, 179])
 def test_turn_in_place_stops_within_tolerance(make_sim, config, target_deg):
     sim = make_sim(OPEN + NOISELESS)
