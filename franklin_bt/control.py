@@ -40,6 +40,17 @@ class PathFollower:
         self.slow_from = slow_from
         self._integral = 0.0
         self._last_time: float | None = None
+        self._last_segment = self._final_segment()
+
+    def _final_segment(self) -> tuple[np.ndarray, float] | None:
+        """The direction of the path's end (from `subgoal_step` points before the goal) and
+        its length; None for a path with no direction at its end."""
+        if len(self.path) < 2:
+            return None
+        before = self.path[max(0, len(self.path) - 1 - int(self.c.subgoal_step))]
+        direction = self.path[-1] - before
+        norm = float(np.hypot(*direction))
+        return None if norm < 1e-9 else (direction, norm)
 
     @property
     def goal(self) -> np.ndarray:
@@ -70,12 +81,10 @@ class PathFollower:
         """On the final approach the last sub-goal is aimed at `aim_beyond` past the goal
         along the last segment: the heading then settles on the segment's, instead of
         swinging onto the point as the robot closes in on it."""
-        if self.slow_from is None or self.index < last or len(self.path) < 2:
+        if self.slow_from is None or self.index < last or self._last_segment is None:
             return subgoal
-        before = self.path[max(0, len(self.path) - 1 - int(self.c.subgoal_step))]
-        direction = self.goal - before
-        norm = float(np.hypot(*direction))
-        return subgoal if norm < 1e-9 else self.goal + direction / norm * self.c.aim_beyond
+        direction, norm = self._last_segment
+        return self.goal + direction / norm * self.c.aim_beyond
 
     def _distance(self, pose: Pose2D, point: np.ndarray) -> float:
         return math.hypot(point[0] - pose.x, point[1] - pose.y)
@@ -85,13 +94,9 @@ class PathFollower:
         goal = self.goal
         if self._distance(pose, goal) <= self.c.goal_tolerance:
             return True
-        if len(self.path) < 2 or self.index < len(self.subgoals) - 1:
+        if self._last_segment is None or self.index < len(self.subgoals) - 1:
             return False
-        before = self.path[max(0, len(self.path) - 1 - int(self.c.subgoal_step))]
-        direction = goal - before
-        norm = float(np.hypot(*direction))
-        if norm < 1e-9:
-            return False
+        direction, norm = self._last_segment
         along = ((pose.x - goal[0]) * direction[0] + (pose.y - goal[1]) * direction[1]) / norm
         return along >= 0.0
 

@@ -108,10 +108,12 @@ class WorldMap:
         self._last_pose = pose
         measured = self.m.landmark_sigma ** 2
         matched: set[int] = set()
+        placed: list[tuple[float, float]] = []
         for ob in detections.obstacles:
             if not ob.placed:
                 continue
             x, y = pose.transform(ob.x, ob.y)
+            placed.append((x, y))
             best, best_d = None, self.m.association_gate
             for k, lm in enumerate(self.obstacles):
                 d = math.hypot(lm.x - x, lm.y - y)
@@ -135,8 +137,7 @@ class WorldMap:
             if best_d > self.m.resolution:
                 self.version += 1
         self._clear_missed(pose, matched)
-        self.viewed.add_view(pose, [pose.transform(ob.x, ob.y) for ob in detections.obstacles
-                                    if ob.placed])
+        self.viewed.add_view(pose, placed)
 
     def clear_behind(self, pose: Pose2D, distance: float) -> bool:
         """Nothing known in the strip the robot sweeps reversing `distance`: the camera

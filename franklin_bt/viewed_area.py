@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from typing import Any
 
 import numpy as np
 
@@ -61,8 +62,7 @@ class ViewedArea:
     def viewed_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Whether each point is viewed; outside the grid, every point is."""
         n = self.viewed.shape[0]
-        i = np.floor((np.asarray(x) + self.half) / self.res).astype(int)
-        j = np.floor((np.asarray(y) + self.half) / self.res).astype(int)
+        i, j = self._cell(np.asarray(x), np.asarray(y))
         inside = (i >= 0) & (i < n) & (j >= 0) & (j < n)
         out = np.ones(i.shape, dtype=bool)
         out[inside] = self.viewed[i[inside], j[inside]]
@@ -97,9 +97,10 @@ class ViewedArea:
         k = int(np.argmin(turn))
         return float(cx[k]), float(cy[k])
 
-    def _cell(self, x: float, y: float) -> tuple[int, int]:
-        return int(math.floor((x + self.half) / self.res)), \
-            int(math.floor((y + self.half) / self.res))
+    def _cell(self, x: float | np.ndarray, y: float | np.ndarray) -> tuple[Any, Any]:
+        """The grid indices of a point, or of arrays of points."""
+        return np.floor((x + self.half) / self.res).astype(int), \
+            np.floor((y + self.half) / self.res).astype(int)
 
     def _window(self, x: float, y: float, radius: float
                 ) -> tuple[slice, slice, np.ndarray, np.ndarray]:
