@@ -198,7 +198,9 @@ class Navigator:
         start = free_goal((pose.x, pose.y), grid, self.config)
         if start is None:
             return "robot boxed in"
-        result = plan(grid, start, goal, self.config.planning.heuristic)
+        p = self.config.planning
+        result = plan(grid, start, goal, p.heuristic, comfort=p.comfort_distance,
+                      proximity_cost=p.proximity_cost)
         if not result.found:
             return "no path"
         path = result.path

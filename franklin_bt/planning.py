@@ -1,4 +1,7 @@
-"""A* on the 8-connected occupancy grid: straight steps cost 1, diagonals sqrt(2).
+"""A* on the 8-connected occupancy grid: straight steps cost 1, diagonals sqrt(2), each
+times one plus the cell's proximity penalty (Nav2's inflation cost): near obstacles a step
+costs more, so where there is room the path keeps away from them instead of grazing the
+keep-out margin, and where there is not it still squeezes through.
 
 One readable implementation, compiled by numba; `astar_cells.py_func` is the same code run
 as plain Python with heapq, which the benchmark uses as the reference. With the
@@ -13,6 +16,7 @@ import itertools
 import math
 from dataclasses import dataclass
 
+import cv2
 import numba
 import numpy as np
 
@@ -36,9 +40,11 @@ def _heuristic(kind: int, di: int, dj: int) -> float:
 
 
 @numba.njit(cache=True)
-def astar_cells(free: np.ndarray, start_i: int, start_j: int, goal_i: int, goal_j: int,
-                heuristic: int) -> np.ndarray:
-    """Cells (k, 2) from start to goal through free cells; an empty array when none."""
+def astar_cells(free: np.ndarray, penalty: np.ndarray, start_i: int, start_j: int,
+                goal_i: int, goal_j: int, heuristic: int) -> np.ndarray:
+    """Cells (k, 2) from start to goal through free cells; an empty array when none.
+    Entering a cell costs the step's length times 1 + its `penalty` (>= 0), so the
+    heuristics keep their admissibility."""
     h, w = free.shape
     cost = np.full(h * w, np.inf)
     parent = np.full(h * w, -1, dtype=np.int64)
@@ -64,7 +70,7 @@ def astar_cells(free: np.ndarray, start_i: int, start_j: int, goal_i: int, goal_
             if closed[nxt]:
                 continue
             step = _SQRT2 if steps_i[k] != 0 and steps_j[k] != 0 else 1.0
-            new_cost = cost[cell] + step
+            new_cost = cost[cell] + step * (1.0 + penalty[ni, nj])
             if new_cost < cost[nxt]:
                 cost[nxt] = new_cost
                 parent[nxt] = cell
@@ -87,7 +93,7 @@ def astar_cells(free: np.ndarray, start_i: int, start_j: int, goal_i: int, goal_
 
 
 def path_cost(cells: np.ndarray) -> float:
-    """Length of a cell path in cells, by the planner's own step costs."""
+    """Length of a cell path in cells (the planner's step costs without penalties)."""
     if len(cells) < 2:
         return 0.0
     steps = np.abs(np.diff(cells, axis=0)).sum(axis=1)
@@ -106,8 +112,19 @@ class PlanResult:
         return self.path is not None
 
 
+def proximity_penalty(free: np.ndarray, resolution: float, comfort: float,
+                      weight: float) -> np.ndarray:
+    """Per cell, `weight` at the edge of blocked space falling linearly to 0 at `comfort`
+    metres from it; all zeros when either is 0."""
+    if comfort <= 0.0 or weight <= 0.0:
+        return np.zeros(free.shape)
+    clearance = cv2.distanceTransform(free.astype(np.uint8), cv2.DIST_L2, 5) * resolution
+    return weight * np.clip(1.0 - clearance / comfort, 0.0, 1.0)
+
+
 def plan_on_grid(free: np.ndarray, start: tuple[int, int], goal: tuple[int, int],
-                 heuristic: str = "euclidean") -> tuple[np.ndarray | None, str]:
+                 heuristic: str = "euclidean", penalty: np.ndarray | None = None
+                 ) -> tuple[np.ndarray | None, str]:
     """Cell path or None with the reason; never raises for an unreachable goal."""
     if heuristic not in HEURISTICS:
         raise ValueError(f"heuristic must be one of {', '.join(HEURISTICS)}, got {heuristic!r}")
@@ -117,32 +134,42 @@ def plan_on_grid(free: np.ndarray, start: tuple[int, int], goal: tuple[int, int]
             return None, f"{name} outside the map"
         if not free[i, j]:
             return None, f"{name} blocked"
-    cells = astar_cells(np.ascontiguousarray(free, dtype=np.bool_), start[0], start[1],
+    if penalty is None:
+        penalty = np.zeros(free.shape)
+    cells = astar_cells(np.ascontiguousarray(free, dtype=np.bool_),
+                        np.ascontiguousarray(penalty, dtype=np.float64), start[0], start[1],
                         goal[0], goal[1], HEURISTICS[heuristic])
     if len(cells) == 0:
         return None, "no path"
     return cells, ""
 
 
-def line_is_free(free: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
-    """Every cell on the straight segment a-b (sampled at half-cell steps) is free."""
+def line_is_clear(free: np.ndarray, penalty: np.ndarray, a: np.ndarray, b: np.ndarray,
+                  limit: float) -> bool:
+    """Every cell on the straight segment a-b (sampled at half-cell steps) is free and
+    has a penalty of at most `limit`."""
     n = int(max(abs(b[0] - a[0]), abs(b[1] - a[1])) * 2) + 1
     i = np.round(np.linspace(a[0], b[0], n + 1)).astype(np.int64)
     j = np.round(np.linspace(a[1], b[1], n + 1)).astype(np.int64)
-    return bool(np.all(free[i, j]))
+    return bool(np.all(free[i, j]) and np.max(penalty[i, j]) <= limit + 1e-9)
 
 
-def shortcut(cells: np.ndarray, free: np.ndarray) -> np.ndarray:
+def shortcut(cells: np.ndarray, free: np.ndarray, penalty: np.ndarray) -> np.ndarray:
     """String-pulling: keep a cell only where the straight line from the last kept one to
-    the next would leave free space. Removes the 8-connected grid's zig-zags."""
+    the next would leave free space or come nearer to obstacles (a higher penalty) than
+    the cells it replaces. Removes the 8-connected grid's zig-zags and keeps the berth
+    that A* chose."""
     if len(cells) <= 2:
         return cells
     kept = [cells[0]]
     anchor = 0
+    limit = max(penalty[tuple(cells[0])], penalty[tuple(cells[1])])
     for k in range(2, len(cells)):
-        if not line_is_free(free, cells[anchor], cells[k]):
+        limit = max(limit, penalty[tuple(cells[k])])
+        if not line_is_clear(free, penalty, cells[anchor], cells[k], limit):
             anchor = k - 1
             kept.append(cells[anchor])
+            limit = max(penalty[tuple(cells[k - 1])], penalty[tuple(cells[k])])
     kept.append(cells[-1])
     return np.array(kept)
 
@@ -157,12 +184,17 @@ def densify(points: np.ndarray, spacing: float) -> np.ndarray:
 
 
 def plan(grid, start: tuple[float, float], goal: tuple[float, float],
-         heuristic: str = "euclidean", smooth: bool = True) -> PlanResult:
+         heuristic: str = "euclidean", smooth: bool = True, comfort: float = 0.0,
+         proximity_cost: float = 0.0) -> PlanResult:
     """A path between two world points over a `mapping.Grid`, in world coordinates, one
-    point per cell step; `smooth` straightens it where free space allows."""
-    cells, reason = plan_on_grid(grid.free, grid.cell(*start), grid.cell(*goal), heuristic)
+    point per cell step; `smooth` straightens it where free space allows. Cells nearer
+    than `comfort` metres to blocked space cost up to 1 + `proximity_cost` times more."""
+    penalty = proximity_penalty(grid.free, grid.resolution, comfort, proximity_cost)
+    cells, reason = plan_on_grid(grid.free, grid.cell(*start), grid.cell(*goal), heuristic,
+                                 penalty)
     if cells is None:
         return PlanResult(None, reason)
     if smooth:
-        return PlanResult(densify(grid.points(shortcut(cells, grid.free)), grid.resolution))
+        return PlanResult(densify(grid.points(shortcut(cells, grid.free, penalty)),
+                                  grid.resolution))
     return PlanResult(grid.points(cells))

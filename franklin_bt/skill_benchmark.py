@@ -18,7 +18,7 @@ from franklin_bt.geometry import Pose2D, wrap_angle
 from franklin_bt.goals import staging_point
 from franklin_bt.mapping import Landmark, WorldMap
 from franklin_bt.perception import Perception
-from franklin_bt.planning import HEURISTICS, astar_cells, plan_on_grid
+from franklin_bt.planning import HEURISTICS, astar_cells, plan_on_grid, proximity_penalty
 from franklin_bt.robot.generator import WorldGenerator
 from franklin_bt.robot.simulated import SimulatedTurtlebot
 from franklin_bt.robot.world import World
@@ -181,19 +181,21 @@ def planning_maps(config: Config, count: int, seed: int):
 
 
 def planning_figures(config: Config, count: int, reference_count: int, seed: int):
-    heuristic = config.planning.heuristic
+    p = config.planning
     maps = list(planning_maps(config, count, seed))
-    plan_on_grid(*maps[0], heuristic)  # compile (or load the cached machine code) first
+    plan_on_grid(*maps[0], p.heuristic)  # compile (or load the cached machine code) first
     fast, slow, found = [], [], 0
     for k, (free, start, goal) in enumerate(maps):
         t0 = time.perf_counter()
-        cells, _ = plan_on_grid(free, start, goal, heuristic)
+        penalty = proximity_penalty(free, config.mapping.resolution, p.comfort_distance,
+                                    p.proximity_cost)
+        cells, _ = plan_on_grid(free, start, goal, p.heuristic, penalty)
         fast.append(1000 * (time.perf_counter() - t0))
         found += cells is not None
         if k < reference_count:
             t0 = time.perf_counter()
-            astar_cells.py_func(free, start[0], start[1], goal[0], goal[1],
-                                HEURISTICS[heuristic])
+            astar_cells.py_func(free, penalty, start[0], start[1], goal[0], goal[1],
+                                HEURISTICS[p.heuristic])
             slow.append(1000 * (time.perf_counter() - t0))
     ratio = statistics.median(slow) / statistics.median(fast[:reference_count])
     return fast, slow, found, ratio, maps[0][0].shape

@@ -92,6 +92,8 @@ def test_compiled_and_reference_agree():
     rng = np.random.default_rng(9)
     free = rng.random((40, 40)) > 0.3
     free[0, 0] = free[39, 39] = True
-    a = astar_cells(free, 0, 0, 39, 39, HEURISTICS["euclidean"])
-    b = astar_cells.py_func(free, 0, 0, 39, 39, HEURISTICS["euclidean"])
+    penalty = rng.random((40, 40))
+    a = astar_cells(free, penalty, 0, 0, 39, 39, HEURISTICS["euclidean"])
+    b = astar_cells.py_func(free, penalty, 0, 0, 39, 39, HEURISTICS["euclidean"])
+    assert np.array_equal(a, b)
     assert path_cost(a) == pytest.approx(path_cost(b))

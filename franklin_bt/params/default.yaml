@@ -197,6 +197,8 @@ goals:
 # Planner (franklin_bt/planning.py).
 planning:
   heuristic: {value: euclidean, unit: name, why: "admissible with sqrt(2) diagonals, so paths are shortest; one of none, euclidean, manhattan, chebyshev, octile"}
+  comfort_distance: {min: 0.0, max: 1.0, value: 0.10, unit: m, why: "beyond the keep-out margin, cells this near to blocked space cost more (Nav2's inflation radius): a path through a 0.6 m gap keeps to its middle, 5 cm farther from each side than the margin alone, which is what a push or a wheel slip beside an obstacle out of view needs; 0 turns it off"}
+  proximity_cost: {min: 0.0, max: 100.0, value: 2.0, unit: factor, why: "a step at the keep-out edge costs 1 + this times its length, falling linearly to 1 at comfort_distance: a 10 cm berth costs at most a few cm of detour; 0 turns it off"}
 
 # Behaviour defaults (behaviours/): a tree file may override each per node.
 behaviours:
