@@ -134,3 +134,58 @@ def test_planned_path_avoids_remembered_obstacles(config):
     for lm in m.obstacles:
         d = np.hypot(result.path[:, 0] - lm.x, result.path[:, 1] - lm.y)
         assert d.min() >= config.robot.radius + config.perception.obstacle_radius
+
+
+def _berth(path: np.ndarray, obstacle: tuple[float, float]) -> float:
+    return float(np.hypot(path[:, 0] - obstacle[0], path[:, 1] - obstacle[1]).min())
+
+
+def _gap_map(config, upper_y: float) -> tuple[WorldMap, tuple[float, float], tuple[float, float]]:
+    """Two obstacles across the way at x = 1 m, one at y = 0 and one at `upper_y`."""
+    m = WorldMap(config)
+    m.add_view(view(("red", 1.0, 0.0), ("blue", 1.0, upper_y)), Pose2D(0, 0, 0))
+    return m, (1.0, 0.0), (1.0, upper_y)
+
+
+def test_path_keeps_to_the_middle_of_a_gap_with_room(config):
+    """A 0.62 m gap (centre to centre) whose shortest line grazes one side: the proximity
+    penalty moves the path to the middle, about 5 cm more berth each side than the
+    keep-out margin alone; without it the path keeps the bare margin."""
+    m, lower, upper = _gap_map(config, 0.62)
+    start, goal = (0.0, 0.45), (2.0, 0.45)
+    grid = m.grid(Pose2D(*start, 0), None, extra_points=(goal,))
+    p = config.planning
+    kept = plan(grid, start, goal, comfort=p.comfort_distance,
+                proximity_cost=p.proximity_cost).path
+    bare = plan(grid, start, goal).path
+    keep_out = config.robot.radius + config.perception.obstacle_radius + \
+        config.mapping.obstacle_margin
+    assert _berth(bare, upper) < keep_out + 0.02
+    assert min(_berth(kept, lower), _berth(kept, upper)) > keep_out + 0.035
+    assert all(grid.is_free(x, y) for x, y in kept)
+
+
+def test_path_still_squeezes_through_a_gap_without_room(config):
+    """A 0.56 m gap leaves 5 cm of free space for the robot's centre, in a row of
+    obstacles too close to pass between elsewhere: the penalty costs more there but is no
+    wall, so the path goes through rather than 1.5 m round the row's end."""
+    m = WorldMap(config)
+    row = [0.0, 0.56, -0.4, -0.8, 0.96, 1.36]
+    m.add_view(view(*(("red", 1.0, y) for y in row)), Pose2D(0, 0, 0))
+    start, goal = (0.0, 0.28), (2.0, 0.28)
+    grid = m.grid(Pose2D(*start, 0), None, extra_points=(goal,))
+    p = config.planning
+    path = plan(grid, start, goal, comfort=p.comfort_distance,
+                proximity_cost=p.proximity_cost).path
+    through = path[np.abs(path[:, 0] - 1.0) < 0.05]
+    assert len(through) and np.all((through[:, 1] > 0.0) & (through[:, 1] < 0.56))
+
+
+def test_penalty_leaves_paths_in_open_space_alone(config):
+    m = WorldMap(config)
+    m.add_view(view(("red", 1.0, 1.0)), Pose2D(0, 0, 0))
+    grid = m.grid(Pose2D(0, 0, 0), None, extra_points=((2.0, 0.0),))
+    p = config.planning
+    kept = plan(grid, (0.0, 0.0), (2.0, 0.0), comfort=p.comfort_distance,
+                proximity_cost=p.proximity_cost).path
+    assert np.array_equal(kept, plan(grid, (0.0, 0.0), (2.0, 0.0)).path)

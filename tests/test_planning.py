@@ -3,12 +3,22 @@
 from __future__ import annotations
 
 import heapq
+import itertools
 import math
 
 import numpy as np
 import pytest
 
-from franklin_bt.planning import ADMISSIBLE, HEURISTICS, astar_cells, path_cost, plan_on_grid
+from franklin_bt.planning import (
+    ADMISSIBLE,
+    HEURISTICS,
+    astar_cells,
+    line_is_clear,
+    path_cost,
+    plan_on_grid,
+    proximity_penalty,
+    shortcut,
+)
 
 
 def dijkstra_cost(free: np.ndarray, start, goal) -> float:
@@ -97,3 +107,34 @@ def test_compiled_and_reference_agree():
     b = astar_cells.py_func(free, penalty, 0, 0, 39, 39, HEURISTICS["euclidean"])
     assert np.array_equal(a, b)
     assert path_cost(a) == pytest.approx(path_cost(b))
+
+
+def test_string_pulling_never_comes_nearer_to_obstacles_than_astar():
+    """The berth A* chose is kept: every straightened segment's highest penalty is at most
+    that of the cells it replaces (the obstacles are random blocks on a 60 x 60 grid)."""
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        free = np.ones((60, 60), bool)
+        for i, j in rng.integers(5, 55, size=(8, 2)):
+            free[i - 3:i + 3, j - 3:j + 3] = False
+        free[0, 0] = free[59, 59] = True
+        penalty = proximity_penalty(free, 0.01, 0.08, 2.0)
+        cells, _ = plan_on_grid(free, (0, 0), (59, 59), "euclidean", penalty)
+        if cells is None:
+            continue
+        kept = shortcut(cells, free, penalty)
+        index = {tuple(c): k for k, c in enumerate(cells)}
+        for a, b in itertools.pairwise(kept):
+            replaced = cells[index[tuple(a)]:index[tuple(b)] + 1]
+            limit = penalty[replaced[:, 0], replaced[:, 1]].max()
+            assert line_is_clear(free, penalty, a, b, limit)
+
+
+def test_proximity_penalty_falls_from_the_edge_to_zero_at_comfort():
+    free = np.ones((1, 40), bool)
+    free[0, 0] = False
+    penalty = proximity_penalty(free, 0.01, 0.1, 2.0)
+    assert penalty[0, 1] == pytest.approx(2.0 * (1 - 0.01 / 0.1), abs=0.05)
+    assert penalty[0, 6] == pytest.approx(2.0 * (1 - 0.06 / 0.1), abs=0.05)
+    assert np.all(penalty[0, 11:] == 0.0)
+    assert np.all(proximity_penalty(free, 0.01, 0.0, 2.0) == 0.0)
