@@ -106,7 +106,8 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
                                                        args.seed)
     print(f"planning maps:              {len(fast)} of {shape[1]}x{shape[0]} cells (1 cm), "
           f"{found} with a path")
-    print(f"A* time median:             {statistics.median(fast):.2f} ms  (target <= 20)")
+    print(f"A* time median:             {statistics.median(fast):.2f} ms with its proximity "
+          "penalty  (target <= 20)")
     print(f"plain-Python A* median:     {statistics.median(slow):.0f} ms on "
           f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
     return 0
