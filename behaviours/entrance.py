@@ -49,14 +49,17 @@ class VerifyEntrance(TurnAndLook):
 class Park(FranklinBehaviour):
     """From in front of the entrance along the garage axis to its centre, slowly; the path
     is rebuilt while the garage estimate still moves, except over the last
-    `goals.final_straight`, where a new path would only turn the robot."""
+    `goals.final_straight`, where a new path would only turn the robot. The line in is
+    fixed, so an obstacle on it (one appeared in front of the gate) fails the park rather
+    than be driven into: beside the gate the camera cannot see it any more."""
 
-    READS = ("pose", "garage")
+    READS = ("pose", "garage", "map")
     WRITES = ("cmd_vel", "path", "failure_reason")
 
     def initialise(self) -> None:
         self.follower = None
         self.garage_pose = None
+        self.path: np.ndarray | None = None
 
     def update(self) -> Status:
         garage = read_or(self.bb, "garage")
@@ -76,7 +79,13 @@ class Park(FranklinBehaviour):
             gx, gy = garage.pose.transform(shape.outer_depth / 2 + self.config.goals.slow_zone, 0)
             slow_from = int(np.argmin(np.hypot(dense[:, 0] - gx, dense[:, 1] - gy)))
             self.follower = PathFollower(dense, self.config, slow_from=slow_from)
-            self.bb.path = dense
+            self.bb.path = self.path = dense
+        ahead = self.path[int(np.argmin(np.hypot(self.path[:, 0] - pose.x,
+                                                 self.path[:, 1] - pose.y))):]
+        world_map = read_or(self.bb, "map")
+        if world_map is not None and \
+                world_map.obstacle_on(ahead, self.config.goals.park_clearance) is not None:
+            return self.fail("an obstacle stands on the way into the garage")
         cmd = self.follower.step(pose, self.now())
         self.drive(cmd.linear, cmd.angular)
         return Status.SUCCESS if cmd.done else Status.RUNNING

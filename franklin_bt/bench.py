@@ -80,7 +80,7 @@ def run_case(case: Case) -> dict[str, Any]:
                     last = t
     except Exception as exc:  # a crash is a failed run with its reason, not a lost bench
         data = {"outcome": "failed", "reason": f"internal error: {exc.__class__.__name__}: "
-                f"{exc}", "parked": False, "contacts": [], "sim_time_s": 0.0,
+                f"{exc}", "parked": False, "contacts": [], "faults": [], "sim_time_s": 0.0,
                 "wall_time_s": 0.0, "distance_m": 0.0, "ticks": 0,
                 "final_pose": [0, 0, 0], "garage_offset": [0, 0, 0],
                 "world": case.label, "tree": case.tree, "seed": world.seed}
@@ -155,6 +155,7 @@ def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str,
         "p90_abs_yaw_deg": _round(percentile([abs(r["garage_offset"][2]) for r in parked],
                                               0.9)),
         "well_placed_rate": round(len(placed) / len(parked), 4) if parked else 0.0,
+        "faults_fired": sum(1 for r in runs if r.get("faults")),
         "failures_stopped_with_reason": all(r["reason"] for r in failures),
         "failure_reasons": _count(r["reason"] for r in failures),
         "wall_time_s": round(wall_time_s, 1),
@@ -178,6 +179,7 @@ def table(summary: dict[str, Any], title: str = "") -> str:
             ("parked", f"{summary['parked']} ({100 * summary['success_rate']:.1f} %)"),
             ("runs touching an obstacle, side wall or pillar", summary["forbidden_contact_runs"]),
             ("contacts (any)", summary["contacts"]),
+            ("runs in which a fault fired", summary.get("faults_fired", 0)),
             ("median simulated time to park", _fmt(summary["median_sim_time_s"], " s")),
             ("90th pct |lateral offset|", _fmt(summary["p90_abs_lateral_m"], " m")),
             ("90th pct |heading offset|", _fmt(summary["p90_abs_yaw_deg"], " deg")),

@@ -149,6 +149,18 @@ class WorldMap:
                 return False
         return True
 
+    def obstacle_on(self, path: np.ndarray, clearance: float) -> Landmark | None:
+        """A coloured obstacle nearer than `clearance` beyond touching to any point of the
+        path: where the robot must keep to a fixed line (into the garage) and cannot go
+        round. The emergency stop's cloud points are left out: near the garage they may be
+        its own walls."""
+        reach = self.obstacle_radius + self.robot_radius + clearance
+        for lm in self.obstacles:
+            if lm.colour != HAZARD and len(path) and \
+                    np.min(np.hypot(path[:, 0] - lm.x, path[:, 1] - lm.y)) < reach:
+                return lm
+        return None
+
     def add_hazard(self, x: float, y: float) -> None:
         """Something the raw cloud found in the robot's way (the emergency stop): an obstacle
         of no known colour. Perception cannot re-detect it, so views do not clear it."""

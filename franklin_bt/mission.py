@@ -165,6 +165,7 @@ def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: 
     return {
         "outcome": verdict, "reason": reason, "parked": parked,
         "contacts": [{"t": round(c.t, 3), "object": c.object} for c in sim.contacts],
+        "faults": [{"t": round(t, 3), "fault": what} for t, what in sim.faults.log],
         "sim_time_s": round(outcome.sim_time_s, 3), "wall_time_s": round(outcome.wall_time_s, 3),
         "distance_m": round(sim.distance, 3), "ticks": outcome.ticks,
         "final_pose": [round(p.x, 4), round(p.y, 4), round(math.degrees(p.yaw), 2)],

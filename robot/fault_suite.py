@@ -2,8 +2,10 @@
 
 Timed faults start at a time drawn from `bench.fault_window`. An appearing obstacle is
 put in the robot's way: on the straight line from its start to the staging point in
-front of the entrance, appearing when the robot comes near; only where the world stays
-solvable (a fault should test the robot, not make the task impossible).
+front of the entrance, appearing when the robot comes near with the place in the camera's
+view (in its way, not dropped into its blind spot, where a forward camera cannot see it);
+only where the world stays solvable (a fault should test the robot, not make the task
+impossible).
 """
 
 from __future__ import annotations
@@ -65,7 +67,7 @@ def _obstacle_in_the_way(world: World, rng: np.random.Generator, config: Config)
         if is_solvable(replace(world, obstacles=(*world.obstacles, obstacle)), config):
             return _defaults_for("obstacle", {
                 "near": [round(x, 4), round(y, 4), b.fault_obstacle_trigger],
-                "position": [round(x, 4), round(y, 4)], "colour": colour})
+                "position": [round(x, 4), round(y, 4)], "colour": colour, "in_view": True})
     return None
 
 

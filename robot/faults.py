@@ -2,7 +2,9 @@
 
 A fault starts at a time (`at`, simulated seconds) or when the robot's centre first comes
 within `radius` of a place (`near: [x, y, radius]`). Lasting faults hold for `duration`;
-one-shot faults (a jump, a push, an obstacle appearing) happen once when triggered.
+one-shot faults (a jump, a push, an obstacle appearing) happen once when triggered. An
+obstacle at a `position` with `in_view: true` waits, once triggered, until its place is
+also inside the camera's horizontal view: put in the robot's way, not in its blind spot.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from typing import Any
 from franklin_bt.robot.world_reader import COLOURS, Reader
 
 from franklin_bt.config import Config
+from franklin_bt.geometry import Pose2D
 from franklin_bt.yamlfile import KeyPath
 
 # kind -> settings it takes beyond the trigger (all optional, defaults in world_defaults).
@@ -28,7 +31,7 @@ LASTING = {
 ONE_SHOT = {
     "odometry_jump": ("offset",),
     "push": ("offset",),
-    "obstacle": ("ahead", "position", "colour", "radius", "height"),
+    "obstacle": ("ahead", "position", "colour", "radius", "height", "in_view"),
 }
 KINDS = (*LASTING, *ONE_SHOT)
 
@@ -113,6 +116,14 @@ def _parse_fault(r: Reader, item: Any, path: KeyPath, d: Config) -> Fault:
         else:
             settings["ahead"] = r.number(f.get("ahead", d.obstacle_ahead), (*path, "ahead"),
                                          "m", 0.3, maximum=5.0)
+        in_view = f.get("in_view", False)
+        if not isinstance(in_view, bool):
+            raise r.doc.error((*path, "in_view"), f"expected true or false, got {in_view!r}")
+        if in_view:
+            if "position" not in f:
+                raise r.doc.error((*path, "in_view"), "in_view needs a position (an obstacle "
+                                  "ahead is always in view)")
+            settings["in_view"] = True
         colour = f.get("colour", "red")
         if colour not in COLOURS:
             raise r.doc.error((*path, "colour"),
@@ -143,16 +154,18 @@ def fault_to_dict(fault: Fault) -> dict[str, Any]:
 class FaultSchedule:
     """Which faults have started, and which lasting ones hold now."""
 
-    def __init__(self, faults: tuple[Fault, ...]) -> None:
+    def __init__(self, faults: tuple[Fault, ...], half_fov: float) -> None:
         self.pending = list(faults)
+        self.half_fov = half_fov  # rad, for obstacles that appear only in view
         self.active: list[tuple[Fault, float]] = []  # lasting faults with their end time
         self.log: list[tuple[float, str]] = []
 
-    def trigger(self, now: float, x: float, y: float) -> list[Fault]:
+    def trigger(self, now: float, pose: Pose2D) -> list[Fault]:
         """Faults that start at this step; lasting ones become active."""
         if not self.pending and not self.active:  # most worlds: nothing to do, every step
             return []
-        started = [f for f in self.pending if _due(f, now, x, y)]
+        started = [f for f in self.pending if _due(f, now, pose.x, pose.y)
+                   and (not f.settings.get("in_view") or self._in_view(f, pose))]
         for fault in started:
             self.pending.remove(fault)
             self.log.append((now, fault.describe()))
@@ -160,6 +173,10 @@ class FaultSchedule:
                 self.active.append((fault, now + fault.duration))
         self.active = [(f, end) for f, end in self.active if end > now]
         return started
+
+    def _in_view(self, fault: Fault, pose: Pose2D) -> bool:
+        lx, ly = pose.inverse_transform(*fault.settings["position"])
+        return lx > 0.0 and abs(math.atan2(ly, lx)) <= self.half_fov
 
     def holding(self, kind: str, now: float) -> Fault | None:
         for fault, end in self.active:

@@ -73,7 +73,8 @@ class SimulatedTurtlebot(Turtlebot):
         self.geometry = ContactGeometry(world, self.radius)
         self.odometry_model = OdometryModel(world.odometry, np.random.default_rng([self.seed, 0]))
         self.renderer = Renderer(world, self.config, self.seed)
-        self.faults = FaultSchedule(world.faults)
+        camera = self.config.camera
+        self.faults = FaultSchedule(world.faults, math.atan2(camera.width / 2, camera.fx))
         self._fault_rng = np.random.default_rng([self.seed, 6])
         self._frozen: Frame | None = None
         self._glitch_release: dict[int, int] = {}  # bumper -> step of its release
@@ -236,7 +237,7 @@ class SimulatedTurtlebot(Turtlebot):
             if self.step_index >= step:
                 del self._glitch_release[bumper]
                 self._emit_bumper(bumper, RELEASED)
-        for fault in self.faults.trigger(self.time, self.pose.x, self.pose.y):
+        for fault in self.faults.trigger(self.time, self.pose):
             if fault.kind == "bumper_glitch":
                 bumper = fault.settings["bumper"]
                 self._emit_bumper(bumper, PRESSED)

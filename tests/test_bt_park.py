@@ -42,3 +42,33 @@ def test_park_refuses_without_a_known_entrance(config):
     h = Harness(node("Park"), config)
     h.writer.garage = GarageEstimate(GARAGE, 0.05, 0.1, "walls")
     assert h.tick() == Status.FAILURE
+
+
+def test_park_refuses_a_way_in_with_an_obstacle_on_it(config):
+    """An obstacle 12 cm beside the axis, just in front of the gate: the robot would touch
+    it whichever way it steers into the garage, and beside the gate it is out of view."""
+    from tests.harness import with_map
+
+    x, y = staging(config)
+    h = Harness(node("Park"), config, Pose2D(x, y, GARAGE.yaw + math.pi))
+    h.writer.garage = GATE
+    ox, oy = GARAGE.transform(default_shape().outer_depth / 2 + 0.1, 0.12)
+    with_map(h, [("red", ox, oy)])
+    assert h.tick() == Status.FAILURE
+    assert h.command == (0.0, 0.0)
+    assert h.writer.failure_reason == "an obstacle stands on the way into the garage"
+
+
+def test_park_passes_an_obstacle_clear_of_its_way_in(config):
+    from tests.harness import with_map
+
+    x, y = staging(config)
+    h = Harness(node("Park"), config, Pose2D(x, y, GARAGE.yaw + math.pi))
+    h.writer.garage = GATE
+    ox, oy = GARAGE.transform(default_shape().outer_depth / 2 + 0.1, 0.25)
+    with_map(h, [("red", ox, oy)])
+    for _ in range(800):
+        status = h.tick()
+        if status != Status.RUNNING:
+            break
+    assert status == Status.SUCCESS

@@ -10,7 +10,7 @@ import cv2
 
 from franklin_bt.cli import main
 
-RESULT_KEYS = {"outcome", "reason", "parked", "contacts", "sim_time_s", "wall_time_s",
+RESULT_KEYS = {"outcome", "reason", "parked", "contacts", "faults", "sim_time_s", "wall_time_s",
                "distance_m", "ticks", "final_pose", "garage_offset", "world", "tree", "seed"}
 
 

@@ -48,6 +48,7 @@ def test_an_appearing_obstacle_stands_in_the_way_and_keeps_the_world_solvable(co
         with_it = replace(world, obstacles=(*world.obstacles, Obstacle(
             x, y, fault.settings["colour"], 0.0265, 0.35)))
         assert is_solvable(with_it, config)
+        assert fault.settings["in_view"] is True  # in the robot's way, not its blind spot
     assert placed >= 3
 
 

@@ -36,19 +36,23 @@ def test_same_world_and_seed_same_mission(config):
         assert a[key] == b[key]
 
 
-@pytest.mark.parametrize(("kind", "index"), [("odometry_slip", 2), ("push", 2)])
-def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, index):
+@pytest.mark.parametrize(("kind", "seed", "index"), [
+    ("odometry_slip", 11, 2), ("push", 11, 2), ("push", 12, 3)])
+def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, seed, index):
     """Fault-suite worlds where the wheels slip, or the robot is pushed, as it drives into
-    the garage with the pillars out of view: the inner walls must put it right."""
+    the garage with the pillars out of view: the inner walls must put it right. In seed
+    12's #3 the push comes beside an obstacle out of view: the path's berth must cover the
+    7.5 cm the map is then off by."""
     import numpy as np
     from franklin_bt.robot.fault_suite import with_fault
     from franklin_bt.robot.faults import KINDS
 
-    world = WorldGenerator(3, seed=11, config=config).generate(index)
-    world = with_fault(world, kind, np.random.default_rng([11, index, KINDS.index(kind)]),
+    world = WorldGenerator(3, seed=seed, config=config).generate(index)
+    world = with_fault(world, kind, np.random.default_rng([seed, index, KINDS.index(kind)]),
                        config)
     d = run_simulated(TREES[3], f"<{kind} #{index}>", config, world=world).data
     assert d["outcome"] == "parked", (d["reason"], d["garage_offset"])
     assert not d["contacts"]
+    assert [f["fault"].split()[0] for f in d["faults"]] == [kind]
     lateral, depth, yaw = d["garage_offset"]
     assert abs(lateral) < 0.03 and abs(depth) < 0.03 and abs(yaw) < 5

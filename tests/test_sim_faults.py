@@ -118,3 +118,33 @@ def test_faults_survive_writing_and_reading_the_world():
     world = parse_world_text(text)
     again = parse_world_text(__import__("yaml").safe_dump(world_to_dict(world)))
     assert again.faults == world.faults
+
+
+def test_an_obstacle_in_view_waits_until_its_place_is_in_the_camera_view(make_sim):
+    """`in_view`: in reach but beside the robot (90 deg, its blind spot) it does not
+    appear; once the robot has turned to face it, it does."""
+    sim = sim_with(make_sim, "  - {kind: obstacle, near: [0, 0, 1.0], position: [0, 0.6],"
+                   " colour: blue, in_view: true}\n")
+    sim.advance(0.5)
+    assert sim.world.obstacles == ()
+    appeared_at = None
+    while sim.pose.yaw < math.radians(80):
+        drive(sim, 0.0, 0.5, 0.1)
+        if sim.world.obstacles and appeared_at is None:
+            appeared_at = math.degrees(sim.pose.yaw)
+    # It appears as the heading passes 90 - 27.5 deg, to within one 0.1 s step (3 deg).
+    assert appeared_at == pytest.approx(62.5, abs=3.5)
+    assert [(o.x, o.y) for o in sim.world.obstacles] == [(0.0, 0.6)]
+    assert [f for _, f in sim.faults.log] == ["obstacle near (0, 0)"]
+
+
+@pytest.mark.parametrize("fault, message", [
+    ("{kind: obstacle, near: [0, 0, 1], position: [0, 1], in_view: 1}", "expected true or false"),
+    ("{kind: obstacle, near: [0, 0, 1], in_view: true}", "in_view needs a position"),
+])
+def test_in_view_is_refused_unless_a_flag_with_a_position(fault, message):
+    from franklin_bt.errors import InputError
+
+    with pytest.raises(InputError, match=message) as caught:
+        parse_world_text(BASE + f"faults:\n  - {fault}\n")
+    assert "faults[0].in_view" in str(caught.value) or "in_view" in str(caught.value)

@@ -191,6 +191,7 @@ goals:
   short_of_pillar: {value: 0.40, unit: m, why: "with one pillar seen, stop this far short of it on the line from the robot (write-up)"}
   short_of_garage: {value: 0.40, unit: m, why: "with no pillar, stop this far short of the nearest garage point (write-up)"}
   park_replan_shift: {min: 0.001, max: 0.2, value: 0.01, unit: m, why: "Park rebuilds its path when the garage estimate has moved this far since: the clearance is 6 cm a side"}
+  park_clearance: {min: 0.0, max: 0.2, value: 0.01, unit: m, why: "Park refuses a way in that passes a mapped obstacle closer than touching plus this: it cannot go round, and beside the gate the obstacle is out of view; 1 cm is the map's placing error at that range, well inside the 5 cm the planner keeps, so only an obstacle really in the way stops it"}
   final_straight: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "the last stretch into the garage is driven on the path as it stands: a path rebuilt this close would turn the robot more than it gains, and the camera sees no wall nearer than 0.28 m"}
   approach_points: {value: 5, unit: count, why: "points interpolated from the staging point to the garage centre for the final approach (write-up)"}
 
