@@ -8,6 +8,12 @@ from dataclasses import dataclass
 import numpy as np
 
 
+def half_view_angle(camera) -> float:
+    """Half the camera's horizontal field of view (rad), by the pinhole model from its
+    image `width` and focal length `fx` (pixels): 27.5 deg for the D435's colour camera."""
+    return math.atan2(camera.width / 2, camera.fx)
+
+
 def wrap_angle(angle: float) -> float:
     """Angle in [-pi, pi): every controller compares headings through this."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi

@@ -18,7 +18,7 @@ import numpy as np
 
 from franklin_bt.config import Config
 from franklin_bt.garage_model import GarageShape, default_shape
-from franklin_bt.geometry import Pose2D
+from franklin_bt.geometry import Pose2D, half_view_angle
 from franklin_bt.perception import Detections
 from franklin_bt.viewed_area import ViewedArea
 
@@ -93,7 +93,7 @@ class WorldMap:
         self.odometer = 0.0  # m driven, as the views' poses tell
         self._last_pose: Pose2D | None = None
         c = config.camera
-        self.half_fov = math.atan2(c.width / 2, c.fx)
+        self.half_fov = half_view_angle(c)
         self.viewed = ViewedArea(config)
 
     def add_view(self, detections: Detections, pose: Pose2D) -> None:

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from franklin_bt.config import Config
-from franklin_bt.geometry import Pose2D, wrap_angles
+from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angles
 
 
 class ViewedArea:
@@ -36,7 +36,7 @@ class ViewedArea:
         self.viewed = np.zeros((n, n), dtype=bool)
         self.near, self.far = float(m.view_near), float(m.view_far)
         c = config.camera
-        self.half_fov = math.atan2(c.width / 2, c.fx) - math.radians(m.view_fov_margin)
+        self.half_fov = half_view_angle(c) - math.radians(m.view_fov_margin)
         self.mount_x = float(c.mount_x)
         self.obstacle_radius = float(config.perception.obstacle_radius)
         # Where an obstacle's centre would touch the robot, plus the robot's tracking error.

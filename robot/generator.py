@@ -11,7 +11,7 @@ from franklin_bt.robot.world import COLOURS, Obstacle, OdometryNoise, Room, Sens
 
 from franklin_bt.config import Config, load_config, world_defaults
 from franklin_bt.garage_model import GarageShape
-from franklin_bt.geometry import Pose2D, wrap_angle
+from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angle
 
 
 def free_space(world: World, config: Config) -> tuple[np.ndarray, float, float, float]:
@@ -149,7 +149,7 @@ class WorldGenerator:
     def _draw_v1_garage(self, rng, robot: Pose2D) -> Pose2D | None:
         gen = self.config.generator
         cam = self.camera
-        half_fov = math.atan2(cam.width / 2, cam.fx)
+        half_fov = half_view_angle(cam)
         distance = float(rng.uniform(*gen.v1_distance))
         bearing = robot.yaw + float(rng.uniform(-half_fov, half_fov))
         ex, ey = robot.x + distance * math.cos(bearing), robot.y + distance * math.sin(bearing)

@@ -30,7 +30,7 @@ from franklin_bt.robot.scoring import garage_offset, is_parked
 from franklin_bt.robot.world import Obstacle, World
 
 from franklin_bt.config import Config, load_config, world_defaults
-from franklin_bt.geometry import Pose2D, wrap_angle
+from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angle
 
 
 @dataclass(frozen=True)
@@ -73,8 +73,7 @@ class SimulatedTurtlebot(Turtlebot):
         self.geometry = ContactGeometry(world, self.radius)
         self.odometry_model = OdometryModel(world.odometry, np.random.default_rng([self.seed, 0]))
         self.renderer = Renderer(world, self.config, self.seed)
-        camera = self.config.camera
-        self.faults = FaultSchedule(world.faults, math.atan2(camera.width / 2, camera.fx))
+        self.faults = FaultSchedule(world.faults, half_view_angle(self.config.camera))
         self._fault_rng = np.random.default_rng([self.seed, 6])
         self._frozen: Frame | None = None
         self._glitch_release: dict[int, int] = {}  # bumper -> step of its release

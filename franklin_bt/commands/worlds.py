@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 
 import cv2
 
 from franklin_bt.config import Config
 from franklin_bt.errors import InputError
+from franklin_bt.geometry import half_view_angle
 from franklin_bt.robot.drawing import TopDownCanvas, side_by_side
 from franklin_bt.robot.generator import WorldGenerator
 from franklin_bt.robot.simulated import SimulatedTurtlebot
@@ -56,7 +56,7 @@ def arena_picture(world_path: Path, config: Config):
     view = sim.wait_for_rgb_image()
     canvas = TopDownCanvas(world)
     canvas.draw_world()
-    fov = 2 * math.atan2(config.camera.width / 2, config.camera.fx)
+    fov = 2 * half_view_angle(config.camera)
     canvas.draw_robot(world.robot_pose, config.robot.radius, fov=fov)
     canvas.label(world.name or world_path.name)
     return side_by_side(canvas.image, view)
