@@ -184,11 +184,13 @@ def planning_figures(config: Config, count: int, reference_count: int, seed: int
     p = config.planning
     maps = list(planning_maps(config, count, seed))
     plan_on_grid(*maps[0], p.heuristic)  # compile (or load the cached machine code) first
-    fast, slow, found = [], [], 0
+    fast, slow, penalties, found = [], [], [], 0
     for k, (free, start, goal) in enumerate(maps):
         t0 = time.perf_counter()
         penalty = proximity_penalty(free, config.mapping.resolution, p.comfort_distance,
                                     p.proximity_cost)
+        penalties.append(1000 * (time.perf_counter() - t0))
+        t0 = time.perf_counter()
         cells, _ = plan_on_grid(free, start, goal, p.heuristic, penalty)
         fast.append(1000 * (time.perf_counter() - t0))
         found += cells is not None
@@ -198,4 +200,4 @@ def planning_figures(config: Config, count: int, reference_count: int, seed: int
                                 HEURISTICS[p.heuristic])
             slow.append(1000 * (time.perf_counter() - t0))
     ratio = statistics.median(slow) / statistics.median(fast[:reference_count])
-    return fast, slow, found, ratio, maps[0][0].shape
+    return fast, slow, penalties, found, ratio, maps[0][0].shape

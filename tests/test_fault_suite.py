@@ -68,3 +68,14 @@ def test_a_fault_suite_gives_one_table_column_per_kind():
                          "by_fault": {"push": part, "lighting": part}}}
     head = markdown_table([suite]).splitlines()[0]
     assert head == "| | push | lighting |"
+
+
+def test_a_fault_suite_table_says_in_how_many_runs_the_fault_fired():
+    base = {"count": 30, "success_rate": 1.0, "forbidden_contact_runs": 0,
+            "median_sim_time_s": 40.0, "well_placed_rate": 1.0, "p90_abs_lateral_m": 0.02,
+            "p90_abs_yaw_deg": 2.0, "wall_time_s": 0.0}
+    fired = {"push": {**base, "faults_fired": 30}, "obstacle": {**base, "faults_fired": 23}}
+    suite = {"summary": {**base, "faults_fired": 53, "title": "fault suite", "by_fault": fired}}
+    assert "| runs in which the fault fired | 30 | 23 |" in markdown_table([suite])
+    plain = {"summary": {**base, "title": "variant 3"}}
+    assert "fired" not in markdown_table([plain])

@@ -164,6 +164,8 @@ def markdown_table(results: list[dict]) -> str:
          else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),
         ("wall time (2 cores)", _wall),
     ]
+    if any(r["summary"].get("faults_fired") for r in results):  # a fault suite
+        rows.insert(1, ("runs in which the fault fired", lambda s: str(s.get("faults_fired", 0))))
     lines = [head, rule]
     for name, cell in rows:
         lines.append(f"| {name} | " + " | ".join(cell(r["summary"]) for r in results) + " |")

@@ -102,12 +102,12 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
           f"(median), 90th pct {percentile(al.after_cm, 0.9):.1f} cm / "
           f"{percentile(al.after_deg, 0.9):.1f} "
           f"deg; {statistics.median(al.times_ms):.2f} ms per frame")
-    fast, slow, found, ratio, shape = planning_figures(config, args.maps, args.reference_maps,
-                                                       args.seed)
+    fast, slow, penalties, found, ratio, shape = planning_figures(
+        config, args.maps, args.reference_maps, args.seed)
     print(f"planning maps:              {len(fast)} of {shape[1]}x{shape[0]} cells (1 cm), "
           f"{found} with a path")
-    print(f"A* time median:             {statistics.median(fast):.2f} ms with its proximity "
-          "penalty  (target <= 20)")
+    print(f"A* time median:             {statistics.median(fast):.2f} ms, and "
+          f"{statistics.median(penalties):.2f} ms for its proximity penalty  (target <= 20)")
     print(f"plain-Python A* median:     {statistics.median(slow):.0f} ms on "
           f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
     return 0
