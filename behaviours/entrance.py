@@ -59,7 +59,6 @@ class Park(FranklinBehaviour):
     def initialise(self) -> None:
         self.follower = None
         self.garage_pose = None
-        self.path: np.ndarray | None = None
 
     def update(self) -> Status:
         garage = read_or(self.bb, "garage")
@@ -79,9 +78,9 @@ class Park(FranklinBehaviour):
             gx, gy = garage.pose.transform(shape.outer_depth / 2 + self.config.goals.slow_zone, 0)
             slow_from = int(np.argmin(np.hypot(dense[:, 0] - gx, dense[:, 1] - gy)))
             self.follower = PathFollower(dense, self.config, slow_from=slow_from)
-            self.bb.path = self.path = dense
-        ahead = self.path[int(np.argmin(np.hypot(self.path[:, 0] - pose.x,
-                                                 self.path[:, 1] - pose.y))):]
+            self.bb.path = dense
+        path = self.follower.path
+        ahead = path[int(np.argmin(np.hypot(path[:, 0] - pose.x, path[:, 1] - pose.y))):]
         world_map = read_or(self.bb, "map")
         if world_map is not None and \
                 world_map.obstacle_on(ahead, self.config.goals.park_clearance) is not None:

@@ -92,8 +92,7 @@ class WorldMap:
         self.version = 0  # bumped whenever the grid would change
         self.odometer = 0.0  # m driven, as the views' poses tell
         self._last_pose: Pose2D | None = None
-        c = config.camera
-        self.half_fov = half_view_angle(c)
+        self.half_fov = half_view_angle(config.camera)
         self.viewed = ViewedArea(config)
 
     def add_view(self, detections: Detections, pose: Pose2D) -> None:
