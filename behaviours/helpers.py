@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from franklin_bt.config import Config
-from franklin_bt.control import Command, PathFollower, TurnInPlace
+from franklin_bt.control import Command, PathFollower, StraightTo, TurnInPlace
 from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.geometry import Pose2D
 from franklin_bt.goals import free_goal
@@ -84,7 +84,8 @@ class Navigator:
     """Plans with A* on the mission map and follows with the PI controller; replans when
     the map or the garage estimate changes, periodically, or when the path is blocked.
     Before driving over ground the camera has not looked at (beside the robot at a start,
-    round a sharp bend) it turns to look, so the map knows what stands there."""
+    round a sharp bend) it turns to look, so the map knows what stands there. A robot found
+    deep inside a keep-out disc drives straight out of it before following the path."""
 
     def __init__(self, config: Config, tolerance: float, replan_period: float,
                  garage_margin: float | None = None, look: bool = True) -> None:
@@ -103,6 +104,7 @@ class Navigator:
         self._garage_pose: Pose2D | None = None
         self.look: Look | None = None
         self.looks = 0
+        self.escape: StraightTo | None = None
 
     def set_goal(self, goal: tuple[float, float]) -> None:
         self.goal = (float(goal[0]), float(goal[1]))
@@ -122,6 +124,13 @@ class Navigator:
                 return NavStatus(Command(0.0, 0.0, False), failure=failure)
             if self._distance(pose, self.reachable) <= self.tolerance:
                 return NavStatus(Command(0.0, 0.0, True), arrived=True)
+        if self.escape is not None:
+            cmd = self.escape.step(pose, now)
+            if not cmd.done:
+                return NavStatus(cmd)
+            self.escape = None
+            self.path = None  # plan again from outside the disc
+            return NavStatus(Command(0.0, 0.0, False))
         look = self._look(pose, now, world_map)
         if look is not None:
             return NavStatus(look)
@@ -206,6 +215,9 @@ class Navigator:
         path = result.path
         if start != (pose.x, pose.y):
             path = np.vstack(([pose.x, pose.y], path))
+            b = self.config.behaviours
+            if self._distance(pose, start) > b.escape_depth:
+                self.escape = StraightTo(pose, start, b.escape_speed, self.config)
         self.path = path
         self.follower = PathFollower(path, self.config)
         return ""

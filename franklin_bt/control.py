@@ -2,7 +2,7 @@
 
 PathFollower is the write-up's PI heading controller (every n-th path point a sub-goal)
 with the angle error wrapped, a finish that cannot circle the goal, and a speed profile.
-TurnInPlace turns to a heading within a tolerance.
+TurnInPlace turns to a heading within a tolerance; StraightTo drives a short straight line.
 """
 
 from __future__ import annotations
@@ -152,3 +152,33 @@ class TurnInPlace:
                    math.sqrt(self.max_accel * abs(error)))  # stoppable within the error
         rate = max(self.c.turn_min_rate, rate)
         return Command(0.0, math.copysign(rate, error), False)
+
+
+class StraightTo:
+    """Drives a straight line to a point, nose or tail first, whichever needs less turning:
+    the shortest way out of a keep-out disc, which a path follower (aiming 7 points on)
+    would cut across. Turns in place first, then holds the heading it turned to."""
+
+    def __init__(self, pose: Pose2D, target: tuple[float, float], speed: float,
+                 config: Config) -> None:
+        self.start = (pose.x, pose.y)
+        self.target = target
+        self.length = math.hypot(target[0] - pose.x, target[1] - pose.y)
+        heading = math.atan2(target[1] - pose.y, target[0] - pose.x)
+        self.reverse = abs(wrap_angle(heading - pose.yaw)) > math.pi / 2
+        self.turn = TurnInPlace(wrap_angle(heading + math.pi) if self.reverse else heading, config)
+        self.speed = speed
+        self.turned = False
+
+    def step(self, pose: Pose2D, time: float) -> Command:
+        if not self.turned:
+            cmd = self.turn.step(pose, time)
+            if not cmd.done:
+                return cmd
+            self.turned = True
+        dx, dy = self.target[0] - self.start[0], self.target[1] - self.start[1]
+        along = ((pose.x - self.start[0]) * dx + (pose.y - self.start[1]) * dy) / \
+            max(self.length, 1e-9)
+        if along >= self.length:
+            return STOP_DONE
+        return Command(-self.speed if self.reverse else self.speed, 0.0, False)

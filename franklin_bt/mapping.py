@@ -11,7 +11,7 @@ the camera has looked at (`viewed_area`): the map knows nothing of the rest.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
@@ -34,6 +34,7 @@ class Landmark:
     missed: int = 0
     variance: float = 0.0  # m^2, of the position in the odometry frame, per axis
     odometer: float = 0.0  # m the robot had driven when it was last seen
+    disagreeing: list[tuple[float, float]] = field(default_factory=list)  # views in a row
 
 
 @dataclass(frozen=True)
@@ -124,19 +125,35 @@ class WorldMap:
                 matched.add(len(self.obstacles) - 1)
                 self.version += 1
                 continue
-            lm = self.obstacles[best]
-            predicted = lm.variance + self.m.landmark_drift ** 2 * (self.odometer - lm.odometer)
-            gain = predicted / (predicted + measured)
-            lm.x += gain * (x - lm.x)
-            lm.y += gain * (y - lm.y)
-            lm.variance, lm.odometer = (1.0 - gain) * predicted, self.odometer
-            lm.seen += 1
-            lm.missed = 0
+            self._update(self.obstacles[best], x, y, measured)
             matched.add(best)
             if best_d > self.m.resolution:
                 self.version += 1
         self._clear_missed(pose, matched)
         self.viewed.add_view(pose, placed)
+
+    def _update(self, lm: Landmark, x: float, y: float, measured: float) -> None:
+        """The Kalman update of one landmark by one view at (x, y). Views that keep
+        disagreeing with it beyond its spread (`reset_gate`, `reset_views` in a row) mean
+        the odometry frame moved under it (a push, a jump): it restarts from them."""
+        predicted = lm.variance + self.m.landmark_drift ** 2 * (self.odometer - lm.odometer)
+        innovation = (x - lm.x) ** 2 + (y - lm.y) ** 2
+        if innovation / (predicted + measured) > self.m.reset_gate:
+            lm.disagreeing.append((x, y))
+        else:
+            lm.disagreeing.clear()
+        if len(lm.disagreeing) >= self.m.reset_views:
+            lm.x, lm.y = (float(v) for v in np.mean(lm.disagreeing, axis=0))
+            lm.variance = measured / len(lm.disagreeing)
+            lm.disagreeing.clear()
+        else:
+            gain = predicted / (predicted + measured)
+            lm.x += gain * (x - lm.x)
+            lm.y += gain * (y - lm.y)
+            lm.variance = (1.0 - gain) * predicted
+        lm.odometer = self.odometer
+        lm.seen += 1
+        lm.missed = 0
 
     def clear_behind(self, pose: Pose2D, distance: float) -> bool:
         """Nothing known in the strip the robot sweeps reversing `distance`: the camera

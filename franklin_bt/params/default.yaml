@@ -147,6 +147,8 @@ mapping:
   association_gate: {value: 0.15, unit: m, why: "a detection this close to a known obstacle of its colour is the same obstacle (obstacles stand >= 0.35 m apart)"}
   landmark_sigma: {min: 0.001, max: 0.5, value: 0.02, unit: m, why: "spread of one view's placing of an obstacle (perception's 1-2 cm at 1-2 m)"}
   landmark_drift: {min: 0.0, max: 1.0, value: 0.05, unit: m/sqrt(m), why: "odometry error as a random walk: a landmark's spread in the odometry frame grows by this after one metre driven, 10 cm after four; wheel slip makes it real"}
+  reset_gate: {min: 0.1, max: 100.0, value: 5.99, unit: chi-square, why: "a view whose squared innovation over its expected spread (2 degrees of freedom) exceeds this, the 95 % point, disagrees with its landmark"}
+  reset_views: {min: 1, max: 20, value: 3, unit: views, why: "this many disagreeing views in a row (1 in 8000 by chance) re-initialise a landmark from them: a push or a jump of the odometry moved the frame, not the obstacle, and a landmark seen long at rest would otherwise creep there at 1 % a view"}
   clear_after: {value: 3, unit: views, why: "an obstacle expected in view but missed this many times in a row is cleared"}
   clear_range: {value: 2.5, unit: m, why: "only obstacles nearer than this can be cleared by not being seen: farther ones are too small to trust a miss"}
   clear_fov_margin: {value: 6.0, unit: deg, why: "the expected-in-view test keeps this far inside the image edges"}
@@ -218,6 +220,8 @@ behaviours:
   max_fruitless_plans: {value: 5, unit: count, why: "paths in a row that end short of the goal before GoToGoal fails: no loop is unbounded"}
   look_before_driving: {value: true, unit: flag, why: "GoToGoal and DriveAroundGarage turn to look at ground beside their path that the camera has not seen before driving over it: the 55 deg view misses obstacles beside the robot"}
   look_limit: {min: 0, max: 50, value: 8, unit: count, why: "turns to look at unviewed ground per goal before driving on regardless: two at a start, one per sharp bend; no loop is unbounded"}
+  escape_depth: {min: 0.0, max: 0.5, value: 0.02, unit: m, why: "a robot this far inside an obstacle's keep-out disc (odometry drift, a map put right) first drives straight out to the nearest free cell: the path follower aims 7 points on and would cut across the disc; within this the cut stays inside the margin"}
+  escape_speed: {min: 0.01, max: 0.3, value: 0.08, unit: m/s, why: "the straight way out of a keep-out disc is a few centimetres, driven slowly as it may be tail first"}
   verify_turn: {value: 30.0, unit: deg, why: "verify-entrance turn when no pillar is in view (write-up)"}
   verify_turns: {value: 10, unit: count, why: "verify-entrance gives up after this many turns (write-up)"}
   back_off_distance: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}
