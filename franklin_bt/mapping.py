@@ -134,19 +134,22 @@ class WorldMap:
 
     def _update(self, lm: Landmark, x: float, y: float, measured: float) -> None:
         """The Kalman update of one landmark by one view at (x, y). Views that keep
-        disagreeing with it beyond its spread (`reset_gate`, `reset_views` in a row) mean
-        the odometry frame moved under it (a push, a jump): it restarts from them."""
+        disagreeing with it beyond its spread (`reset_gate`), `reset_views` in a row and
+        all to the same side (their mean disagrees too), mean the odometry frame moved
+        under it (a push, a jump): it restarts from them."""
         predicted = lm.variance + self.m.landmark_drift ** 2 * (self.odometer - lm.odometer)
-        innovation = (x - lm.x) ** 2 + (y - lm.y) ** 2
-        if innovation / (predicted + measured) > self.m.reset_gate:
+        if self._disagrees(lm, (x, y), predicted + measured):
             lm.disagreeing.append((x, y))
         else:
             lm.disagreeing.clear()
-        if len(lm.disagreeing) >= self.m.reset_views:
-            lm.x, lm.y = (float(v) for v in np.mean(lm.disagreeing, axis=0))
-            lm.variance = measured / len(lm.disagreeing)
+        n = len(lm.disagreeing)
+        mean = tuple(float(v) for v in np.mean(lm.disagreeing, axis=0)) if n else (x, y)
+        if n >= self.m.reset_views and self._disagrees(lm, mean, predicted + measured / n):
+            (lm.x, lm.y), lm.variance = mean, measured / n
             lm.disagreeing.clear()
         else:
+            if n >= self.m.reset_views:  # strays to every side: noise, not a moved frame
+                lm.disagreeing.clear()
             gain = predicted / (predicted + measured)
             lm.x += gain * (x - lm.x)
             lm.y += gain * (y - lm.y)
@@ -154,6 +157,10 @@ class WorldMap:
         lm.odometer = self.odometer
         lm.seen += 1
         lm.missed = 0
+
+    def _disagrees(self, lm: Landmark, point: tuple[float, float], spread: float) -> bool:
+        """The squared innovation over its variance (chi-square, 2 degrees of freedom)."""
+        return ((point[0] - lm.x) ** 2 + (point[1] - lm.y) ** 2) / spread > self.m.reset_gate
 
     def clear_behind(self, pose: Pose2D, distance: float) -> bool:
         """Nothing known in the strip the robot sweeps reversing `distance`: the camera

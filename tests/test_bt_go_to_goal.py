@@ -29,6 +29,32 @@ def test_go_to_goal_drives_around_remembered_obstacles(config):
     assert h.command == (0.0, 0.0)
 
 
+def test_deep_inside_a_keep_out_disc_the_robot_first_drives_straight_out(config):
+    """Seed 11 #17 + slip: the map, put right at last, had the robot 21 cm (centre to
+    centre) from an obstacle, 6 mm from touching and 4 cm inside its keep-out disc. The
+    path starts at the free cell nearest the robot, but the follower aims 7 points on and
+    drove forward, turning, toward the obstacle and clipped it. The robot must leave the
+    disc on the straight way out first, never nearer to the obstacle than it started (the
+    follower alone comes 1.6 mm nearer here, with no wheel noise)."""
+    bearing = math.radians(-5.0)
+    ox, oy = 0.21 * math.cos(bearing), 0.21 * math.sin(bearing)
+    h = Harness(node("GoToGoal", {"look": False}), config)
+    with_map(h, [("red", ox, oy)])
+    h.writer.garage = None
+    h.writer.goal = (1.0, 0.3)
+    distances = []
+    for _ in range(400):
+        status = h.tick()
+        distances.append(math.hypot(h.pose.x - ox, h.pose.y - oy))
+        if status != Status.RUNNING:
+            break
+    assert status == Status.SUCCESS
+    reach = config.robot.radius + 0.0265 + config.mapping.obstacle_margin
+    out = next(k for k, d in enumerate(distances) if d >= reach - config.behaviours.escape_depth)
+    assert min(distances[:out + 1]) >= 0.21 - 1e-4
+    assert min(distances) > config.robot.radius + 0.0265
+
+
 def test_go_to_goal_replans_when_the_map_changes(config):
     h = Harness(node("GoToGoal"), config)
     m = with_map(h)

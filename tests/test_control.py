@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from franklin_bt.control import PathFollower, TurnInPlace
+from franklin_bt.control import PathFollower, StraightTo, TurnInPlace
 from franklin_bt.geometry import Pose2D
 from tests.conftest import NOISELESS
 
@@ -94,6 +94,20 @@ def test_turn_in_place_stops_within_tolerance(make_sim, config, target_deg):
     error = (sim.pose.yaw - math.radians(target_deg) + math.pi) % (2 * math.pi) - math.pi
     assert abs(math.degrees(error)) <= config.control.turn_tolerance + 0.5
     assert (sim.pose.x, sim.pose.y) == (0.0, 0.0)
+
+
+@pytest.mark.parametrize(("target", "reverse"), [((0.04, 0.03), False), ((-0.05, -0.02), True)])
+def test_straight_to_goes_nose_or_tail_first_whichever_turns_less(make_sim, config, target,
+                                                                  reverse):
+    sim = make_sim(OPEN + NOISELESS)
+    move = StraightTo(sim.pose, target, config.behaviours.escape_speed, config)
+    done, speeds = follow(sim, move, max_ticks=100)
+    sim.cmd_velocity(0, 0)
+    sim.clock.sleep(0.6)
+    assert done
+    moving = [s for s in speeds if s != 0.0]
+    assert moving and all((s < 0) == reverse for s in moving)
+    assert math.hypot(sim.pose.x - target[0], sim.pose.y - target[1]) < 0.015  # a tick on
 
 
 def test_controllers_never_sleep(config, monkeypatch):

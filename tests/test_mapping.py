@@ -68,6 +68,33 @@ def test_after_a_wheel_slip_a_few_views_move_the_landmark_to_where_it_now_is(con
     assert red.x == pytest.approx(1.62, abs=0.02)
 
 
+def test_after_a_push_a_landmark_seen_long_at_rest_restarts_from_the_new_views(config):
+    """Seen 50 times at rest (spread 3 mm), then the robot is pushed 7 cm sideways, which
+    odometry does not see: the obstacle now shows 7 cm off in the odometry frame. The Kalman
+    update alone would move it 1 % a view (seed 11 #4 + push: the map stayed 6.8 cm off and
+    Park refused a passable way in); `reset_views` views in a row restart it there."""
+    m = WorldMap(config)
+    for _ in range(50):
+        m.add_view(view(("red", 1.0, 0.0)), Pose2D(0, 0, 0))
+    for _ in range(config.mapping.reset_views - 1):
+        m.add_view(view(("red", 1.0, 0.07)), Pose2D(0, 0, 0))
+    (red,) = m.obstacles
+    assert red.y < 0.01  # not yet: a view or two may be strays
+    m.add_view(view(("red", 1.0, 0.07)), Pose2D(0, 0, 0))
+    assert (red.x, red.y) == (pytest.approx(1.0, abs=1e-9), pytest.approx(0.07, abs=1e-9))
+
+
+def test_strays_to_every_side_do_not_restart_a_settled_landmark(config):
+    """Views as far off as a push, but to alternate sides: noise, so the landmark stays."""
+    m = WorldMap(config)
+    for _ in range(50):
+        m.add_view(view(("red", 1.0, 0.0)), Pose2D(0, 0, 0))
+    for k in range(12):
+        m.add_view(view(("red", 1.0, 0.07 if k % 2 else -0.07)), Pose2D(0, 0, 0))
+    (red,) = m.obstacles
+    assert abs(red.y) < 0.01 and red.x == pytest.approx(1.0)
+
+
 def test_an_obstacle_hidden_behind_a_nearer_one_is_not_cleared(config):
     m = WorldMap(config)
     m.add_view(view(("red", 0.4, 0.0), ("blue", 1.2, 0.01)), Pose2D(0, 0, 0))

@@ -148,7 +148,7 @@ mapping:
   landmark_sigma: {min: 0.001, max: 0.5, value: 0.02, unit: m, why: "spread of one view's placing of an obstacle (perception's 1-2 cm at 1-2 m)"}
   landmark_drift: {min: 0.0, max: 1.0, value: 0.05, unit: m/sqrt(m), why: "odometry error as a random walk: a landmark's spread in the odometry frame grows by this after one metre driven, 10 cm after four; wheel slip makes it real"}
   reset_gate: {min: 0.1, max: 100.0, value: 5.99, unit: chi-square, why: "a view whose squared innovation over its expected spread (2 degrees of freedom) exceeds this, the 95 % point, disagrees with its landmark"}
-  reset_views: {min: 1, max: 20, value: 3, unit: views, why: "this many disagreeing views in a row (1 in 8000 by chance) re-initialise a landmark from them: a push or a jump of the odometry moved the frame, not the obstacle, and a landmark seen long at rest would otherwise creep there at 1 % a view"}
+  reset_views: {min: 1, max: 20, value: 3, unit: views, why: "this many disagreeing views in a row, to the same side, re-initialise a landmark from them: a push or a jump of the odometry moved the frame, not the obstacle, and a landmark seen long at rest would otherwise creep there at 1 % a view"}
   clear_after: {value: 3, unit: views, why: "an obstacle expected in view but missed this many times in a row is cleared"}
   clear_range: {value: 2.5, unit: m, why: "only obstacles nearer than this can be cleared by not being seen: farther ones are too small to trust a miss"}
   clear_fov_margin: {value: 6.0, unit: deg, why: "the expected-in-view test keeps this far inside the image edges"}
