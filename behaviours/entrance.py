@@ -20,12 +20,18 @@ from franklin_bt.registry import Param, register
 
 @register
 class VerifyEntrance(TurnAndLook):
-    """Face the gate and see both pillars again (write-up: up to ten 30 deg turns)."""
+    """Face the gate and see both pillars again (write-up: up to ten 30 deg turns), where
+    the garage estimate puts them: an estimate gone wrong (a push, an alignment to the
+    wrong walls) brought the robot here, so the attempt fails and the recovery plans again
+    from the estimate the new views correct."""
 
     PARAMS = (Param("step", float, "deg", "turn when no pillar is in view",
                     default="config:behaviours.verify_turn", minimum=5.0, maximum=90.0),
               Param("max_turns", int, "count", "turns before giving up",
                     default="config:behaviours.verify_turns", minimum=1, maximum=30),
+              Param("tolerance", float, "m", "a pillar seen farther than this from where "
+                    "the garage estimate puts it fails the check",
+                    default="config:behaviours.verify_tolerance", minimum=0.01, maximum=1.0),
               SETTLE)
     READS = ("pose", "garage", "detections", "detections_time")
 
@@ -38,11 +44,28 @@ class VerifyEntrance(TurnAndLook):
             self.turner.begin_heading(math.atan2(cy - pose.y, cx - pose.x))
 
     def after_look(self) -> Status:
-        if len(self.bb.detections.pillars) >= 2:
+        pillars = self.bb.detections.pillars
+        if len(pillars) >= 2:
+            off = self._misplaced(pillars[:2])
+            if off > self.params["tolerance"]:
+                return self.fail(f"the gate is {off * 100:.0f} cm from where the map put it")
             return Status.SUCCESS
         if self.looks > self.params["max_turns"]:
             return self.fail("entrance not confirmed")
         return self.turn(self.params["step"])
+
+
+    def _misplaced(self, pillars) -> float:
+        """How far the farther of the pillars placed is from the nearer expected one (m);
+        0 when none has a depth."""
+        garage = read_or(self.bb, "garage")
+        placed = [p for p in pillars if p.placed]
+        if garage is None or not placed:
+            return 0.0
+        pose = self.bb.pose
+        expected = default_shape().pillar_centres(garage.pose)
+        return max(min(math.hypot(x - ex, y - ey) for ex, ey in expected)
+                   for x, y in (pose.transform(p.x, p.y) for p in placed))
 
 
 @register
@@ -68,9 +91,11 @@ class Park(FranklinBehaviour):
         if self.follower is None or self._rebuild_due(garage, pose):
             self.garage_pose = garage.pose
             axis = parking_approach(garage.pose, default_shape(), self.config)
-            # Join the axis at its nearest point ahead of the robot, then follow it in.
-            d = np.hypot(axis[:, 0] - pose.x, axis[:, 1] - pose.y)
-            start = int(np.argmin(d))
+            # Join the axis at its first point ahead of the robot, then follow it in: a
+            # point behind would turn the robot back toward what stands off the gate.
+            along = (axis - axis[0]) @ (axis[-1] - axis[0])
+            robot_along = (np.array([pose.x, pose.y]) - axis[0]) @ (axis[-1] - axis[0])
+            start = min(int(np.searchsorted(along, robot_along)), len(axis) - 1)
             path = np.vstack(([pose.x, pose.y], axis[start:]))
             dense = densify(path, self.config.mapping.resolution)
             # The slow zone starts slow_zone in front of the gate, on the axis.

@@ -78,6 +78,7 @@ class GarageEstimator:
         self.estimate: GarageEstimate | None = None
         self.rng = np.random.default_rng(seed)
         self._rival: GarageEstimate | None = None
+        self._disagreeing: list[GarageEstimate] = []  # gate views in a row
 
     # -- single views ----------------------------------------------------------------
 
@@ -174,7 +175,8 @@ class GarageEstimator:
         variance, but the spread never falls below `fusion_floor` of a single view's:
         successive views share their errors. Estimates beyond the gate gather into a rival,
         which replaces the fused estimate once it has more views than it (and at least
-        `replace_after`).
+        `replace_after`). Gate views that keep disagreeing with a gate estimate restart it
+        (`_frame_moved`).
         """
         if new is None:
             return self.estimate
@@ -184,6 +186,8 @@ class GarageEstimator:
             return new
         if old.gate_known and not new.gate_known:
             return old
+        if new.gate_known and self._frame_moved(old, new):
+            return self.estimate
         if not self._agree(old, new):
             rival = self._rival
             self._rival = self._fuse(rival, new) if rival is not None and \
@@ -193,6 +197,34 @@ class GarageEstimator:
             return self.estimate
         self.estimate = self._fuse(old, new)
         return self.estimate
+
+    def _frame_moved(self, old: GarageEstimate, new: GarageEstimate) -> bool:
+        """Gate views that disagree with the gate estimate beyond both spreads
+        (`reset_gate`), `reset_views` in a row and to the same side (fused, they disagree
+        too), mean the odometry frame moved under it (a push, a jump): the estimate
+        restarts from them. Until then each is fused as usual."""
+        g = self.g
+        if self._disagreement(old, new) <= g.reset_gate:
+            self._disagreeing.clear()
+            return False
+        self._disagreeing.append(new)
+        if len(self._disagreeing) < g.reset_views:
+            return False
+        views, self._disagreeing = self._disagreeing, []
+        restart = views[0]
+        for view in views[1:]:
+            restart = self._fuse(restart, view)
+        if self._disagreement(old, restart) <= g.reset_gate:
+            return False  # strays to every side: noise, not a moved frame
+        self.estimate, self._rival = restart, None
+        return True
+
+    @staticmethod
+    def _disagreement(a: GarageEstimate, b: GarageEstimate) -> float:
+        """Squared difference over the summed variances: chi-square, 3 degrees of freedom."""
+        return (math.hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y) ** 2
+                / (a.sigma_xy ** 2 + b.sigma_xy ** 2)
+                + wrap_angle(a.pose.yaw - b.pose.yaw) ** 2 / (a.sigma_yaw ** 2 + b.sigma_yaw ** 2))
 
     def _agree(self, a: GarageEstimate, b: GarageEstimate) -> bool:
         gate_xy, gate_yaw = self.g.fusion_gate

@@ -173,14 +173,17 @@ class WorldMap:
         return True
 
     def obstacle_on(self, path: np.ndarray, clearance: float) -> Landmark | None:
-        """A coloured obstacle nearer than `clearance` beyond touching to any point of the
-        path: where the robot must keep to a fixed line (into the garage) and cannot go
-        round. The emergency stop's cloud points are left out: near the garage they may be
-        its own walls."""
+        """A coloured obstacle that the path, from the robot at its first point, passes
+        nearer than `clearance` beyond touching and nearer than the robot stands now: where
+        the robot must keep to a fixed line (into the garage) and cannot go round, but may
+        leave an obstacle it stands close to. The emergency stop's cloud points are left
+        out: near the garage they may be its own walls."""
         reach = self.obstacle_radius + self.robot_radius + clearance
         for lm in self.obstacles:
-            if lm.colour != HAZARD and len(path) and \
-                    np.min(np.hypot(path[:, 0] - lm.x, path[:, 1] - lm.y)) < reach:
+            if lm.colour == HAZARD or not len(path):
+                continue
+            d = np.hypot(path[:, 0] - lm.x, path[:, 1] - lm.y)
+            if d.min() < min(reach, d[0]):
                 return lm
         return None
 

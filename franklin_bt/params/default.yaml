@@ -179,6 +179,8 @@ garage_model:
   wall_sigma: {value: [0.15, 30.0], unit: "m, deg", why: "uncertainty of a one-wall estimate"}
   fusion_gate: {value: [0.35, 40.0], unit: "m, deg", why: "an estimate farther than this from the fused one is not fused with it"}
   replace_after: {value: 3, unit: views, why: "a rival estimate replaces the fused one once it has at least this many consistent views and more than the fused one: a few bad views cannot, a wrong estimate cannot last"}
+  reset_gate: {min: 0.1, max: 100.0, value: 7.81, unit: chi-square, why: "a gate view whose squared difference from the fused gate over both spreads (x, y and yaw: 3 degrees of freedom) exceeds this, the 95 % point, disagrees with it"}
+  reset_views: {min: 1, max: 20, value: 3, unit: views, why: "this many disagreeing gate views in a row, to the same side, restart the estimate from them: a push or a jump moved the odometry frame (5 deg turns the garage 17 cm at 2 m), and a gate seen long at rest would otherwise follow at 20 % a view"}
   fusion_floor: {value: 0.5, unit: ratio, why: "the fused spread stays above this share of one view's: successive views of the same walls share their errors"}
   align_range: {min: 0.0, max: 3.0, value: 1.2, unit: m, why: "the inner walls correct the gate estimate while the robot centre is this close to the garage centre, in front of the entrance: from the staging point (0.9 m) in"}
   align_gate: {min: 0.005, max: 0.3, value: 0.15, unit: m, why: "a yellow point is matched to an inner face this close to it: a 5 deg turn the odometry missed moves a garage 1.4 m away by 12 cm; seen through the entrance the yellow is inner faces only, each point is matched to the nearest face within its extent, and the side faces are 0.485 m apart"}
@@ -223,6 +225,7 @@ behaviours:
   escape_depth: {min: 0.0, max: 0.5, value: 0.02, unit: m, why: "a robot this far inside an obstacle's keep-out disc (odometry drift, a map put right) first drives straight out to the nearest free cell: the path follower aims 7 points on and would cut across the disc; within this the cut stays inside the margin"}
   escape_speed: {min: 0.01, max: 0.3, value: 0.08, unit: m/s, why: "the straight way out of a keep-out disc is a few centimetres, driven slowly as it may be tail first"}
   verify_turn: {value: 30.0, unit: deg, why: "verify-entrance turn when no pillar is in view (write-up)"}
+  verify_tolerance: {min: 0.01, max: 1.0, value: 0.10, unit: m, why: "verify-entrance fails when a pillar shows farther than this from where the garage estimate puts it: the staging point was then misplaced (from 0.65 m both pillars fit the view with 3 deg, 3 cm, to spare), and the inner-wall alignment corrects only a few centimetres"}
   verify_turns: {value: 10, unit: count, why: "verify-entrance gives up after this many turns (write-up)"}
   back_off_distance: {min: 0.0, max: 0.5, value: 0.10, unit: m, why: "bumper-guard recovery backs up this far"}
   back_off_speed: {min: 0.01, max: 0.3, value: 0.08, unit: m/s, why: "bumper-guard recovery backs up this slowly"}
