@@ -200,11 +200,12 @@ class GarageEstimator:
 
     def _frame_moved(self, old: GarageEstimate, new: GarageEstimate) -> bool:
         """Gate views that disagree with the gate estimate beyond both spreads
-        (`reset_gate`), `reset_views` in a row and to the same side (fused, they disagree
-        too), mean the odometry frame moved under it (a push, a jump): the estimate
-        restarts from them. Until then each is fused as usual."""
+        (`reset_gate`) but within the fusion gate, `reset_views` in a row and to the same
+        side (fused, they disagree too), mean the odometry frame moved under it (a push, a
+        jump): the estimate restarts from them. Until then each is fused as usual; beyond
+        the fusion gate a rival decides, as a wrong gate is likelier there."""
         g = self.g
-        if self._disagreement(old, new) <= g.reset_gate:
+        if not self._agree(old, new) or self._disagreement(old, new) <= g.reset_gate:
             self._disagreeing.clear()
             return False
         self._disagreeing.append(new)
