@@ -72,3 +72,28 @@ def test_park_passes_an_obstacle_clear_of_its_way_in(config):
         if status != Status.RUNNING:
             break
     assert status == Status.SUCCESS
+
+
+def test_park_joins_the_axis_ahead_and_leaves_an_obstacle_behind_the_staging_point(config):
+    """Seed 11 #23 + bumper glitch: an obstacle stood on the axis 20.5 cm behind the
+    staging point (the robot there would be 1.5 mm from touching it), and VerifyEntrance
+    left the robot 6 cm past that point. Park joined the axis at its nearest sample, the
+    staging point behind the robot, and refused the way in for the obstacle near it."""
+    from tests.harness import with_map
+
+    shape = default_shape()
+    stage = shape.outer_depth / 2 + config.goals.staging_distance
+    ox, oy = GARAGE.transform(stage + 0.205, 0.0)
+    x, y = GARAGE.transform(stage - 0.06, 0.0)
+    h = Harness(node("Park"), config, Pose2D(x, y, GARAGE.yaw + math.pi))
+    h.writer.garage = GATE
+    with_map(h, [("blue", ox, oy)])
+    assert h.tick() == Status.RUNNING
+    path = h.writer.path
+    along = [GARAGE.inverse_transform(px, py)[0] for px, py in path]
+    assert max(along) <= stage - 0.06 + 1e-9  # never back toward the staging point
+    for _ in range(800):
+        status = h.tick()
+        if status != Status.RUNNING:
+            break
+    assert status == Status.SUCCESS

@@ -39,3 +39,17 @@ def test_verify_gives_up_when_no_pillar_shows(config):
     h.writer.garage = GATE
     assert h.run() == Status.FAILURE
     assert h.behaviour.feedback_message == "entrance not confirmed"
+
+
+def test_verify_fails_when_the_pillars_are_not_where_the_estimate_puts_them(config):
+    """Seed 11 #15 + push: the push turned the odometry frame, the gate estimate went 22 cm
+    off, and the robot stood at a staging point from which both pillars never fit the view
+    together. Seeing them elsewhere, the check fails so that the recovery plans again."""
+    x, y = staging(config)
+    wrong = GarageEstimate(Pose2D(GARAGE.x + 0.2, GARAGE.y, GARAGE.yaw), 0.02, 0.05, "pillars",
+                           gate_views=1)
+    h = Harness(node("VerifyEntrance"), config, Pose2D(x, y, 1.5), view=view)
+    h.writer.garage = wrong
+    assert h.run() == Status.FAILURE
+    assert h.behaviour.feedback_message == "the gate is 20 cm from where the map put it"
+    assert h.command == (0.0, 0.0)

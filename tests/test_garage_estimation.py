@@ -115,6 +115,40 @@ def test_a_wrong_estimate_does_not_outlast_repeated_disagreement(config):
     assert est.estimate.pose.x == pytest.approx(moved.x)
 
 
+def gate_view(est, garage: Pose2D, shift=(0.0, 0.0)):
+    a, b = default_shape().pillar_centres(garage)
+    return est.from_pillars((a[0] + shift[0], a[1] + shift[1]), (b[0] + shift[0], b[1] + shift[1]),
+                            Pose2D(0, 0, 0), np.empty((0, 2)))
+
+
+def test_after_a_push_the_gate_restarts_from_the_views_that_keep_disagreeing(config):
+    """Seen 40 times at rest, then the robot is turned 5 deg by a push the odometry does not
+    see: in the odometry frame the gate, 2 m off, moves 17 cm. Fused at 20 % a view it would
+    take 10 gate views to follow, and the robot seldom has both pillars in view; three in a
+    row restart it."""
+    est = GarageEstimator(config)
+    for _ in range(40):
+        est.add(gate_view(est, TRUE))
+    turned = Pose2D(0, 0, math.radians(5)).compose(TRUE)
+    for _ in range(config.garage_model.reset_views - 1):
+        est.add(gate_view(est, turned))
+    assert math.hypot(est.estimate.pose.x - turned.x, est.estimate.pose.y - turned.y) > 0.05
+    est.add(gate_view(est, turned))
+    e = est.estimate
+    assert math.hypot(e.pose.x - turned.x, e.pose.y - turned.y) < 1e-6
+    assert e.pose.yaw == pytest.approx(turned.yaw)
+
+
+def test_gate_views_straying_to_every_side_do_not_restart_it(config):
+    est = GarageEstimator(config)
+    for _ in range(40):
+        est.add(gate_view(est, TRUE))
+    for k in range(12):
+        est.add(gate_view(est, TRUE, (0.0, 0.08 if k % 2 else -0.08)))
+    e = est.estimate
+    assert math.hypot(e.pose.x - TRUE.x, e.pose.y - TRUE.y) < 0.02
+
+
 def test_estimate_from_simulated_views(config):
     world = world_from("version: 1\nrobot: {pose: [0, 0, 10]}\ngarage: {pose: [1.6, 0.3, 160]}\n")
     sim = SimulatedTurtlebot(world, config)

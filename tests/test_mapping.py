@@ -95,6 +95,17 @@ def test_strays_to_every_side_do_not_restart_a_settled_landmark(config):
     assert abs(red.y) < 0.01 and red.x == pytest.approx(1.0)
 
 
+def test_a_path_counts_as_on_an_obstacle_only_if_it_brings_the_robot_nearer(config):
+    """The robot stands 21 cm from an obstacle (closer than Park's clearance allows): a
+    way leading off is not on it, a way passing nearer than it stands now is."""
+    m = WorldMap(config)
+    m.add_view(view(("red", 0.21, 0.0)), Pose2D(0, 0, 0))
+    away = np.column_stack((np.linspace(0.0, -0.5, 51), np.zeros(51)))
+    assert m.obstacle_on(away, config.goals.park_clearance) is None
+    nearer = np.array([(0.0, 0.0), (0.02, 0.05), (0.02, 0.5)])  # 20.6 cm at its nearest
+    assert m.obstacle_on(nearer, config.goals.park_clearance) is m.obstacles[0]
+
+
 def test_an_obstacle_hidden_behind_a_nearer_one_is_not_cleared(config):
     m = WorldMap(config)
     m.add_view(view(("red", 0.4, 0.0), ("blue", 1.2, 0.01)), Pose2D(0, 0, 0))
