@@ -14,6 +14,7 @@ from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.garage_model import default_shape
 from franklin_bt.geometry import Pose2D
 from franklin_bt.goals import parking_approach
+from franklin_bt.perception import Placed
 from franklin_bt.planning import densify
 from franklin_bt.registry import Param, register
 
@@ -54,8 +55,7 @@ class VerifyEntrance(TurnAndLook):
             return self.fail("entrance not confirmed")
         return self.turn(self.params["step"])
 
-
-    def _misplaced(self, pillars) -> float:
+    def _misplaced(self, pillars: list[Placed]) -> float:
         """How far the farther of the pillars placed is from the nearer expected one (m);
         0 when none has a depth."""
         garage = read_or(self.bb, "garage")

@@ -133,23 +133,10 @@ class WorldMap:
         self.viewed.add_view(pose, placed)
 
     def _update(self, lm: Landmark, x: float, y: float, measured: float) -> None:
-        """The Kalman update of one landmark by one view at (x, y). Views that keep
-        disagreeing with it beyond its spread (`reset_gate`), `reset_views` in a row and
-        all to the same side (their mean disagrees too), mean the odometry frame moved
-        under it (a push, a jump): it restarts from them."""
+        """The Kalman update of one landmark by one view at (x, y), unless the views show
+        that the odometry frame moved under it (`_frame_moved`)."""
         predicted = lm.variance + self.m.landmark_drift ** 2 * (self.odometer - lm.odometer)
-        if self._disagrees(lm, (x, y), predicted + measured):
-            lm.disagreeing.append((x, y))
-        else:
-            lm.disagreeing.clear()
-        n = len(lm.disagreeing)
-        mean = tuple(float(v) for v in np.mean(lm.disagreeing, axis=0)) if n else (x, y)
-        if n >= self.m.reset_views and self._disagrees(lm, mean, predicted + measured / n):
-            (lm.x, lm.y), lm.variance = mean, measured / n
-            lm.disagreeing.clear()
-        else:
-            if n >= self.m.reset_views:  # strays to every side: noise, not a moved frame
-                lm.disagreeing.clear()
+        if not self._frame_moved(lm, (x, y), predicted, measured):
             gain = predicted / (predicted + measured)
             lm.x += gain * (x - lm.x)
             lm.y += gain * (y - lm.y)
@@ -157,6 +144,25 @@ class WorldMap:
         lm.odometer = self.odometer
         lm.seen += 1
         lm.missed = 0
+
+    def _frame_moved(self, lm: Landmark, view: tuple[float, float], predicted: float,
+                     measured: float) -> bool:
+        """Views that disagree with a landmark beyond its spread (`reset_gate`),
+        `reset_views` in a row and to the same side (their mean disagrees too), mean the
+        odometry frame moved under it (a push, a jump): it restarts from them."""
+        if not self._disagrees(lm, view, predicted + measured):
+            lm.disagreeing.clear()
+            return False
+        lm.disagreeing.append(view)
+        n = len(lm.disagreeing)
+        if n < self.m.reset_views:
+            return False
+        mx, my = (float(v) for v in np.mean(lm.disagreeing, axis=0))
+        lm.disagreeing.clear()
+        if not self._disagrees(lm, (mx, my), predicted + measured / n):
+            return False  # strays to every side: noise, not a moved frame
+        lm.x, lm.y, lm.variance = mx, my, measured / n
+        return True
 
     def _disagrees(self, lm: Landmark, point: tuple[float, float], spread: float) -> bool:
         """The squared innovation over its variance (chi-square, 2 degrees of freedom)."""
