@@ -14,7 +14,6 @@ from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.garage_model import default_shape
 from franklin_bt.geometry import Pose2D
 from franklin_bt.goals import parking_approach
-from franklin_bt.perception import Placed
 from franklin_bt.planning import densify
 from franklin_bt.registry import Param, register
 
@@ -45,9 +44,8 @@ class VerifyEntrance(TurnAndLook):
             self.turner.begin_heading(math.atan2(cy - pose.y, cx - pose.x))
 
     def after_look(self) -> Status:
-        pillars = self.bb.detections.pillars
-        if len(pillars) >= 2:
-            off = self._misplaced(pillars[:2])
+        if len(self.bb.detections.pillars) >= 2:
+            off = self._misplaced()
             if off > self.params["tolerance"]:
                 return self.fail(f"the gate is {off * 100:.0f} cm from where the map put it")
             return Status.SUCCESS
@@ -55,17 +53,15 @@ class VerifyEntrance(TurnAndLook):
             return self.fail("entrance not confirmed")
         return self.turn(self.params["step"])
 
-    def _misplaced(self, pillars: list[Placed]) -> float:
-        """How far the farther of the pillars placed is from the nearer expected one (m);
-        0 when none has a depth."""
+    def _misplaced(self) -> float:
+        """How far the farther of the first two placed pillars is from the nearer expected
+        one (m); 0 when none has a depth."""
         garage = read_or(self.bb, "garage")
-        placed = [p for p in pillars if p.placed]
+        placed, _ = self.bb.detections.placed_in(self.bb.pose)
         if garage is None or not placed:
             return 0.0
-        pose = self.bb.pose
         expected = default_shape().pillar_centres(garage.pose)
-        return max(min(math.hypot(x - ex, y - ey) for ex, ey in expected)
-                   for x, y in (pose.transform(p.x, p.y) for p in placed))
+        return max(min(math.dist(p, e) for e in expected) for p in placed[:2])
 
 
 @register
