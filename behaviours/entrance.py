@@ -12,7 +12,7 @@ from py_trees.common import Status
 from franklin_bt.control import PathFollower
 from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import Pose2D
+from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angle
 from franklin_bt.goals import parking_approach
 from franklin_bt.planning import densify
 from franklin_bt.registry import Param, register
@@ -23,7 +23,9 @@ class VerifyEntrance(TurnAndLook):
     """Face the gate and see both pillars again (write-up: up to ten 30 deg turns), where
     the garage estimate puts them: an estimate gone wrong (a push, an alignment to the
     wrong walls) brought the robot here, so the attempt fails and the recovery plans again
-    from the estimate the new views correct."""
+    from the estimate the new views correct. Close in front of the gate (an obstacle kept
+    the staging point near it) the two pillars do not fit in one view: each is then looked
+    at in turn, and each must show within `tolerance` of where the estimate puts it."""
 
     PARAMS = (Param("step", float, "deg", "turn when no pillar is in view",
                     default="config:behaviours.verify_turn", minimum=5.0, maximum=90.0),
@@ -37,6 +39,7 @@ class VerifyEntrance(TurnAndLook):
 
     def initialise(self) -> None:
         super().initialise()
+        self.confirmed: set[int] = set()  # which expected pillars a view has shown
         garage = read_or(self.bb, "garage")
         if garage is not None:  # first look: toward the gate the map believes in
             pose = self.bb.pose
@@ -49,19 +52,54 @@ class VerifyEntrance(TurnAndLook):
             if off > self.params["tolerance"]:
                 return self.fail(f"the gate is {off * 100:.0f} cm from where the map put it")
             return Status.SUCCESS
+        self._confirm_one()
+        if len(self.confirmed) == 2:
+            return Status.SUCCESS
         if self.looks > self.params["max_turns"]:
             return self.fail("entrance not confirmed")
+        heading = self._unseen_pillar_heading()
+        if heading is not None:
+            self.turner.begin_heading(heading)
+            return Status.RUNNING
         return self.turn(self.params["step"])
+
+    def _expected(self) -> tuple[tuple[float, float], ...]:
+        garage = read_or(self.bb, "garage")
+        return default_shape().pillar_centres(garage.pose) if garage is not None else ()
 
     def _misplaced(self) -> float:
         """How far the farther of the first two placed pillars is from the nearer expected
         one (m); 0 when none has a depth."""
-        garage = read_or(self.bb, "garage")
+        expected = self._expected()
         placed, _ = self.bb.detections.placed_in(self.bb.pose)
-        if garage is None or not placed:
+        if not expected or not placed:
             return 0.0
-        expected = default_shape().pillar_centres(garage.pose)
         return max(min(math.dist(p, e) for e in expected) for p in placed[:2])
+
+    def _confirm_one(self) -> None:
+        """One pillar in view: it confirms the expected pillar it stands at, if it is
+        within the tolerance of it."""
+        expected = self._expected()
+        placed, _ = self.bb.detections.placed_in(self.bb.pose)
+        for p in placed[:1]:
+            for k, e in enumerate(expected):
+                if math.dist(p, e) <= self.params["tolerance"]:
+                    self.confirmed.add(k)
+
+    def _unseen_pillar_heading(self) -> float | None:
+        """The heading that faces an expected pillar not yet confirmed and out of the
+        current view, nearest in turn first; None when every such pillar is in view (and
+        so was missed: the write-up's blind step follows)."""
+        pose = self.bb.pose
+        half_view = half_view_angle(self.config.camera)
+        turns = []
+        for k, (x, y) in enumerate(self._expected()):
+            if k in self.confirmed:
+                continue
+            bearing = math.atan2(y - pose.y, x - pose.x)
+            if abs(wrap_angle(bearing - pose.yaw)) > half_view:
+                turns.append((abs(wrap_angle(bearing - pose.yaw)), bearing))
+        return min(turns)[1] if turns else None
 
 
 @register

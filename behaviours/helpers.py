@@ -64,6 +64,15 @@ class StepTurner:
         return Command(0.0, 0.0, False), self.settle.done(now, detections_time)
 
 
+def garage_clearance(config: Config, garage: GarageEstimate | None,
+                     base: float | None = None) -> float:
+    """The margin kept from the garage grows with how uncertain it is: a walls-only
+    estimate can be 10 cm off, and beside the robot the camera cannot see a pillar."""
+    m = config.mapping
+    base = m.garage_margin if base is None else base
+    return base + (m.garage_sigma_margin * garage.sigma_xy if garage is not None else 0.0)
+
+
 @dataclass
 class NavStatus:
     command: Command
@@ -172,13 +181,6 @@ class Navigator:
             self.look = None
         return Command(0.0, 0.0, False)
 
-    def _garage_clearance(self, garage: GarageEstimate | None) -> float:
-        """The margin kept from the garage grows with how uncertain it is: a walls-only
-        estimate can be 10 cm off, and beside the robot the camera cannot see a pillar."""
-        m = self.config.mapping
-        base = m.garage_margin if self.garage_margin is None else self.garage_margin
-        return base + (m.garage_sigma_margin * garage.sigma_xy if garage is not None else 0.0)
-
     @staticmethod
     def _distance(pose: Pose2D, point: tuple[float, float]) -> float:
         return math.hypot(point[0] - pose.x, point[1] - pose.y)
@@ -199,7 +201,8 @@ class Navigator:
         self._map_version = world_map.version
         self._garage_pose = garage.pose if garage is not None else None
         grid = world_map.grid(pose, self._garage_pose, extra_points=(self.goal,),
-                              garage_margin=self._garage_clearance(garage))
+                              garage_margin=garage_clearance(self.config, garage,
+                                                             self.garage_margin))
         goal = free_goal(self.goal, grid, self.config)
         if goal is None:
             return "goal unreachable"

@@ -6,13 +6,13 @@ from __future__ import annotations
 import math
 
 from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
-from franklin_bt.behaviours.helpers import Navigator, StepTurner
+from franklin_bt.behaviours.helpers import Navigator, StepTurner, garage_clearance
 from franklin_bt.behaviours.turn_and_look import SETTLE
 from py_trees.common import Status
 
 from franklin_bt.garage_model import default_shape
 from franklin_bt.geometry import wrap_angle
-from franklin_bt.goals import approach_goal
+from franklin_bt.goals import approach_goal, way_in
 from franklin_bt.registry import Param, register
 
 TOLERANCE = Param("tolerance", float, "m", "success this close to the goal",
@@ -26,19 +26,28 @@ LOOK = Param("look", bool, "", "turn to look at ground beside the path the camer
 @register
 class SetApproachGoal(FranklinBehaviour):
     """The task's goal rule: in front of the entrance when the gate is known, else short
-    of the one pillar seen, else short of the nearest garage point."""
+    of the one pillar seen, else short of the nearest garage point. In front of the
+    entrance means on the axis, as far out as the map lets the robot reach the point and
+    drive in from it: an obstacle may stand 0.5 m in front of the gate."""
 
-    READS = ("pose", "detections", "garage")
+    READS = ("pose", "detections", "garage", "map")
     WRITES = ("goal", "failure_reason")
 
     def update(self) -> Status:
         pose, garage = self.bb.pose, read_or(self.bb, "garage")
-        detections = self.bb.detections
-        pillars, points = detections.placed_in(pose)
-        gate = garage.pose if garage is not None and garage.gate_known else None
-        goal = approach_goal(pose, self.config, default_shape(), gate, pillars, points)
-        if goal is None:
-            return self.fail("no garage in view to approach")
+        if garage is not None and garage.gate_known:
+            world_map = self.bb.map
+            grid = world_map.grid(pose, garage.pose,
+                                  garage_margin=garage_clearance(self.config, garage))
+            goal = way_in(garage.pose, default_shape(), self.config, grid, world_map,
+                          (pose.x, pose.y))
+            if goal is None:
+                return self.fail("no way into the garage")
+        else:
+            pillars, points = self.bb.detections.placed_in(pose)
+            goal = approach_goal(pose, self.config, pillars, points)
+            if goal is None:
+                return self.fail("no garage in view to approach")
         self.bb.goal = goal
         self.feedback_message = f"goal ({goal[0]:.2f}, {goal[1]:.2f})"
         return Status.SUCCESS

@@ -79,7 +79,8 @@ class Perceive(FranklinBehaviour):
             return Status.SUCCESS
         self._last_sample = sample.copy()
         detections = self.perception.detect(image, self.robot.get_point_cloud())
-        self.map.add_view(detections, pose)
+        known = read_or(self.bb, "garage")  # the garage hides what stands behind it
+        self.map.add_view(detections, pose, known.pose if known is not None else None)
         pillars, points = detections.placed_in(pose)
         self.bb.garage = self.garage.add_view(pillars, points, pose)
         if detections.yellow_u is not None:  # remembered for when the view has turned away

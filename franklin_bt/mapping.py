@@ -79,6 +79,18 @@ class Grid:
             return None
         return self.point(int(ii[best] + i0), int(jj[best] + j0))
 
+    def reachable_from(self, x: float, y: float, search: float) -> np.ndarray:
+        """Cells the robot's centre can reach from (x, y), or from the free cell nearest it
+        within `search`: the planner's 8-connected moves, as a flood fill."""
+        start = self.nearest_free(x, y, search)
+        grid = self.free.astype(np.uint8)
+        if start is None:
+            return np.zeros(grid.shape, dtype=bool)
+        i, j = self.cell(*start)
+        mask = np.zeros((grid.shape[0] + 2, grid.shape[1] + 2), dtype=np.uint8)
+        cv2.floodFill(grid, mask, (j, i), 2, flags=8)
+        return grid == 2
+
 
 class WorldMap:
     """Obstacles remembered across views; the garage estimate is kept beside it."""
@@ -96,8 +108,10 @@ class WorldMap:
         self.half_fov = half_view_angle(config.camera)
         self.viewed = ViewedArea(config)
 
-    def add_view(self, detections: Detections, pose: Pose2D) -> None:
-        """Fuse one view's placed obstacles, seen from the robot at `pose`.
+    def add_view(self, detections: Detections, pose: Pose2D,
+                 garage: Pose2D | None = None) -> None:
+        """Fuse one view's placed obstacles, seen from the robot at `pose`, with the
+        garage believed at `garage` (its walls hide what stands behind them).
 
         Each landmark is a Kalman filter of a point that stands still in the world but
         drifts in the odometry frame: its variance grows by `landmark_drift`^2 per metre
@@ -129,7 +143,7 @@ class WorldMap:
             matched.add(best)
             if best_d > self.m.resolution:
                 self.version += 1
-        self._clear_missed(pose, matched)
+        self._clear_missed(pose, matched, garage)
         self.viewed.add_view(pose, placed)
 
     def _update(self, lm: Landmark, x: float, y: float, measured: float) -> None:
@@ -202,7 +216,7 @@ class WorldMap:
         self.obstacles.append(Landmark(HAZARD, x, y))
         self.version += 1
 
-    def _clear_missed(self, pose: Pose2D, matched: set[int]) -> None:
+    def _clear_missed(self, pose: Pose2D, matched: set[int], garage: Pose2D | None) -> None:
         keep = []
         margin = math.radians(self.m.clear_fov_margin)
         for k, lm in enumerate(self.obstacles):
@@ -210,13 +224,27 @@ class WorldMap:
                 lx, ly = pose.inverse_transform(lm.x, lm.y)
                 expected = lx > 0.5 and math.hypot(lx, ly) < self.m.clear_range and \
                     abs(math.atan2(ly, lx)) < self.half_fov - margin and \
-                    not self._hidden(pose, lm)
+                    not self._hidden(pose, lm) and not self._behind_garage(pose, lm, garage)
                 lm.missed = lm.missed + 1 if expected else lm.missed
             if lm.missed < self.m.clear_after:
                 keep.append(lm)
             else:
                 self.version += 1
         self.obstacles = keep
+
+    def _behind_garage(self, pose: Pose2D, landmark: Landmark, garage: Pose2D | None) -> bool:
+        """The garage's walls, as tall as an obstacle, stand on the line of sight. A
+        landmark placed on the garage itself is no obstacle hidden by it (a stray colour
+        on its walls): that one may be cleared."""
+        if garage is None:
+            return False
+        footprint = self.garage_shape.footprint(garage)
+        if footprint.distance(landmark.x, landmark.y) == 0.0:
+            return False
+        steps = np.linspace(0.0, 1.0, self.m.sight_samples)
+        return any(footprint.distance(pose.x + f * (landmark.x - pose.x),
+                                      pose.y + f * (landmark.y - pose.y)) == 0.0
+                   for f in steps)
 
     def _hidden(self, pose: Pose2D, landmark: Landmark) -> bool:
         """Behind a nearer known obstacle: not seeing it then is no evidence it is gone."""

@@ -15,11 +15,12 @@ from dataclasses import replace
 
 import numpy as np
 from franklin_bt.robot.faults import KINDS, Fault, parse_faults
-from franklin_bt.robot.generator import is_solvable, staging_point
+from franklin_bt.robot.solvability import is_solvable
 from franklin_bt.robot.world import Obstacle, World
 from franklin_bt.robot.world_reader import COLOURS, Reader
 
 from franklin_bt.config import Config, world_defaults
+from franklin_bt.goals import staging_point
 from franklin_bt.yamlfile import load_yaml_text
 
 
@@ -48,7 +49,7 @@ def _defaults_for(kind: str, fields: dict) -> Fault:
 
 def _obstacle_in_the_way(world: World, rng: np.random.Generator, config: Config) -> Fault | None:
     b = config.bench
-    sx, sy = staging_point(world, config.goals.staging_distance)
+    sx, sy = staging_point(world.garage_pose, world.garage, config)
     rx, ry = world.robot_pose.x, world.robot_pose.y
     defaults = world_defaults().obstacle
     colour = COLOURS[int(rng.integers(len(COLOURS)))]

@@ -1,87 +1,22 @@
-"""Random arenas of the three task variants, each checked to be solvable."""
+"""Random arenas of the three task variants, drawn from the task's rules alone.
+
+Obstacles go anywhere the rules allow (at least 0.5 m from the garage, not on the robot or
+each other), in front of the entrance and on its axis too. The only arenas thrown away are
+those that no robot could do: unsolvable by plain geometry (robot/solvability.py).
+"""
 
 from __future__ import annotations
 
 import math
 
-import cv2
 import numpy as np
 from franklin_bt.robot.camera_model import CameraModel
+from franklin_bt.robot.solvability import is_solvable
 from franklin_bt.robot.world import COLOURS, Obstacle, OdometryNoise, Room, Sensors, World
 
 from franklin_bt.config import Config, load_config, world_defaults
 from franklin_bt.garage_model import GarageShape
 from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angle
-
-
-def free_space(world: World, config: Config) -> tuple[np.ndarray, float, float, float]:
-    """Cells where the robot's centre may be: (mask, x0, y0, resolution)."""
-    gen = config.generator
-    res = gen.grid_resolution
-    clearance = config.robot.radius + gen.clearance_margin
-    if world.room is not None:
-        r = world.room
-        x0, y0 = r.centre_x - r.size_x / 2, r.centre_y - r.size_y / 2
-        w, h = r.size_x, r.size_y
-    else:
-        pts = [(world.robot_pose.x, world.robot_pose.y), (world.garage_pose.x, world.garage_pose.y)]
-        x0 = min(p[0] for p in pts) - 2.0
-        y0 = min(p[1] for p in pts) - 2.0
-        w = max(p[0] for p in pts) + 2.0 - x0
-        h = max(p[1] for p in pts) + 2.0 - y0
-    nx, ny = math.ceil(w / res), math.ceil(h / res)
-    xs = x0 + (np.arange(nx) + 0.5) * res
-    ys = y0 + (np.arange(ny) + 0.5) * res
-    gx, gy = np.meshgrid(xs, ys)
-    blocked = np.zeros((ny, nx), dtype=bool)
-    for ob in world.obstacles:
-        blocked |= np.hypot(gx - ob.x, gy - ob.y) < ob.radius + clearance
-    for rect in world.garage_parts().values():
-        c, s = math.cos(rect.yaw), math.sin(rect.yaw)
-        lx = c * (gx - rect.cx) + s * (gy - rect.cy)
-        ly = -s * (gx - rect.cx) + c * (gy - rect.cy)
-        dist = np.hypot(np.maximum(np.abs(lx) - rect.half_x, 0),
-                        np.maximum(np.abs(ly) - rect.half_y, 0))
-        blocked |= dist < clearance
-    if world.room is not None:
-        blocked |= (gx - x0 < clearance) | (x0 + w - gx < clearance)
-        blocked |= (gy - y0 < clearance) | (y0 + h - gy < clearance)
-    return ~blocked, x0, y0, res
-
-
-def staging_point(world: World, distance: float) -> tuple[float, float]:
-    g = world.garage
-    return world.garage_pose.transform(g.outer_depth / 2 + distance, 0.0)
-
-
-def is_solvable(world: World, config: Config | None = None) -> bool:
-    """A collision-free way exists for the robot's disc from its start to the staging point
-    in front of the entrance and on along the garage axis into the garage."""
-    config = config or load_config()
-    free, x0, y0, res = free_space(world, config)
-
-    def cell(x: float, y: float) -> tuple[int, int] | None:
-        i, j = int((y - y0) / res), int((x - x0) / res)
-        if 0 <= i < free.shape[0] and 0 <= j < free.shape[1] and free[i, j]:
-            return i, j
-        return None
-
-    start = cell(world.robot_pose.x, world.robot_pose.y)
-    if start is None:
-        return False
-    grid = free.astype(np.uint8)
-    mask = np.zeros((grid.shape[0] + 2, grid.shape[1] + 2), dtype=np.uint8)
-    cv2.floodFill(grid, mask, (start[1], start[0]), 2, flags=8)
-    reached = grid == 2
-    g = world.garage
-    sx, sy = staging_point(world, config.goals.staging_distance)
-    ix, iy = g.interior_centre(world.garage_pose)
-    for k in range(21):  # staging point, then along the axis to the interior centre
-        f = k / 20
-        c = cell(sx + f * (ix - sx), sy + f * (iy - sy))
-        if c is None or not reached[c]:
-            return False
-    return True
 
 
 class WorldGenerator:
@@ -103,12 +38,21 @@ class WorldGenerator:
         self.odometry = OdometryNoise(o.scale_error, o.yaw_drift)
 
     def generate(self, index: int) -> World:
+        return self.draw_solvable(index)[0]
+
+    def draw_solvable(self, index: int) -> tuple[World, int]:
+        """The index-th world and how many legal but unsolvable draws were thrown away
+        before it."""
         rng = np.random.default_rng([self.seed, self.variant, index])
         gen = self.config.generator
+        rejected = 0
         for _ in range(int(gen.attempts)):
             world = self._draw(rng, index)
-            if world is not None and is_solvable(world, self.config):
-                return world
+            if world is None:
+                continue  # not of this variant (v1: the entrance out of view)
+            if is_solvable(world, self.config):
+                return world, rejected
+            rejected += 1
         raise RuntimeError(f"no solvable variant-{self.variant} world after {gen.attempts} draws")
 
     def _draw(self, rng: np.random.Generator, index: int) -> World | None:
@@ -174,42 +118,71 @@ class WorldGenerator:
         garage = Pose2D(robot.x + distance * math.cos(bearing),
                         robot.y + distance * math.sin(bearing),
                         float(rng.uniform(-math.pi, math.pi)))
-        if self.shape.footprint(garage).distance(robot.x, robot.y) < \
-                self.config.robot.radius + 0.15:
-            return None
+        if self.shape.footprint(garage).distance(robot.x, robot.y) < self.config.robot.radius:
+            return None  # the robot would stand in the garage's wall
         return garage
 
     def _draw_obstacles(self, rng, world: World) -> list[Obstacle] | None:
+        """Obstacles by the task's rules: some between the robot and the garage (variant
+        3's definition), some close around the garage (the 0.5 m limit, in front of the
+        entrance included), the rest anywhere around both."""
         gen = self.config.generator
         lo, hi = gen.v3_obstacles
         count = int(rng.integers(lo, hi + 1))
-        on_route = max(1, round(count * gen.obstacles_on_route))
-        robot = world.robot_pose
-        sx, sy = staging_point(world, self.config.goals.staging_distance)
-        footprint = world.garage.footprint(world.garage_pose)
+        shares = np.array([gen.obstacles_between, gen.obstacles_near_garage])
         placed: list[Obstacle] = []
         r = self.obstacle_defaults.radius
-        for k in range(count):
+        for _ in range(count):
             for _ in range(200):
-                if k < on_route:
-                    f = float(rng.uniform(0.25, 0.8))
-                    side = float(rng.uniform(-gen.route_band, gen.route_band))
-                    heading = math.atan2(sy - robot.y, sx - robot.x)
-                    x = robot.x + f * (sx - robot.x) - side * math.sin(heading)
-                    y = robot.y + f * (sy - robot.y) + side * math.cos(heading)
+                u = float(rng.uniform())
+                if u < shares[0]:
+                    x, y = self._between(rng, world)
+                elif u < shares.sum():
+                    x, y = self._near_garage(rng, world)
                 else:
-                    span = max(abs(sx - robot.x), abs(sy - robot.y)) + 1.0
-                    x = float(rng.uniform(min(robot.x, sx) - 1.0, min(robot.x, sx) + span))
-                    y = float(rng.uniform(min(robot.y, sy) - 1.0, min(robot.y, sy) + span))
-                if footprint.distance(x, y) - r < gen.obstacle_garage_gap:
-                    continue
-                if math.hypot(x - robot.x, y - robot.y) < gen.obstacle_robot_gap:
-                    continue
-                if any(math.hypot(x - o.x, y - o.y) < gen.obstacle_spacing for o in placed):
-                    continue
-                colour = COLOURS[int(rng.integers(len(COLOURS)))]
-                placed.append(Obstacle(x, y, colour, r, self.obstacle_defaults.height))
-                break
+                    x, y = self._anywhere(rng, world)
+                if self._legal(world, placed, x, y, r):
+                    colour = COLOURS[int(rng.integers(len(COLOURS)))]
+                    placed.append(Obstacle(x, y, colour, r, self.obstacle_defaults.height))
+                    break
             else:
                 return None
         return placed
+
+    def _between(self, rng, world: World) -> tuple[float, float]:
+        """Near the straight line from the robot to the garage centre."""
+        robot, garage = world.robot_pose, world.garage_pose
+        f = float(rng.uniform(0.0, 1.0))
+        side = float(rng.uniform(-1.0, 1.0)) * self.config.generator.between_band
+        heading = math.atan2(garage.y - robot.y, garage.x - robot.x)
+        return (robot.x + f * (garage.x - robot.x) - side * math.sin(heading),
+                robot.y + f * (garage.y - robot.y) + side * math.cos(heading))
+
+    def _near_garage(self, rng, world: World) -> tuple[float, float]:
+        """All round the garage, from its 0.5 m limit out to `near_garage_band` beyond."""
+        gen = self.config.generator
+        angle = float(rng.uniform(-math.pi, math.pi))
+        gap = gen.obstacle_garage_gap + self.obstacle_defaults.radius + \
+            float(rng.uniform(0.0, gen.near_garage_band))
+        # Out from the footprint's boundary along the drawn direction, then `gap` beyond.
+        footprint = world.garage.footprint(world.garage_pose)
+        c, s = math.cos(angle), math.sin(angle)
+        to_edge = min(footprint.half_x / max(abs(c), 1e-9), footprint.half_y / max(abs(s), 1e-9))
+        return world.garage_pose.transform((to_edge + gap) * c, (to_edge + gap) * s)
+
+    def _anywhere(self, rng, world: World) -> tuple[float, float]:
+        """Uniformly over the box around the robot and the garage, `spread` beyond both."""
+        spread = self.config.generator.obstacle_spread
+        xs, ys = (world.robot_pose.x, world.garage_pose.x), (world.robot_pose.y, world.garage_pose.y)
+        return (float(rng.uniform(min(xs) - spread, max(xs) + spread)),
+                float(rng.uniform(min(ys) - spread, max(ys) + spread)))
+
+    def _legal(self, world: World, placed: list[Obstacle], x: float, y: float,
+               r: float) -> bool:
+        """The task's rule (0.5 m from the garage), no overlap, and a free start."""
+        gen = self.config.generator
+        footprint = world.garage.footprint(world.garage_pose)
+        robot = world.robot_pose
+        return footprint.distance(x, y) - r >= gen.obstacle_garage_gap and \
+            math.hypot(x - robot.x, y - robot.y) >= gen.obstacle_robot_gap and \
+            all(math.hypot(x - o.x, y - o.y) >= r + o.radius for o in placed)

@@ -53,3 +53,31 @@ def test_verify_fails_when_the_pillars_are_not_where_the_estimate_puts_them(conf
     assert h.run() == Status.FAILURE
     assert h.behaviour.feedback_message == "the gate is 20 cm from where the map put it"
     assert h.command == (0.0, 0.0)
+
+
+def test_close_in_front_of_the_gate_each_pillar_is_looked_at_in_turn(config):
+    """An obstacle kept the staging point 0.22 m from the entrance: the pillars do not fit
+    one view, so the robot turns to each and both must show where the estimate says."""
+    x, y = GARAGE.transform(default_shape().outer_depth / 2 + 0.22, 0)
+    h = Harness(node("VerifyEntrance"), config, Pose2D(x, y, GARAGE.yaw + 1.5), view=view)
+    h.writer.garage = GATE
+    shown = set()
+    for _ in range(600):
+        status = h.tick()
+        shown.add(len(view(h.pose).pillars))
+        if status != Status.RUNNING:
+            break
+    assert status == Status.SUCCESS
+    assert 2 not in shown  # never both at once: each was looked at on its own
+    assert h.behaviour.confirmed == {0, 1}
+
+
+def test_close_in_a_misplaced_gate_is_not_confirmed(config):
+    x, y = GARAGE.transform(default_shape().outer_depth / 2 + 0.22, 0)
+    wrong = GarageEstimate(Pose2D(GARAGE.x, GARAGE.y + 0.15, GARAGE.yaw), 0.02, 0.05,
+                           "pillars", gate_views=1)
+    h = Harness(node("VerifyEntrance", {"max_turns": 4}), config,
+                Pose2D(x, y, GARAGE.yaw + 1.5), view=view)
+    h.writer.garage = wrong
+    assert h.run() == Status.FAILURE
+    assert h.behaviour.feedback_message == "entrance not confirmed"

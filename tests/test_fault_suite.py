@@ -8,10 +8,12 @@ import numpy as np
 import pytest
 from franklin_bt.robot.fault_suite import with_fault
 from franklin_bt.robot.faults import KINDS
-from franklin_bt.robot.generator import WorldGenerator, is_solvable, staging_point
+from franklin_bt.robot.generator import WorldGenerator
+from franklin_bt.robot.solvability import is_solvable
 
 from franklin_bt.commands.bench import markdown_table
 from franklin_bt.errors import InputError
+from franklin_bt.goals import staging_point
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -38,7 +40,7 @@ def test_an_appearing_obstacle_stands_in_the_way_and_keeps_the_world_solvable(co
             continue  # no place on the way kept it solvable: a timed fault instead
         placed += 1
         x, y = fault.settings["position"]
-        sx, sy = staging_point(world, config.goals.staging_distance)
+        sx, sy = staging_point(world.garage_pose, world.garage, config)
         rx, ry = world.robot_pose.x, world.robot_pose.y
         # Near the straight line from the start to the staging point, between them.
         length = math.hypot(sx - rx, sy - ry)

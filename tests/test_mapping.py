@@ -119,6 +119,19 @@ def test_an_obstacle_hidden_behind_a_nearer_one_is_not_cleared(config):
     assert [lm.colour for lm in beside.obstacles] == ["red"]
 
 
+def test_an_obstacle_behind_the_garage_is_not_cleared(config):
+    """The garage's walls are as tall as a cylinder: missing one behind them is no
+    evidence that it has gone (a garage ringed by obstacles lost its far ones)."""
+    garage = Pose2D(1.2, 0.0, math.pi)
+    behind = ("blue", 2.0, 0.05)  # 0.55 m behind the back wall, on the line of sight
+    for known, kept in ((garage, ["blue"]), (None, [])):
+        m = WorldMap(config)
+        m.add_view(view(behind), Pose2D(0, 0, 0), known)
+        for _ in range(config.mapping.clear_after + 2):
+            m.add_view(view(), Pose2D(0, 0, 0), known)
+        assert [lm.colour for lm in m.obstacles] == kept
+
+
 def test_inflation_and_growth(config):
     m = WorldMap(config)
     m.add_view(view(("red", 2.0, 0.0)), Pose2D(0, 0, 0))

@@ -40,14 +40,9 @@ def test_same_world_and_seed_same_mission(config):
     ("odometry_slip", 11, 2), ("push", 11, 2), ("push", 12, 3), ("odometry_slip", 11, 17),
     ("push", 11, 4), ("bumper_glitch", 11, 23)])
 def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, seed, index):
-    """Fault-suite worlds where the wheels slip, or the robot is pushed, as it drives into
-    the garage with the pillars out of view: the inner walls must put it right. In seed
-    12's #3 the push comes beside an obstacle out of view: the path's berth must cover the
-    7.5 cm the map is then off by. In seed 11's #17 the slip leaves the robot inside an
-    obstacle's keep-out disc: it must drive straight out before following its path. In #4
-    the map must follow the push, not creep there, or Park refuses a passable way in. In
-    #23 (a bumper glitch at the start) an obstacle stands just behind the staging point:
-    Park must join its axis ahead of the robot, not go back toward it."""
+    """Fault-suite worlds where the wheels slip, the robot is pushed or its bumper
+    glitches while it drives: the map, the garage estimate and the inner walls must put
+    it right, and nothing may be touched on the way."""
     import numpy as np
     from franklin_bt.robot.fault_suite import with_fault
     from franklin_bt.robot.faults import KINDS

@@ -1,4 +1,5 @@
-"""Generated worlds follow their variant's rules and are solvable; the check itself works."""
+"""Generated worlds follow the task's rules and are solvable; the check itself is plain
+geometry and knows nothing of the mission's strategy."""
 
 from __future__ import annotations
 
@@ -7,7 +8,8 @@ import math
 import numpy as np
 import pytest
 from franklin_bt.robot.camera_model import CameraModel
-from franklin_bt.robot.generator import WorldGenerator, is_solvable
+from franklin_bt.robot.generator import WorldGenerator
+from franklin_bt.robot.solvability import is_solvable
 from franklin_bt.robot.world import load_world, write_world
 
 from tests.conftest import world_from
@@ -51,8 +53,9 @@ def test_variant_rules_hold(worlds, config):
             footprint = w.garage.footprint(garage)
             for i, a in enumerate(w.obstacles):
                 assert footprint.distance(a.x, a.y) - a.radius >= 0.5 - 1e-9
-                for b in w.obstacles[:i]:
-                    assert math.hypot(a.x - b.x, a.y - b.y) >= 0.5 - 1e-9
+                assert math.hypot(a.x - robot.x, a.y - robot.y) >= 0.45 - 1e-9
+                for b in w.obstacles[:i]:  # no overlap: closer than 0.5 m is allowed
+                    assert math.hypot(a.x - b.x, a.y - b.y) >= a.radius + b.radius - 1e-9
         else:
             assert w.obstacles == ()
 
@@ -67,17 +70,34 @@ def test_variant_two_puts_the_garage_all_around(config):
     assert max(bearings) > math.radians(150)  # often behind the robot
 
 
-def test_some_variant_three_obstacles_stand_on_the_way(config):
+def _garage_frame(world, obstacle):
+    """(distance out of the entrance plane, distance beside the axis) of an obstacle."""
+    x, y = world.garage_pose.inverse_transform(obstacle.x, obstacle.y)
+    return x - world.garage.outer_depth / 2, abs(y)
+
+
+def test_variant_three_puts_obstacles_between_and_in_front_of_the_entrance(config):
     generator = WorldGenerator(3, seed=5, config=config)
-    for i in range(10):
+    between = in_front = 0
+    for i in range(40):
         w = generator.generate(i)
-        # The way in: from the robot to a point 0.45 m in front of the entrance.
-        ex, ey = w.garage_pose.transform(w.garage.outer_depth / 2 + 0.45, 0.0)
-        rx, ry = w.robot_pose.x, w.robot_pose.y
-        length = math.hypot(ex - rx, ey - ry)
-        near = [abs((ex - rx) * (ry - o.y) - (rx - o.x) * (ey - ry)) / length < 0.4
-                for o in w.obstacles]
-        assert any(near)
+        rx, ry, gx, gy = w.robot_pose.x, w.robot_pose.y, w.garage_pose.x, w.garage_pose.y
+        length = math.hypot(gx - rx, gy - ry)
+        between += any(abs((gx - rx) * (ry - o.y) - (rx - o.x) * (gy - ry)) / length < 0.4
+                       for o in w.obstacles)
+        # The rule's limit, which the strategy's old staging point never allowed.
+        in_front += any(0.5 <= out <= 0.7 and side < 0.3
+                        for out, side in (_garage_frame(w, o) for o in w.obstacles))
+    assert between >= 20
+    assert in_front >= 2
+
+
+def test_the_generator_counts_what_it_rejects(config):
+    """Only unsolvable draws are thrown away, and the caller hears how many."""
+    generator = WorldGenerator(3, seed=5, config=config)
+    for i in range(5):
+        world, rejected = generator.draw_solvable(i)
+        assert rejected >= 0 and is_solvable(world, config)
 
 
 def test_same_seed_same_worlds(config):
@@ -99,3 +119,42 @@ def test_solvability_check_sees_a_walled_in_robot(config):
     backwards = world_from("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [2, 0, 0]}\n"
                            "room: {size: [3.6, 2], centre: [0.7, 0]}\n")
     assert not is_solvable(backwards, config)  # the entrance faces a room wall
+
+
+def _world(obstacles: str = "", room: str = "") -> object:
+    return world_from("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [2.5, 0, 180]}\n"
+                      + (f"obstacles:\n{obstacles}\n" if obstacles else "") + room)
+
+
+def test_an_obstacle_on_the_axis_at_the_limit_is_solvable(config):
+    """0.5 m in front of the entrance leaves 0.5 m for a 0.354 m robot: it comes in from
+    the side, turns in place and drives in."""
+    x = 2.25 - 0.5 - 0.0265
+    assert is_solvable(_world(f"  - {{position: [{x}, 0.0], colour: red}}"), config)
+
+
+def test_a_garage_walled_in_by_obstacles_is_not_solvable(config):
+    """A ring of cylinders 1 m round the garage centre (0.5 m from its footprint, as the
+    rule allows), 0.3 m apart: a 0.354 m robot cannot pass between them."""
+    count = 21
+    ring = "\n".join(f"  - {{position: [{2.5 + math.cos(2 * math.pi * k / count):.4f}, "
+                     f"{math.sin(2 * math.pi * k / count):.4f}], colour: blue}}"
+                     for k in range(count))
+    assert not is_solvable(_world(ring), config)
+
+
+def test_the_check_knows_no_strategy(config):
+    """No staging distance or approach point enters it: changing them changes nothing."""
+    x = 2.25 - 0.5 - 0.0265
+    world = _world(f"  - {{position: [{x}, 0.0], colour: red}}")
+    other = config.with_values({"goals.staging_distance": 0.3, "goals.nearest_staging": 0.5})
+    assert is_solvable(world, config) == is_solvable(world, other)
+
+
+def test_too_close_a_room_wall_in_front_of_the_entrance_is_not_solvable(config):
+    def facing_wall(room_x: float):
+        return world_from("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.9, 0, 0]}\n"
+                          f"room: {{size: [{room_x + 0.65}, 3.0], "
+                          f"centre: [{(room_x - 0.65) / 2}, 0]}}\n")
+    assert not is_solvable(facing_wall(2.15 + 0.3), config)  # 0.3 m: the robot cannot stand
+    assert is_solvable(facing_wall(2.15 + 0.45), config)  # 0.45 m: it can, and turn in

@@ -10,7 +10,7 @@ import math
 from pathlib import Path
 
 import yaml
-from franklin_bt.robot.generator import is_solvable
+from franklin_bt.robot.solvability import is_solvable
 from franklin_bt.robot.world import parse_world_text
 
 from franklin_bt.config import load_config

@@ -63,21 +63,24 @@ colours:
   background_std: {value: [20, 15, 30], unit: hsv, why: "clutter"}
   texture_reference_jitter: {value: 4.0, unit: hsv, why: "the world format's default colour_jitter; the std values above are for this amplitude and scale with it"}
 
-# World generator (franklin worlds generate) and its solvability check.
+# World generator (franklin worlds generate) and its solvability check (robot/solvability.py).
+# The generator follows the task's rules only; it knows nothing of the mission's strategy.
 generator:
-  grid_resolution: {value: 0.02, unit: m, why: "cell size of the solvability check: fine against 6 cm of clearance per side"}
-  clearance_margin: {value: 0.005, unit: m, why: "the robot must pass with at least this gap, not just touch"}
-  room_margin: {value: 1.2, unit: m, why: "room walls stand this far beyond the robot and garage, leaving space to drive around"}
-  v1_distance: {value: [0.8, 2.5], unit: m, why: "variant 1: entrance distance from the robot (issue 2)"}
-  v1_facing: {value: 45.0, unit: deg, why: "variant 1: entrance faces the robot within this angle"}
-  v1_image_margin: {value: 20.0, unit: px, why: "variant 1: both pillars at least this far inside the image"}
-  v2_distance: {value: [0.8, 3.0], unit: m, why: "variants 2 and 3: garage centre distance from the robot"}
-  v3_obstacles: {value: [2, 6], unit: count, why: "variant 3: number of obstacles"}
-  obstacle_garage_gap: {value: 0.5, unit: m, why: "task.md: obstacles stand at least this far from the garage"}
-  obstacle_spacing: {value: 0.5, unit: m, why: "task.md: the write-up needed obstacles this far apart"}
-  obstacle_robot_gap: {value: 0.45, unit: m, why: "obstacles start clear of the robot, with room to turn in place"}
-  obstacles_on_route: {value: 0.4, unit: ratio, why: "share of variant-3 obstacles placed near the straight route to the entrance"}
-  route_band: {value: 0.25, unit: m, why: "half-width of the band around the straight route where route obstacles go"}
+  grid_resolution: {value: 0.01, unit: m, why: "cell size of the solvability check: a parked robot has 6 cm each side, so 1 cm cells resolve the way in between the pillars"}
+  clearance_margin: {value: 0.005, unit: m, why: "the robot's disc is this much larger in the check: a way that passes with less than this gap is a touch, not a pass"}
+  room_margin: {value: 1.2, unit: m, why: "room walls stand this far beyond the outermost object: the task sets no walls, so they are kept out of the way"}
+  v1_distance: {value: [0.8, 2.5], unit: m, why: "variant 1: entrance distance from the robot, near enough that the pillars are big in the image"}
+  v1_facing: {value: 45.0, unit: deg, why: "variant 1: the entrance faces the robot within this angle, so both pillars show"}
+  v1_image_margin: {value: 20.0, unit: px, why: "variant 1: both pillars at least this far inside the image, so neither is cut by its edge"}
+  v2_distance: {value: [0.8, 3.0], unit: m, why: "variants 2 and 3: garage centre distance from the robot: an arena a few metres across"}
+  v3_obstacles: {value: [2, 6], unit: count, why: "variant 3: number of obstacles; the task sets none, six fill a 3 m arena"}
+  obstacle_garage_gap: {value: 0.5, unit: m, why: "task rule: obstacles stand at least this far from the garage's outer footprint"}
+  obstacle_robot_gap: {value: 0.45, unit: m, why: "obstacle centre to robot centre at the start: the robot is set down in a clear spot, and the D435 sees nothing nearer than 0.2 m"}
+  obstacles_between: {min: 0.0, max: 1.0, value: 0.4, unit: ratio, why: "variant 3 puts obstacles between the robot and the garage: this share is drawn near the straight line from one to the other"}
+  between_band: {min: 0.0, max: 2.0, value: 0.4, unit: m, why: "half-width of the band round that line: wider than the robot, so some stand beside the straight way, some on it"}
+  obstacles_near_garage: {min: 0.0, max: 1.0, value: 0.3, unit: ratio, why: "this share is drawn close round the garage, at the rule's limit: in front of the entrance and on its axis too"}
+  near_garage_band: {min: 0.0, max: 2.0, value: 0.4, unit: m, why: "those stand from 0.5 m to 0.5 m plus this from the garage"}
+  obstacle_spread: {min: 0.0, max: 5.0, value: 1.0, unit: m, why: "the rest anywhere in the box round the robot and the garage, this much beyond both"}
   attempts: {value: 2000, unit: count, why: "draws per world before the generator gives up and says so"}
 
 # Perception (franklin_bt/perception.py). HSV in OpenCV's scale (H 0-179); each colour is
@@ -152,6 +155,7 @@ mapping:
   clear_after: {value: 3, unit: views, why: "an obstacle expected in view but missed this many times in a row is cleared"}
   clear_range: {value: 2.5, unit: m, why: "only obstacles nearer than this can be cleared by not being seen: farther ones are too small to trust a miss"}
   clear_fov_margin: {value: 6.0, unit: deg, why: "the expected-in-view test keeps this far inside the image edges"}
+  sight_samples: {min: 2, max: 1000, value: 40, unit: count, why: "points tested along a line of sight for the garage standing on it: 6 cm apart over 2.5 m, so a line through the 50 cm deep garage is never missed"}
   occlusion_margin: {min: 0.0, max: 30.0, value: 3.0, unit: deg, why: "an obstacle within the angular width of a nearer one, plus this, counts as hidden and is not cleared for being missed"}
   obstacle_margin: {value: 0.05, unit: m, why: "clearance kept from obstacles beyond the robot radius: odometry drift plus tracking error (the write-up's 0.13 made 0.5 m gaps impassable)"}
   garage_margin: {value: 0.06, unit: m, why: "clearance kept from the garage's outside while driving to or around it"}
@@ -191,6 +195,7 @@ garage_model:
 # Goals (franklin_bt/goals.py), by the task's rules.
 goals:
   staging_distance: {value: 0.65, unit: m, why: "point on the garage axis in front of the entrance: from here the camera (0.05 m ahead of the centre, 55 deg wide) has both pillars, 0.535 m apart, in view with 3 deg to spare"}
+  nearest_staging: {min: 0.1, max: 1.0, value: 0.20, unit: m, why: "an obstacle may stand 0.5 m in front of the entrance, so the staging point may move in to here: the robot still turns in place clear of the pillars, and its camera is 0.3 m from each, beyond the D435's 0.2 m minimum depth"}
   slow_zone: {value: 0.30, unit: m, why: "the final approach at final_speed starts when the robot centre is this far in front of the gate (its front 12 cm short of it)"}
   short_of_pillar: {value: 0.40, unit: m, why: "with one pillar seen, stop this far short of it on the line from the robot (write-up)"}
   short_of_garage: {value: 0.40, unit: m, why: "with no pillar, stop this far short of the nearest garage point (write-up)"}
