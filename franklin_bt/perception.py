@@ -84,6 +84,8 @@ class Perception:
         p = config.perception
         self.p = p
         self.camera = camera or CameraModel.from_config(config)
+        edge = 2 * int(p.registration_margin) + 1
+        self._edge_kernel = np.ones((edge, edge), np.uint8)
         self._band_lut, self._colour_bits = _band_tables(
             {name: getattr(p, name) for name in ("yellow", "violet", *OBSTACLE_COLOURS)})
 
@@ -126,8 +128,11 @@ class Perception:
             result.yellow_u = sum(b.u * b.area for b, _ in yellow_blobs) / result.yellow_area
         result.pillars = self._pillars(bits, robot_cloud)
         for colour in OBSTACLE_COLOURS:
-            for blob, contour in self.blobs(self.mask(bits, colour)):
-                result.obstacles.append(self._place(blob, contour, robot_cloud, colour,
+            mask = self.mask(bits, colour)
+            blobs = self.blobs(mask)
+            core = self._core(mask) if blobs and robot_cloud is not None else mask
+            for blob, contour in blobs:
+                result.obstacles.append(self._place(blob, contour, core, robot_cloud, colour,
                                                     self.p.obstacle_radius))
         if robot_cloud is not None and yellow_blobs:
             result.garage_points = self._garage_points(yellow, robot_cloud)
@@ -143,12 +148,14 @@ class Perception:
         violet = cv2.morphologyEx(self.mask(bits, "violet"), cv2.MORPH_CLOSE,
                                   np.ones((size, size), np.uint8))
         accepted: list[Placed] = []
-        for blob, contour in self.blobs(violet):
+        blobs = self.blobs(violet)
+        core = self._core(violet) if blobs and cloud is not None else violet
+        for blob, contour in blobs:
             # A pillar cut by the image's side is seen but not placed: its median is not its
             # centre, and a wrong gate is worse than none. An obstacle is always placed: a
             # part of one is still in the way.
             pillar = Placed(blob, colour="violet") if self._cut_by_border(blob) else \
-                self._place(blob, contour, cloud, "violet", self.p.pillar_half_depth)
+                self._place(blob, contour, core, cloud, "violet", self.p.pillar_half_depth)
             if pillar.placed and any(p.placed and math.hypot(p.x - pillar.x, p.y - pillar.y)
                                      < self.p.pillar_merge for p in accepted):
                 continue
@@ -166,8 +173,16 @@ class Perception:
             return None
         return cloud
 
-    def _place(self, blob: Blob, contour: np.ndarray, cloud: np.ndarray | None, colour: str,
-               behind_surface: float) -> Placed:
+    def _core(self, mask: np.ndarray) -> np.ndarray:
+        """The mask without its edges, as far in as the cloud may be misregistered: there a
+        pixel of this colour may carry the depth of what stands beside or in front of it."""
+        return cv2.erode(mask, self._edge_kernel)
+
+    def _place(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
+               cloud: np.ndarray | None, colour: str, behind_surface: float) -> Placed:
+        """The floor position from the cloud points inside the shrunk rectangle that lie in
+        the blob's `core`: a nearer object in front of part of the blob (another cylinder)
+        fills some of the rectangle, and its depth must not pull the median."""
         if cloud is None:
             return Placed(blob, colour=colour)
         (cx, cy), (w, h), angle = cv2.minAreaRect(contour)
@@ -179,7 +194,7 @@ class Perception:
             return Placed(blob, colour=colour)
         inside = np.zeros((v1 - v0, u1 - u0), dtype=np.uint8)
         cv2.fillConvexPoly(inside, box - np.array([u0, v0], dtype=np.int32), 1)
-        pts = cloud[v0:v1, u0:u1][inside.astype(bool)]
+        pts = cloud[v0:v1, u0:u1][inside.astype(bool) & (core[v0:v1, u0:u1] > 0)]
         pts = pts[np.isfinite(pts[:, 2])]
         if len(pts) > self.p.max_points:  # an even subsample keeps the median's precision
             pts = pts[:: len(pts) // int(self.p.max_points) + 1]

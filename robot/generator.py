@@ -173,7 +173,8 @@ class WorldGenerator:
     def _anywhere(self, rng, world: World) -> tuple[float, float]:
         """Uniformly over the box around the robot and the garage, `spread` beyond both."""
         spread = self.config.generator.obstacle_spread
-        xs, ys = (world.robot_pose.x, world.garage_pose.x), (world.robot_pose.y, world.garage_pose.y)
+        xs = (world.robot_pose.x, world.garage_pose.x)
+        ys = (world.robot_pose.y, world.garage_pose.y)
         return (float(rng.uniform(min(xs) - spread, max(xs) + spread)),
                 float(rng.uniform(min(ys) - spread, max(ys) + spread)))
 

@@ -17,6 +17,8 @@ def test_generate_writes_loadable_worlds(tmp_path, capsys):
     files = sorted(tmp_path.glob("*.yaml"))
     assert len(files) == 3
     assert all(2 <= len(load_world(f).obstacles) <= 6 for f in files)
+    assert capsys.readouterr().out.splitlines()[-1].startswith(
+        "3 worlds; 0 unsolvable draws rejected")
 
 
 def test_show_writes_arena_beside_camera_view(tmp_path):

@@ -43,7 +43,7 @@ def test_parks_with_an_obstacle_at_the_limit_in_front_of_the_entrance(config, na
     d = run_simulated(TREE, name, config, world=blocked_world(name, config)).data
     assert d["outcome"] == "parked", d["reason"]
     assert not any(c["object"] in FORBIDDEN for c in d["contacts"])
-    lateral, depth, yaw = d["garage_offset"]
+    lateral, _, yaw = d["garage_offset"]
     assert abs(lateral) < 0.03 and abs(yaw) < 5
 
 

@@ -131,3 +131,43 @@ def test_objects_cut_by_the_image_edge(config, perception):
     assert cut and not any(p.placed for p in cut)
     green = [o for o in result.obstacles if o.colour == "green"]
     assert green and green[0].blob.box[2] >= 638 and green[0].placed
+
+
+
+
+SLIVER_ARENA = """
+version: 1
+robot: {pose: [0, 0, 0]}
+garage: {pose: [0.152057, -1.928043, 149.793574]}
+obstacles:
+  - {position: [-0.108942, -0.48688], colour: green}
+  - {position: [-0.586245, -2.727429], colour: red}
+  - {position: [-0.750646, -2.719379], colour: red}
+  - {position: [0.116324, -0.57107], colour: green}
+seed: 3012
+"""
+
+
+@pytest.mark.parametrize(("yaw", "index"), [(-1.8740100616791595, 549),
+                                            (-1.8588169596578, 552)])
+def test_a_sliver_beside_a_nearer_cylinder_takes_none_of_its_depth(config, perception, yaw,
+                                                                   index):
+    """Two red cylinders 2.8 m away show as a 5 px sliver beside a green one 0.5 m away.
+    The sliver's edge pixels carry the green one's depth (the cloud sits 2 px off the
+    image), and a median over the whole shrunk rectangle once placed a red obstacle at
+    0.52 m and at 1.63 m, on the robot's way (two frames of a generated arena). Placed,
+    it must stand where a red one does; too thin to sample past its edges, it is not."""
+    from franklin_bt.robot.simulated import SimulatedTurtlebot
+
+    from franklin_bt.geometry import Pose2D
+
+    sim = SimulatedTurtlebot(world_from(SLIVER_ARENA), config)
+    pose = Pose2D(0.0, 0.0, yaw)
+    frame = sim.renderer.render(pose, index, index / config.camera.frame_rate)
+    red = [o for o in perception.detect(frame.bgr, frame.cloud()).obstacles
+           if o.colour == "red"]
+    assert red  # seen
+    truth = [pose.inverse_transform(o.x, o.y) for o in sim.world.obstacles if o.colour == "red"]
+    for ob in red:
+        if ob.placed:
+            assert min(math.hypot(ob.x - x, ob.y - y) for x, y in truth) < 0.1, (ob.x, ob.y)

@@ -42,11 +42,16 @@ def _positive_int(text: str) -> int:
 def generate(args: argparse.Namespace, config: Config) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     generator = WorldGenerator(args.variant, args.seed, config)
+    rejected = 0
     for i in range(args.count):
-        world = generator.generate(i)
+        world, unsolvable = generator.draw_solvable(i)
+        rejected += unsolvable
         path = args.out / f"{world.name}.yaml"
         write_world(world, path)
         print(path)
+    share = 100.0 * rejected / (rejected + args.count)
+    print(f"{args.count} worlds; {rejected} unsolvable draws rejected ({share:.1f} % of the "
+          "legal arenas drawn)")
     return 0
 
 
