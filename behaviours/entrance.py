@@ -40,6 +40,7 @@ class VerifyEntrance(TurnAndLook):
     def initialise(self) -> None:
         super().initialise()
         self.confirmed: set[int] = set()  # which expected pillars a view has shown
+        self.confirmed_against: tuple[tuple[float, float], ...] = ()  # where they were then
         garage = read_or(self.bb, "garage")
         if garage is not None:  # first look: toward the gate the map believes in
             pose = self.bb.pose
@@ -78,12 +79,19 @@ class VerifyEntrance(TurnAndLook):
 
     def _confirm_one(self) -> None:
         """One pillar in view: it confirms the expected pillar it stands at, if it is
-        within the tolerance of it."""
+        within the tolerance of it. Both must be confirmed against one estimate: when the
+        estimate has moved since (the inner walls realigned it), the count starts again."""
         expected = self._expected()
+        if self.confirmed and any(math.dist(a, b) > self.params["tolerance"] / 2
+                                  for a, b in zip(expected, self.confirmed_against,
+                                                  strict=True)):
+            self.confirmed.clear()
         placed, _ = self.bb.detections.placed_in(self.bb.pose)
         for p in placed[:1]:
             for k, e in enumerate(expected):
                 if math.dist(p, e) <= self.params["tolerance"]:
+                    if not self.confirmed:
+                        self.confirmed_against = expected
                     self.confirmed.add(k)
 
     def _unseen_pillar_heading(self) -> float | None:

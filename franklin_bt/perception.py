@@ -132,8 +132,8 @@ class Perception:
             blobs = self.blobs(mask)
             core = self._core(mask) if blobs and robot_cloud is not None else mask
             for blob, contour in blobs:
-                result.obstacles.append(self._place(blob, contour, core, robot_cloud, colour,
-                                                    self.p.obstacle_radius))
+                result.obstacles.extend(self._place_each(blob, contour, core, robot_cloud,
+                                                         colour))
         if robot_cloud is not None and yellow_blobs:
             result.garage_points = self._garage_points(yellow, robot_cloud)
         return result
@@ -180,31 +180,63 @@ class Perception:
 
     def _place(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
                cloud: np.ndarray | None, colour: str, behind_surface: float) -> Placed:
-        """The floor position from the cloud points inside the shrunk rectangle that lie in
-        the blob's `core`: a nearer object in front of part of the blob (another cylinder)
-        fills some of the rectangle, and its depth must not pull the median."""
-        if cloud is None:
+        """The floor position from the median of the blob's cloud points."""
+        points = self._floor_points(contour, core, cloud)
+        if points is None:
             return Placed(blob, colour=colour)
+        return self._placed_at(blob, points, colour, behind_surface)
+
+    def _place_each(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
+                    cloud: np.ndarray | None, colour: str) -> list[Placed]:
+        """An obstacle blob may be two cylinders of one colour, one behind the other: their
+        points fall into groups of range with a gap between (`perception.depth_gap`), and
+        each group large enough is placed on its own. One group: the blob's median."""
+        points = self._floor_points(contour, core, cloud)
+        if points is None:
+            return [Placed(blob, colour=colour)]
+        cam = (self.camera.mount_x, self.camera.mount_y)
+        ranges = np.hypot(points[:, 0] - cam[0], points[:, 1] - cam[1])
+        order = np.argsort(ranges)
+        cuts = np.nonzero(np.diff(ranges[order]) > self.p.depth_gap)[0] + 1
+        groups = [g for g in np.split(order, cuts) if len(g) >= self._enough * 0.8]
+        if len(groups) <= 1:
+            return [self._placed_at(blob, points, colour, self.p.obstacle_radius)]
+        return [self._placed_at(blob, points[g], colour, self.p.obstacle_radius)
+                for g in groups]
+
+    @property
+    def _enough(self) -> int:
+        return int(min(self.p.min_points, self.p.max_points))
+
+    def _floor_points(self, contour: np.ndarray, core: np.ndarray,
+                      cloud: np.ndarray | None) -> np.ndarray | None:
+        """Robot-frame cloud points of the blob above the floor: those inside the shrunk
+        rectangle that lie in the blob's `core` (a nearer object in front of part of the
+        blob fills some of the rectangle, and its depth must not count); None when too few."""
+        if cloud is None:
+            return None
         (cx, cy), (w, h), angle = cv2.minAreaRect(contour)
         box = cv2.boxPoints(((cx, cy), (w * self.p.shrink_width, h * self.p.shrink_height),
                              angle)).astype(np.int32)
         u0, v0 = np.maximum(box.min(axis=0), 0)
         u1, v1 = np.minimum(box.max(axis=0) + 1, (self.camera.width, self.camera.height))
         if u1 <= u0 or v1 <= v0:
-            return Placed(blob, colour=colour)
+            return None
         inside = np.zeros((v1 - v0, u1 - u0), dtype=np.uint8)
         cv2.fillConvexPoly(inside, box - np.array([u0, v0], dtype=np.int32), 1)
         pts = cloud[v0:v1, u0:u1][inside.astype(bool) & (core[v0:v1, u0:u1] > 0)]
         pts = pts[np.isfinite(pts[:, 2])]
         if len(pts) > self.p.max_points:  # an even subsample keeps the median's precision
             pts = pts[:: len(pts) // int(self.p.max_points) + 1]
-        if len(pts) < min(self.p.min_points, self.p.max_points):
-            return Placed(blob, colour=colour)
+        if len(pts) < self._enough:
+            return None
         robot = self.camera.optical_to_robot(pts.astype(np.float64))
         low, high = self.p.floor_band
         robot = robot[(robot[:, 2] > low) & (robot[:, 2] < high)]
-        if len(robot) < min(self.p.min_points, self.p.max_points) * 0.8:
-            return Placed(blob, colour=colour)
+        return robot if len(robot) >= self._enough * 0.8 else None
+
+    def _placed_at(self, blob: Blob, robot: np.ndarray, colour: str,
+                   behind_surface: float) -> Placed:
         x, y = float(np.median(robot[:, 0])), float(np.median(robot[:, 1]))
         # The surface faces the camera: the object's centre lies further along the ray.
         cam_x, cam_y = self.camera.mount_x, self.camera.mount_y

@@ -9,10 +9,12 @@ A boolean grid in the odometry frame, centred on where the mission started. A vi
 the wedge the camera covers between `view_near` and `view_far`, except the shadow behind
 each obstacle it placed, and the robot's own disc (whatever stands there touches it),
 grown by the tracking margin and half a cell.
-A look, a view taken at rest after turning on purpose, marks its whole wedge: what the
-camera cannot place from there (too near for depth, in a shadow) it never will, and so
-every look makes progress. Outside the grid everything counts as viewed: the grid is
-larger than any arena.
+A look, a view taken at rest after turning on purpose, marks its whole wedge but the
+shadows of the obstacles that view placed: what the camera cannot place from there because
+it is too near for depth it never will, and so every look makes progress; what stands in a
+shadow (another cylinder hidden behind the one in front) is seen once the robot has moved,
+and until it has, no second look is asked for at it. Outside the grid everything counts as
+viewed: the grid is larger than any arena.
 """
 
 from __future__ import annotations
@@ -45,16 +47,26 @@ class ViewedArea:
         self.own = self.reach + self.res / math.sqrt(2.0)
         self.lookahead = float(m.view_lookahead)
         self.views = 0  # frames marked so far: a look is done once one arrives after it
+        self._last_placed: list[tuple[float, float]] = []  # by the newest view
+        self._looked_from: tuple[float, float] | None = None  # where the last look was
+        self._shadowed = np.zeros_like(self.viewed)  # what it left in shadow
 
     def add_view(self, pose: Pose2D, obstacles: Iterable[tuple[float, float]] = ()) -> None:
         """A frame taken at `pose`; `obstacles` are the centres it placed (odometry frame)."""
         self.views += 1
+        self._last_placed = list(obstacles)
         self._mark_disc(pose.x, pose.y)
-        self._mark_wedge(pose, self.near, obstacles)
+        self._mark_wedge(pose, self.near, self._last_placed)
 
     def add_look(self, pose: Pose2D) -> None:
-        """The camera has looked from `pose` at rest: its whole wedge counts as viewed."""
-        self._mark_wedge(pose, 0.0, ())
+        """The camera has looked from `pose` at rest: its whole wedge counts as viewed, but
+        for the shadows of what the last view placed; those are not worth another look
+        from here."""
+        rows, cols, whole = self._wedge(pose, 0.0, ())
+        self._mark_wedge(pose, 0.0, self._last_placed)
+        self._shadowed = np.zeros_like(self.viewed)
+        self._shadowed[rows, cols] = whole & ~self.viewed[rows, cols]
+        self._looked_from = (pose.x, pose.y)
 
     def is_viewed(self, x: float, y: float) -> bool:
         return bool(self.viewed_at(np.array([x]), np.array([y]))[0])
@@ -84,6 +96,9 @@ class ViewedArea:
         centre, half = (lo + hi) / 2.0, float(np.max(hi - lo)) / 2.0 + self.reach
         rows, cols, xs, ys = self._window(float(centre[0]), float(centre[1]), half)
         unviewed = ~self.viewed[rows, cols] & (np.hypot(xs - pose.x, ys - pose.y) > self.own)
+        if self._looked_from is not None and \
+                math.dist(self._looked_from, (pose.x, pose.y)) < self.res:
+            unviewed &= ~self._shadowed[rows, cols]  # looked at from here already
         if not unviewed.any():
             return None
         swept = (np.hypot(xs[None] - points[:, 0, None, None], ys[None] - points[:, 1, None, None])
@@ -120,6 +135,12 @@ class ViewedArea:
 
     def _mark_wedge(self, pose: Pose2D, near: float,
                     obstacles: Iterable[tuple[float, float]]) -> None:
+        rows, cols, inside = self._wedge(pose, near, obstacles)
+        self.viewed[rows, cols] |= inside
+
+    def _wedge(self, pose: Pose2D, near: float, obstacles: Iterable[tuple[float, float]]
+               ) -> tuple[Any, Any, np.ndarray]:
+        """The window's cells the camera covers from `pose`, less the obstacles' shadows."""
         cx, cy = pose.transform(self.mount_x, 0.0)
         rows, cols, xs, ys = self._window(cx, cy, self.far)
         distance = np.hypot(xs - cx, ys - cy)
@@ -134,5 +155,5 @@ class ViewedArea:
             direction = math.atan2(oy - cy, ox - cx)
             inside &= ~((distance > gap) &
                         (np.abs(wrap_angles(bearing - direction)) <= width))
-        self.viewed[rows, cols] |= inside
+        return rows, cols, inside
 

@@ -59,13 +59,21 @@ def test_from_rest_the_corridor_edges_just_ahead_are_unseen(config):
     assert 0.1 < abs(target[1]) < 0.25 and 0.0 < target[0] < 0.56
 
 
-def test_a_look_marks_its_whole_wedge_so_every_look_makes_progress(config):
-    """What a look at rest cannot place (here: behind an obstacle) it never will from
-    there, so it counts as viewed: the next look turns elsewhere."""
+def test_a_look_marks_its_wedge_but_the_shadows_and_asks_no_second_look_at_them(config):
+    """What a look at rest cannot place because it is too near it never will, so that
+    counts as viewed; behind an obstacle another may stand (one stood hidden behind a
+    nearer one at the start and the robot later drove into it), so that stays unviewed
+    until a view from elsewhere shows it, without a second look asked for from here."""
     area = ViewedArea(config)
     area.add_view(ORIGIN, obstacles=[(0.8, 0.0)])
-    assert not area.is_viewed(1.4, 0.0)
+    assert not area.is_viewed(1.4, 0.0) and not area.is_viewed(0.1, 0.25)
     area.add_look(ORIGIN)
+    assert area.is_viewed(0.15, 0.05)  # too near for depth, but looked at
+    assert not area.is_viewed(1.4, 0.0)  # in the shadow
+    path = np.array([[0.9 + 0.02 * k, 0.0] for k in range(40)])
+    assert area.first_unviewed(path, ORIGIN) is None  # looked at from here already
+    assert area.first_unviewed(path, Pose2D(0.0, -0.3, 0.0)) is not None  # moved: look
+    area.add_view(Pose2D(0.6, 0.4, -0.6))  # from the side: nothing in the way
     assert area.is_viewed(1.4, 0.0)
 
 

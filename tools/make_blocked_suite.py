@@ -5,18 +5,25 @@ on the axis, beside it, two flanking it, three in a row. Each of the six layouts
 from four starts: in front of the garage, beside it, behind it, and close to a room wall.
 The numbers are picked by hand below (not drawn), and every arena is checked valid and
 solvable by plain geometry. Run from the repository root: python tools/make_blocked_suite.py
+
+`--random N --seed S --out DIR` draws N such arenas at random instead (one to three
+obstacles anywhere 0.5-0.7 m in front of the entrance and up to 0.45 m beside its axis,
+a start anywhere 1-2.5 m from the garage): a held-out check of the authored suite.
 """
 
 from __future__ import annotations
 
+import argparse
 import math
 from pathlib import Path
 
+import numpy as np
 import yaml
 from franklin_bt.robot.solvability import is_solvable
 from franklin_bt.robot.world import parse_world_text
 
 from franklin_bt.config import load_config
+from franklin_bt.errors import InputError
 from franklin_bt.garage_model import default_shape
 from franklin_bt.geometry import Pose2D
 
@@ -90,15 +97,50 @@ def cases():
             k += 1
 
 
-def main() -> None:
+def random_cases(count: int, seed: int):
+    """Arenas drawn at random with the entrance blocked at the limit; legal by the task's
+    rules (0.5 m from the garage, no overlaps) and solvable, nothing else asked."""
     config = load_config()
-    OUT.mkdir(parents=True, exist_ok=True)
-    for name, text in cases():
+    rng = np.random.default_rng([seed, 15])
+    k = 0
+    while k < count:
+        garage = Pose2D(0.0, 0.0, float(rng.uniform(-math.pi, math.pi)))
+        obstacles = []
+        for _ in range(int(rng.integers(1, 4))):
+            gap, y = float(rng.uniform(0.5, 0.7)), float(rng.uniform(-0.45, 0.45))
+            x = FRONT + gap + OBSTACLE_RADIUS
+            if all(math.hypot(x - (FRONT + g + OBSTACLE_RADIUS), y - yy) >= 2 * OBSTACLE_RADIUS
+                   for g, yy in obstacles):
+                obstacles.append((gap, y))
+        distance, bearing = float(rng.uniform(1.0, 2.5)), float(rng.uniform(-math.pi, math.pi))
+        start = (distance * math.cos(bearing), distance * math.sin(bearing),
+                 float(rng.uniform(-180.0, 180.0)))
+        name = f"random-{seed}-{k:03d}"
+        text = world_text(name, "drawn at random", garage, start, False, obstacles,
+                          seed=seed * 1000 + k)
+        try:
+            world = parse_world_text(text, name, config)
+        except InputError:  # an illegal draw: the robot starts on an obstacle or the garage
+            continue
+        if is_solvable(world, config):
+            yield name, text
+            k += 1
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--random", type=int, default=0, help="draw this many at random")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--out", type=Path, default=OUT)
+    args = parser.parse_args()
+    config = load_config()
+    args.out.mkdir(parents=True, exist_ok=True)
+    for name, text in random_cases(args.random, args.seed) if args.random else cases():
         world = parse_world_text(text, name, config)
         if not is_solvable(world, config):
             raise SystemExit(f"{name} is not solvable: change its numbers")
-        (OUT / f"{name}.yaml").write_text(text)
-        print(OUT / f"{name}.yaml")
+        (args.out / f"{name}.yaml").write_text(text)
+        print(args.out / f"{name}.yaml")
 
 
 if __name__ == "__main__":

@@ -94,6 +94,7 @@ perception:
   min_area: {value: 300, unit: px, why: "smaller blobs are reflections or objects too far to place (write-up)"}
   shrink_width: {value: 0.7, unit: ratio, why: "the min-area rectangle is narrowed so the colour/cloud misregistration cannot pull in background points"}
   shrink_height: {value: 0.9, unit: ratio, why: "as shrink_width, vertically"}
+  depth_gap: {min: 0.01, max: 1.0, value: 0.08, unit: m, why: "cloud points of one obstacle blob this far apart in range, with none between, are two cylinders of one colour, one behind the other: a cylinder is 5.3 cm deep and the depth noise at 1.5 m about 1 cm"}
   registration_margin: {min: 0, max: 20, value: 2, unit: px, why: "the cloud sits up to 2 px off the colour image (simulator: world_defaults registration_shift): a blob's pixels this close to its edge may carry the depth of what stands beside or in front of it, so they are not sampled"}
   min_points: {value: 150, unit: count, why: "fewer valid cloud points than this give no position (write-up)"}
   max_points: {value: 1200, unit: count, why: "larger samples are thinned evenly: the median moves by well under a millimetre, the cost stays bounded"}
