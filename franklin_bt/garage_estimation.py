@@ -79,6 +79,7 @@ class GarageEstimator:
         self.rng = np.random.default_rng(seed)
         self._rival: GarageEstimate | None = None
         self._disagreeing: list[GarageEstimate] = []  # gate views in a row
+        self._aligned_from: Pose2D | None = None  # the last estimate not from the walls
 
     # -- single views ----------------------------------------------------------------
 
@@ -273,6 +274,11 @@ class GarageEstimator:
                                  int(g.align_iterations))
         if aligned is None:
             return
+        if old.source != "aligned" or self._aligned_from is None:
+            self._aligned_from = old.pose
+        if abs(wrap_angle(aligned.pose.yaw - self._aligned_from.yaw)) > \
+                math.radians(g.align_max_turn):
+            return  # more than a slip or a push turns it: walls matched to the wrong faces
         # Like fused views, aligned ones share their errors: the spread keeps its floor.
         floor_xy, floor_yaw = g.pillar_sigma
         self.estimate = GarageEstimate(

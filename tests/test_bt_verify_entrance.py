@@ -81,3 +81,23 @@ def test_close_in_a_misplaced_gate_is_not_confirmed(config):
     h.writer.garage = wrong
     assert h.run() == Status.FAILURE
     assert h.behaviour.feedback_message == "entrance not confirmed"
+
+
+def test_close_in_both_pillars_are_confirmed_against_one_estimate(config):
+    """The inner walls may realign the estimate between two looks: a pillar confirmed
+    against the old estimate does not count for the new one."""
+    x, y = GARAGE.transform(default_shape().outer_depth / 2 + 0.22, 0)
+    h = Harness(node("VerifyEntrance"), config, Pose2D(x, y, GARAGE.yaw + 1.5), view=view)
+    h.writer.garage = GATE
+    moved = GarageEstimate(Pose2D(GARAGE.x, GARAGE.y + 0.07, GARAGE.yaw), 0.02, 0.05,
+                           "aligned", gate_views=1)
+    for _ in range(600):
+        status = h.tick()
+        if len(h.behaviour.confirmed) == 1 and h.writer.garage is GATE:
+            h.writer.garage = moved  # realigned after the first pillar was confirmed
+            h.tick()
+            assert h.behaviour.confirmed != {0, 1}
+        if status != Status.RUNNING:
+            break
+    assert status == Status.SUCCESS
+    assert h.behaviour.confirmed_against == default_shape().pillar_centres(moved.pose)

@@ -162,3 +162,32 @@ def test_estimate_from_simulated_views(config):
     e = est.estimate
     assert math.hypot(e.pose.x - TRUE.x, e.pose.y - TRUE.y) < 0.03
     assert abs(math.degrees(e.pose.yaw - TRUE.yaw)) < 4
+
+
+def test_the_inner_walls_turn_the_estimate_no_farther_than_a_push_could(config):
+    """Walls matched to the wrong faces (from a misplaced staging point, after a push)
+    turned a gate estimate 20 deg in two views, and the robot drove into a pillar on the
+    wrong axis. No slip or push turns the robot that far on its way in, so an alignment
+    that turns the estimate more than `garage_model.align_max_turn` from where the gate
+    last put it is refused, whatever the walls say; VerifyEntrance and the recovery then
+    look at the gate again."""
+    import math
+
+    from franklin_bt.garage_estimation import GarageEstimate, GarageEstimator
+    from franklin_bt.garage_model import default_shape
+    from franklin_bt.geometry import Pose2D, wrap_angle
+
+    shape = default_shape()
+    truth = Pose2D(1.2, 0.0, math.pi)
+    inner = np.array([truth.transform(-0.2, y) for y in np.linspace(-0.2, 0.2, 41)] +
+                     [truth.transform(x, s * 0.2425) for x in np.linspace(-0.18, 0.18, 37)
+                      for s in (-1, 1)])
+    robot = Pose2D(0.5, 0.0, 0.0)
+    for turn_deg, accepted in ((4.0, True), (20.0, False)):
+        estimator = GarageEstimator(config, shape)
+        believed = Pose2D(truth.x, truth.y, truth.yaw + math.radians(turn_deg))
+        estimator.estimate = GarageEstimate(believed, 0.02, math.radians(4.0), "fused",
+                                            views=5, gate_views=5)
+        estimator._align(inner, robot)
+        moved = abs(wrap_angle(estimator.estimate.pose.yaw - believed.yaw)) > math.radians(1)
+        assert moved == accepted, turn_deg

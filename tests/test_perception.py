@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import cv2
@@ -13,8 +14,13 @@ import yaml
 from franklin_bt.perception import Perception
 from tests.conftest import NOISELESS, world_from
 
-REAL = Path(__file__).resolve().parents[1].parent / "shared" / "real-frames"
-LABELS = yaml.safe_load((REAL / "labels.yaml").read_text()) if REAL.exists() else {}
+# Real lab frames are third-party data, not in the repository: FRANKLIN_REAL_FRAMES names
+# their folder (.ci/run sets it); without it their tests are skipped and say so.
+REAL = Path(os.environ.get("FRANKLIN_REAL_FRAMES", "")) if \
+    os.environ.get("FRANKLIN_REAL_FRAMES") else None
+LABELS = yaml.safe_load((REAL / "labels.yaml").read_text()) \
+    if REAL is not None and (REAL / "labels.yaml").is_file() else {}
+NO_FRAMES = "no real frames: set FRANKLIN_REAL_FRAMES to the folder of the lab's labelled frames"
 
 
 @pytest.fixture(scope="module")
@@ -22,7 +28,7 @@ def perception(config):
     return Perception(config)
 
 
-@pytest.mark.skipif(not LABELS, reason="shared/real-frames is not beside the checkout")
+@pytest.mark.skipif(not LABELS, reason=NO_FRAMES)
 @pytest.mark.parametrize("name", sorted(LABELS))
 def test_real_frame_gets_its_label(perception, name):
     label = LABELS[name]
@@ -32,8 +38,11 @@ def test_real_frame_gets_its_label(perception, name):
         assert len(result.pillars) == label["pillars"]
 
 
+@pytest.mark.skipif(REAL is None, reason=NO_FRAMES)
 def test_all_real_frames_are_present():
-    assert len(LABELS) >= 40, "the real frames are part of the suite"
+    """Where the folder is named, every labelled frame must be there: a partial copy
+    would quietly test less."""
+    assert len(LABELS) >= 40, f"{REAL}: expected the 40 or more labelled frames"
 
 
 ARENA = """
@@ -171,3 +180,20 @@ def test_a_sliver_beside_a_nearer_cylinder_takes_none_of_its_depth(config, perce
     for ob in red:
         if ob.placed:
             assert min(math.hypot(ob.x - x, ob.y - y) for x, y in truth) < 0.1, (ob.x, ob.y)
+
+
+def test_two_cylinders_of_one_colour_one_behind_the_other_are_both_placed(config,
+                                                                          perception):
+    """In one blob, their points fall into two groups of range: each is placed where it
+    stands. The old median put one obstacle between or at the front one, and the robot,
+    rounding it, later drove into the one behind, never mapped."""
+    text = ("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [4.5, 2.5, 0]}\n"
+            "obstacles:\n  - {position: [0.8, 0.0], colour: red}\n"
+            "  - {position: [1.25, 0.05], colour: red}\n")
+    _, image, cloud = frame_of(config, text + NOISELESS)
+    red = [o for o in perception.detect(image, cloud).obstacles if o.colour == "red"]
+    assert len({o.blob for o in red}) == 1  # one blob in the image
+    placed = sorted((o.x, o.y) for o in red if o.placed)
+    assert len(placed) == 2
+    for (x, y), (tx, ty) in zip(placed, [(0.8, 0.0), (1.25, 0.05)], strict=True):
+        assert math.hypot(x - tx, y - ty) < 0.03

@@ -192,6 +192,7 @@ garage_model:
   align_gate: {min: 0.005, max: 0.3, value: 0.15, unit: m, why: "a yellow point is matched to an inner face this close to it: a 5 deg turn the odometry missed moves a garage 1.4 m away by 12 cm; seen through the entrance the yellow is inner faces only, each point is matched to the nearest face within its extent, and the side faces are 0.485 m apart"}
   align_face_sigma: {min: 0.001, max: 0.5, value: 0.005, unit: m, why: "all of one face's points weigh as one measurement this precise: half a 1 cm cell of the garage points; the depth noise (5 mm at 1 m) averages out over a face's cells"}
   align_min_points: {min: 3, max: 1000, value: 10, unit: points, why: "a face is used with at least this many 1 cm cells on it: 10 cm of wall"}
+  align_max_turn: {min: 0.5, max: 90.0, value: 8.0, unit: deg, why: "the inner walls may turn the estimate no farther than this from where the gate last put it: a push turns the robot 5 deg, and a larger turn means the walls were matched to the wrong faces (from a misplaced staging point)"}
   align_iterations: {min: 1, max: 20, value: 3, unit: count, why: "Gauss-Newton steps per view with the points matched anew: a 6 cm error settles in two"}
 
 # Goals (franklin_bt/goals.py), by the task's rules.
