@@ -14,7 +14,14 @@ from pathlib import Path
 from typing import Any
 
 from franklin_bt.errors import InputError
-from franklin_bt.yamlfile import KeyPath, YamlDocument, dotted, load_yaml_file, load_yaml_text
+from franklin_bt.yamlfile import (
+    KeyPath,
+    ReadLimits,
+    YamlDocument,
+    dotted,
+    load_yaml_file,
+    load_yaml_text,
+)
 
 _LEAF_KEYS = {"value", "unit", "why", "min", "max"}
 
@@ -184,7 +191,8 @@ def load_config(path: str | Path | None = None) -> Config:
     """The default parameters, with a user file's values laid over them."""
     params = _packaged_defaults("default.yaml")
     if path is not None:
-        _apply_overrides(params, load_yaml_file(path))
+        limits = ReadLimits.from_config(Config(params).input)
+        _apply_overrides(params, load_yaml_file(path, limits))
     return Config(params)
 
 

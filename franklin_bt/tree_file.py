@@ -15,13 +15,17 @@
             remap: {goal: parking_goal}  # its blackboard key `goal` is ours `parking_goal`
 
 Loading never runs code from the file: it is read as plain data (see yamlfile), and node
-types come only from the registry.
+types come only from the registry. Includes stay where trees live: under the folder of the
+tree file being loaded, or among the packaged trees; an absolute path, a `..` out of those
+folders or a symlink that leaves them is refused. Node counts and include depth are
+bounded (`input.tree_nodes`, `input.include_depth`).
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -31,7 +35,7 @@ from franklin_bt.blackboard import KEYS
 from franklin_bt.config import Config
 from franklin_bt.errors import InputError
 from franklin_bt.registry import NodeSpec, Param, closest, lookup
-from franklin_bt.yamlfile import KeyPath, YamlDocument, load_yaml_file
+from franklin_bt.yamlfile import KeyPath, ReadLimits, YamlDocument, load_yaml_file
 
 TREE_VERSION = 1
 _REFERENCE = re.compile(r"^\$([A-Za-z_][A-Za-z0-9_]*)$")
@@ -58,10 +62,15 @@ class TreeLoader:
     def __init__(self, config: Config) -> None:
         self.config = config
         self.files: list[str] = []
+        self.limits = ReadLimits.from_config(config.input)
+        self.nodes = 0
+        self.roots: tuple[Path, ...] = ()  # the folders includes may come from
 
     def load(self, path: str | Path) -> Tree:
         path = Path(path)
-        doc = load_yaml_file(path)
+        self.roots = (path.resolve().parent,
+                      Path(str(resources.files("franklin_bt.trees"))).resolve())
+        doc = load_yaml_file(path, self.limits)
         top = self._top(doc)
         scope = _Scope(doc, self._parameters(doc, top, {}), {}, (str(path.resolve()),))
         root = self._node(top["root"], ("root",), scope, path.parent)
@@ -108,6 +117,10 @@ class TreeLoader:
             raise doc.error(path, "expected a node: a mapping with one key, its type")
         if "include" in value:
             return self._include(value, path, scope, here)
+        self.nodes += 1
+        if self.nodes > self.config.input.tree_nodes:
+            raise doc.error(path, f"more than {int(self.config.input.tree_nodes)} nodes "
+                            "(input.tree_nodes)")
         if len(value) != 1:
             raise doc.error(path, f"a node has exactly one key, its type; got {', '.join(value)}")
         (kind, body), = value.items()
@@ -234,13 +247,22 @@ class TreeLoader:
         target = value["include"]
         if not isinstance(target, str):
             raise doc.error((*path, "include"), "expected the path of a tree file")
-        file = (here / target).resolve()
+        if Path(target).is_absolute():
+            raise doc.error((*path, "include"), f"{target!r} is an absolute path: include "
+                            "a tree file by its path relative to this one")
+        file = (here / target).resolve()  # symlinks followed: where the file really is
+        if not any(file.is_relative_to(root) for root in self.roots):
+            raise doc.error((*path, "include"), f"{target!r} lies outside the tree's folder "
+                            f"({self.roots[0]}) and the packaged trees")
         if not file.is_file():
             raise doc.error((*path, "include"), f"no such tree file {target!r} "
                             f"(paths are relative to {here})")
         if str(file) in scope.stack:
             raise doc.error((*path, "include"), f"{target!r} includes itself")
-        sub_doc = load_yaml_file(file)
+        if len(scope.stack) > self.config.input.include_depth:
+            raise doc.error((*path, "include"), f"includes nest deeper than "
+                            f"{int(self.config.input.include_depth)} (input.include_depth)")
+        sub_doc = load_yaml_file(file, self.limits)
         top = self._top(sub_doc)
         overrides = value.get("with", {}) or {}
         if not isinstance(overrides, dict):
@@ -304,5 +326,5 @@ def load_tree(path: str | Path, config: Config) -> Tree:
     """A built (not yet set-up) tree; raises InputError naming file, line and key."""
     try:
         return TreeLoader(config).load(path)
-    except RecursionError:
-        raise InputError(str(path), "", "includes nest too deeply") from None
+    except RecursionError:  # within the limits, but nested through includes past the stack
+        raise InputError(str(path), "", "nodes nest too deeply through includes") from None

@@ -15,7 +15,7 @@ def packaged_trees() -> list[str]:
 
 def resolve_tree(name: str) -> Path:
     path = Path(name)
-    if path.is_file():
+    if path.exists():  # a file, or something the reader refuses by name (a folder, a FIFO)
         return path
     packaged = resources.files("franklin_bt.trees").joinpath(f"{path.stem}.yaml")
     if path.suffix in ("", ".yaml") and len(path.parts) == 1 and packaged.is_file():

@@ -1,7 +1,12 @@
 """Safe YAML reading that remembers the line of every key, so errors can point at it.
 
 Only plain data is built (mappings, sequences, scalars): a YAML file can never run code.
-Duplicate keys are refused, since PyYAML would silently keep the last one.
+Duplicate keys are refused, since PyYAML would silently keep the last one. Files travel
+between users, so a file built to be expensive is refused before anything walks it: only
+regular files, within a size, UTF-8 text without NUL bytes, no anchors or aliases (an
+alias bomb expands a few hundred bytes into millions of nodes), and nesting, node counts
+and list lengths within `ReadLimits`. The event stream is checked first, so the
+(recursive) composer never sees a file that could exhaust the stack or the memory.
 """
 
 from __future__ import annotations
@@ -13,8 +18,28 @@ from typing import Any
 import yaml
 
 from franklin_bt.errors import InputError
+from franklin_bt.input_files import read_bounded
 
 KeyPath = tuple[str | int, ...]
+# libyaml's parser where PyYAML was built with it (its wheels are): the same events and
+# nodes, scanned in C, so a long value or a large file is refused in milliseconds.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+@dataclass(frozen=True)
+class ReadLimits:
+    """What a YAML file may hold before it is walked (the config's `input` section)."""
+
+    file_bytes: int
+    depth: int
+    nodes: int
+    items: int
+    text: int
+
+    @classmethod
+    def from_config(cls, section: Any) -> ReadLimits:
+        return cls(int(section.file_bytes), int(section.yaml_depth), int(section.yaml_nodes),
+                   int(section.list_items), int(section.text_chars))
 
 
 @dataclass
@@ -43,9 +68,12 @@ def dotted(path: KeyPath) -> str:
     return text
 
 
-def load_yaml_text(text: str, source: str) -> YamlDocument:
+def load_yaml_text(text: str, source: str, limits: ReadLimits | None = None) -> YamlDocument:
+    """`limits` None: trusted text (the packaged defaults); anchors are refused all the
+    same."""
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        _check_events(text, source, limits)
+        node = yaml.compose(text, Loader=_LOADER)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = mark.line + 1 if mark is not None else None
@@ -58,15 +86,55 @@ def load_yaml_text(text: str, source: str) -> YamlDocument:
     return doc
 
 
-def load_yaml_file(path: str | Path) -> YamlDocument:
-    path = Path(path)
+def load_yaml_file(path: str | Path, limits: ReadLimits) -> YamlDocument:
+    data = read_bounded(path, limits.file_bytes)
+    if b"\0" in data:
+        line = data[:data.index(b"\0")].count(b"\n") + 1
+        raise InputError(str(path), "", "a NUL byte: not a text file", line)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(str(path), "", "no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(str(path), "", f"cannot be read ({exc.__class__.__name__})") from None
-    return load_yaml_text(text, str(path))
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        raise InputError(str(path), "", f"not UTF-8 text (byte {exc.start})", line) from None
+    return load_yaml_text(text, str(path), limits)
+
+
+def _check_events(text: str, source: str, limits: ReadLimits | None) -> None:
+    """One pass over the parser's events, before anything is built: no anchors or
+    aliases, and within the limits of nesting, values and items per collection."""
+    nodes = 0
+    open_counts: list[int] = []  # events so far in each open collection
+    open_sizes: list[int] = []  # events per item: 2 in a mapping (key, value), 1 in a list
+    for event in yaml.parse(text, Loader=_LOADER):
+        line = event.start_mark.line + 1
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+            raise InputError(source, "", "YAML anchors and aliases (&name, *name) are not "
+                             "allowed", line)
+        if isinstance(event, yaml.CollectionEndEvent):
+            open_counts.pop()
+            open_sizes.pop()
+            continue
+        if not isinstance(event, yaml.NodeEvent):
+            continue
+        nodes += 1
+        if limits is not None and isinstance(event, yaml.ScalarEvent) and \
+                len(event.value) > limits.text:
+            raise InputError(source, "", f"a value of {len(event.value)} characters, more "
+                             f"than the limit of {limits.text} (input.text_chars)", line)
+        if limits is not None and nodes > limits.nodes:
+            raise InputError(source, "", f"more than {limits.nodes} YAML values "
+                             "(input.yaml_nodes)", line)
+        if open_counts:
+            open_counts[-1] += 1
+            if limits is not None and open_counts[-1] > open_sizes[-1] * limits.items:
+                raise InputError(source, "", f"a list or mapping of more than "
+                                 f"{limits.items} items (input.list_items)", line)
+        if isinstance(event, yaml.CollectionStartEvent):
+            open_counts.append(0)
+            open_sizes.append(2 if isinstance(event, yaml.MappingStartEvent) else 1)
+            if limits is not None and len(open_counts) > limits.depth:
+                raise InputError(source, "", f"nested deeper than {limits.depth} levels "
+                                 "(input.yaml_depth)", line)
 
 
 _SCALARS = yaml.SafeLoader("")
@@ -92,7 +160,11 @@ def _build(node: yaml.Node, path: KeyPath, doc: YamlDocument) -> Any:
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_build(item, (*path, i), doc) for i, item in enumerate(node.value)]
-    return _SCALARS.construct_object(node)
+    try:
+        return _SCALARS.construct_object(node)
+    except (ValueError, OverflowError) as exc:  # an integer of thousands of digits
+        raise InputError(doc.source, dotted(path), f"cannot read the value "
+                         f"({str(exc).split(':')[0]})", node.start_mark.line + 1) from None
 
 
 _PLAIN_TAGS = {

@@ -12,6 +12,9 @@ from __future__ import annotations
 
 import bisect
 import json
+import math
+import zipfile
+import zlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,7 +24,9 @@ import numpy as np
 from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Clock, Turtlebot
 from franklin_bt.robot.recording import FORMAT, VERSION, decode_cloud
 
+from franklin_bt.config import Config, load_config
 from franklin_bt.errors import InputError
+from franklin_bt.input_files import read_bounded
 
 _EPS = 1e-6  # s: a reading stamped at a tick's time belongs to that tick
 
@@ -39,35 +44,62 @@ class Stream:
 
 
 class Recording:
-    """A recording folder, read and checked."""
+    """A recording folder, read and checked before anything is replayed: the manifest and
+    the event log within their sizes, every event well formed, frame files named inside
+    the folder. A frame file found damaged when it is needed (truncated, corrupted, or an
+    array of the wrong shape) is replayed as a dropped frame and listed in `damaged`; a
+    last event line cut short (the recorder stopped mid-write) ends the replay there,
+    with a warning in `damaged` too."""
 
-    def __init__(self, folder: str | Path) -> None:
+    def __init__(self, folder: str | Path, limits: Config | None = None) -> None:
         self.folder = Path(folder)
+        self.limits = limits or load_config().input
+        self.damaged: list[str] = []
         manifest_path = self.folder / "manifest.json"
         if not manifest_path.is_file():
             raise InputError(str(folder), "manifest.json", "not a recording folder (no "
                              "manifest.json); record one with franklin run ... --record DIR")
-        try:
-            self.manifest = json.loads(manifest_path.read_text())
-        except json.JSONDecodeError as exc:
-            raise InputError(str(manifest_path), "", f"not valid JSON ({exc.msg})",
-                             exc.lineno) from None
-        if self.manifest.get("format") != FORMAT or self.manifest.get("version") != VERSION:
-            raise InputError(str(manifest_path), "format", f"expected {FORMAT} version "
-                             f"{VERSION}, got {self.manifest.get('format')!r} version "
-                             f"{self.manifest.get('version')!r}")
-        self.events: list[dict[str, Any]] = []
-        events_path = self.folder / "events.jsonl"
-        with events_path.open(encoding="utf-8") as lines:
-            for number, line in enumerate(lines, start=1):
-                try:
-                    event = json.loads(line)
-                    float(event["t"]), str(event["kind"])
-                except (json.JSONDecodeError, KeyError, TypeError, ValueError):
-                    raise InputError(str(events_path), "", "expected a JSON object with "
-                                     "t and kind", number) from None
-                self.events.append(event)
+        self.manifest = self._manifest(manifest_path)
+        self.events = self._events(self.folder / "events.jsonl")
         self.unit = float(self.manifest["cloud_unit"])
+
+    def _manifest(self, path: Path) -> dict[str, Any]:
+        data = read_bounded(path, int(self.limits.file_bytes))
+        try:
+            manifest = json.loads(data)
+        except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
+            raise InputError(str(path), "", f"not valid JSON ({exc.__class__.__name__})",
+                             getattr(exc, "lineno", None)) from None
+        if not isinstance(manifest, dict):
+            raise InputError(str(path), "", "expected a JSON object")
+        if manifest.get("format") != FORMAT or manifest.get("version") != VERSION:
+            raise InputError(str(path), "format", f"expected {FORMAT} version {VERSION}, got "
+                             f"{manifest.get('format')!r} version {manifest.get('version')!r}")
+        unit = manifest.get("cloud_unit")
+        if isinstance(unit, bool) or not isinstance(unit, int | float) or \
+                not math.isfinite(unit) or unit <= 0:
+            raise InputError(str(path), "cloud_unit", f"expected a positive number, got {unit!r}")
+        return manifest
+
+    def _events(self, path: Path) -> list[dict[str, Any]]:
+        data = read_bounded(path, int(self.limits.recording_events_bytes), "events.jsonl",
+                            "input.recording_events_bytes")
+        lines = data.split(b"\n")
+        complete = lines[-1] == b""  # every event ends with a newline as it is written
+        if complete:
+            lines.pop()
+        events = []
+        for number, line in enumerate(lines, start=1):
+            event = _event(line)
+            if event is None:
+                if number == len(lines) and not complete:  # cut short: replay up to it
+                    self.damaged.append(f"{path}:{number}: the last event is cut short; the "
+                                        "replay ends before it")
+                    break
+                raise InputError(str(path), "", "expected a JSON object with a finite t, a "
+                                 "kind, and for frames a file name in the folder", number)
+            events.append(event)
+        return events
 
     @property
     def start(self) -> float:
@@ -83,18 +115,62 @@ class Recording:
         return Stream([float(e["t"]) for e in chosen], [value(e) for e in chosen])
 
     def load_image(self, name: str) -> np.ndarray | None:
+        return self._member(name, "bgr", lambda s: len(s) == 3 and s[2] == 3, np.uint8)
+
+    def load_cloud(self, name: str) -> np.ndarray | None:
+        xyz = self._member(name, "xyz", lambda s: len(s) == 3 and s[0] == 3, np.int16)
+        unit = self._member(name, "unit", lambda s: s == (), np.float64) \
+            if xyz is not None else None
+        return None if unit is None else decode_cloud(xyz, float(unit))
+
+    def _member(self, name: str, member: str, fits: Callable[[tuple[int, ...]], bool],
+                dtype: type) -> np.ndarray | None:
+        """One array of a frame file, its shape and type read from its header before its
+        data (a header may claim any size); None (a dropped frame) when the file is
+        missing or damaged."""
         path = self.folder / name
         if not path.is_file():  # dropped by a writer that fell behind: a stale frame
             return None
-        with np.load(path, allow_pickle=False) as data:
-            return data["bgr"]
-
-    def load_cloud(self, name: str) -> np.ndarray | None:
-        path = self.folder / name
-        if not path.is_file():
+        side = int(self.limits.frame_side)
+        try:
+            with zipfile.ZipFile(path) as archive, archive.open(f"{member}.npy") as handle:
+                version = np.lib.format.read_magic(handle)
+                read_header = np.lib.format.read_array_header_1_0 if version == (1, 0) \
+                    else np.lib.format.read_array_header_2_0
+                shape, fortran, found_dtype = read_header(handle)
+                if not fits(shape) or found_dtype != np.dtype(dtype) or fortran or \
+                        any(n > side for n in shape):
+                    raise ValueError(f"{member} is {found_dtype} {shape}, not a frame of "
+                                     f"{np.dtype(dtype)} up to {side} px a side")
+                size = int(np.prod(shape)) * np.dtype(dtype).itemsize
+                data = handle.read(size)
+                if len(data) != size:
+                    raise EOFError(f"{member} ends after {len(data)} of {size} bytes")
+                return np.frombuffer(data, dtype=dtype).reshape(shape).copy()
+        except (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError,
+                zlib.error) as exc:
+            self.damaged.append(f"{path}: damaged ({exc.__class__.__name__}: "
+                                f"{str(exc)[:120]}); replayed as a dropped frame")
             return None
-        with np.load(path, allow_pickle=False) as data:
-            return decode_cloud(data["xyz"], float(data["unit"]))
+
+
+def _event(line: bytes) -> dict[str, Any] | None:
+    """One event of the log, or None when it is not well formed."""
+    try:
+        event = json.loads(line)
+    except (json.JSONDecodeError, UnicodeDecodeError, RecursionError):
+        return None
+    if not isinstance(event, dict) or not isinstance(event.get("kind"), str):
+        return None
+    t = event.get("t")
+    if isinstance(t, bool) or not isinstance(t, int | float) or not math.isfinite(t):
+        return None
+    if event["kind"] in ("image", "cloud"):
+        name = event.get("file")
+        if not isinstance(name, str) or not name or Path(name).is_absolute() or \
+                ".." in Path(name).parts:
+            return None  # a frame file lies inside the recording's folder
+    return event
 
 
 class ReplayClock(Clock):

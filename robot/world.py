@@ -18,7 +18,7 @@ from franklin_bt.robot.world_reader import COLOURS, Reader
 from franklin_bt.config import Config, load_config, world_defaults
 from franklin_bt.garage_model import GarageShape
 from franklin_bt.geometry import Pose2D, Rectangle
-from franklin_bt.yamlfile import KeyPath, YamlDocument, load_yaml_file, load_yaml_text
+from franklin_bt.yamlfile import KeyPath, ReadLimits, YamlDocument, load_yaml_file, load_yaml_text
 
 FORMAT_VERSION = 1
 
@@ -118,6 +118,12 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
                         "expected more than wall_thickness + pillar_depth, got "
                         f"{shape.outer_depth}")
 
+    limits = config.input
+    for key, limit in (("obstacles", limits.obstacles), ("faults", limits.faults)):
+        items = top.get(key, [])
+        if isinstance(items, list) and len(items) > limit:
+            raise doc.error((key,), f"{len(items)} {key}, more than the limit of {int(limit)} "
+                            f"(input.{key})")
     obstacles = _parse_obstacles(r, top.get("obstacles", []), defaults)
     room = _parse_room(r, top["room"]) if "room" in top else None
 
@@ -153,8 +159,31 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
                   garage=shape, obstacles=tuple(obstacles), room=room, sensors=sensors,
                   odometry=odometry, seed=seed, name=name, source=doc.source,
                   faults=parse_faults(r, top.get("faults", []), defaults.faults))
+    _check_extent(world, doc, limits.world_extent)
     _check_physical(world, doc, robot_radius)
     return world
+
+
+def _check_extent(world: World, doc: YamlDocument, extent: float) -> None:
+    """Everything within `extent` of the origin and no larger than it: the pictures and
+    the solvability check grid the whole world, and a far-off point would make that huge."""
+    def check(path: KeyPath, *values: float) -> None:
+        for value in values:
+            if abs(value) > extent:
+                raise doc.error(path, f"{value:g} m is farther than the limit of {extent:g} m "
+                                "(input.world_extent)")
+
+    check(("robot", "pose"), world.robot_pose.x, world.robot_pose.y)
+    check(("garage", "pose"), world.garage_pose.x, world.garage_pose.y)
+    check(("garage", "outer_width"), world.garage.outer_width, world.garage.outer_depth,
+          world.garage.height)
+    for i, ob in enumerate(world.obstacles):
+        check(("obstacles", i), ob.x, ob.y, ob.radius, ob.height)
+    if world.room is not None:
+        check(("room",), world.room.size_x, world.room.size_y, world.room.centre_x,
+              world.room.centre_y)
+    for i, fault in enumerate(world.faults):
+        check(("faults", i), *(fault.near or ()), *fault.settings.get("position", ()))
 
 
 def _parse_obstacles(r: Reader, items: Any, defaults: Config) -> list[Obstacle]:
@@ -221,11 +250,14 @@ def _check_physical(world: World, doc: YamlDocument, robot_radius: float) -> Non
 
 
 def load_world(path: str | Path, config: Config | None = None) -> World:
-    return parse_world(load_yaml_file(path), config)
+    config = config or load_config()
+    return parse_world(load_yaml_file(path, ReadLimits.from_config(config.input)), config)
 
 
 def parse_world_text(text: str, source: str = "<world>", config: Config | None = None) -> World:
-    return parse_world(load_yaml_text(text, source), config)
+    config = config or load_config()
+    return parse_world(load_yaml_text(text, source, ReadLimits.from_config(config.input)),
+                       config)
 
 
 # --- writing -------------------------------------------------------------------------

@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import argparse
+import io
 import json
 from pathlib import Path
 
 import cv2
 import numpy as np
+import PIL.Image
 
 from franklin_bt.config import Config
 from franklin_bt.errors import InputError
+from franklin_bt.input_files import read_bounded
 from franklin_bt.perception import Perception
 
 
@@ -23,30 +26,52 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     detect.set_defaults(handler=run_detect)
 
 
-def load_cloud(path: Path, shape: tuple[int, int]) -> np.ndarray:
+def load_cloud(path: Path, shape: tuple[int, int], max_bytes: int) -> np.ndarray:
+    """The cloud, its shape and type checked from the .npy header before the data is
+    read: a header may claim any size."""
+    data = read_bounded(path, max_bytes, "--cloud", "input.cloud_bytes")
+    stream = io.BytesIO(data)
     try:
-        cloud = np.load(path, allow_pickle=False)
-    except FileNotFoundError:
-        raise InputError(str(path), "--cloud", "no such file") from None
-    except (OSError, ValueError) as exc:
+        version = np.lib.format.read_magic(stream)
+        header = np.lib.format.read_array_header_1_0 if version == (1, 0) else \
+            np.lib.format.read_array_header_2_0
+        array_shape, _, dtype = header(stream)
+    except (ValueError, OSError, SyntaxError, EOFError) as exc:
         raise InputError(str(path), "--cloud", f"not a numpy .npy array ({exc})") from None
-    if cloud.shape != (*shape, 3) or not np.issubdtype(cloud.dtype, np.floating):
+    if array_shape != (*shape, 3) or not np.issubdtype(dtype, np.floating):
         raise InputError(str(path), "--cloud", f"expected a float array of shape "
-                         f"{(*shape, 3)}, got {cloud.dtype} {cloud.shape}")
-    return cloud
+                         f"{(*shape, 3)}, got {dtype} {array_shape}")
+    try:
+        return np.load(io.BytesIO(data), allow_pickle=False)
+    except (ValueError, OSError, EOFError) as exc:  # a header that promised more data
+        raise InputError(str(path), "--cloud", f"a damaged .npy array ({exc})") from None
+
+
+def load_image(path: Path, width: int, height: int, max_bytes: int) -> np.ndarray:
+    """The colour frame, its size read from the file's header before it is decoded: a
+    small file may claim 30000x30000 pixels."""
+    data = read_bounded(path, max_bytes, "IMAGE", "input.image_bytes")
+    try:
+        with PIL.Image.open(io.BytesIO(data)) as header:
+            size = header.size
+    except (PIL.UnidentifiedImageError, PIL.Image.DecompressionBombError, OSError,
+            ValueError) as exc:
+        raise InputError(str(path), "IMAGE", f"not a readable image file "
+                         f"({exc.__class__.__name__})") from None
+    if size != (width, height):
+        raise InputError(str(path), "IMAGE", f"expected {width}x{height}, "
+                         f"got {size[0]}x{size[1]}")
+    image = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
+    if image is None or image.shape[:2] != (height, width):
+        raise InputError(str(path), "IMAGE", "not a readable image file")
+    return image
 
 
 def run_detect(args: argparse.Namespace, config: Config) -> int:
-    if not args.image.is_file():
-        raise InputError(str(args.image), "IMAGE", "no such file")
-    image = cv2.imread(str(args.image), cv2.IMREAD_COLOR)
-    if image is None:
-        raise InputError(str(args.image), "IMAGE", "not a readable image file")
-    cam = config.camera
-    if image.shape[:2] != (cam.height, cam.width):
-        raise InputError(str(args.image), "IMAGE", f"expected {cam.width}x{cam.height}, "
-                         f"got {image.shape[1]}x{image.shape[0]}")
-    cloud = load_cloud(args.cloud, image.shape[:2]) if args.cloud else None
+    cam, limits = config.camera, config.input
+    image = load_image(args.image, int(cam.width), int(cam.height), int(limits.image_bytes))
+    cloud = load_cloud(args.cloud, image.shape[:2], int(limits.cloud_bytes)) \
+        if args.cloud else None
     result = Perception(config).detect(image, cloud).to_json()
     if args.json:
         print(json.dumps(result))

@@ -34,4 +34,9 @@ def run_replay(args: argparse.Namespace, config: Config) -> int:
           f"{o.status} ({o.reason}); recorded run: {result.recorded_outcome}; "
           f"{len(result.robot.commands)} commands logged, not sent")
     print(f"wrote {args.output} ({result.pictures} pictures)")
+    damaged = result.robot.recording.damaged
+    for line in damaged[:5]:
+        print(f"warning: {line}", file=sys.stderr)
+    if len(damaged) > 5:
+        print(f"warning: {len(damaged) - 5} more damaged", file=sys.stderr)
     return 0

@@ -288,3 +288,22 @@ bench:
   fault_obstacle_fraction: {value: [0.35, 0.65], unit: ratio, why: "fault suite: an appearing obstacle stands this far along the straight line from the start to the staging point"}
   fault_obstacle_trigger: {value: 0.9, unit: m, why: "fault suite: it appears when the robot comes this close, inside the 1.2 m the camera sees it from"}
   trajectory_step: {value: 0.2, unit: s, why: "failed runs keep their trajectory at this spacing for the failure plot"}
+
+# Limits on the files the tools read (franklin_bt/yamlfile.py and the readers on it).
+# Files travel between users: one built to be expensive is refused in one line before it
+# is walked. Each limit is far beyond any real arena, tree or recording.
+input:
+  file_bytes: {min: 1024, max: 1073741824, value: 1048576, unit: bytes, why: "a world, tree or config file is a few kB; 1 MiB is read and checked in milliseconds"}
+  yaml_depth: {min: 4, max: 200, value: 32, unit: levels, why: "the deepest real file nests about 15 levels (a tree's composites); PyYAML builds recursively, so this keeps far from Python's stack limit"}
+  yaml_nodes: {min: 100, max: 10000000, value: 100000, unit: values, why: "a real file holds a few hundred values; this bounds the memory a file can ask for"}
+  list_items: {min: 10, max: 1000000, value: 10000, unit: items, why: "no real list or mapping has more than a few dozen entries"}
+  text_chars: {min: 10, max: 1000000, value: 2000, unit: characters, why: "a name, a description or a path is a line or a paragraph; a longer one is drawn into pictures and logs"}
+  obstacles: {min: 1, max: 100000, value: 500, unit: count, why: "a 10 x 10 m room holds 500 cylinders 0.45 m apart; the overlap check is quadratic in this"}
+  faults: {min: 1, max: 100000, value: 200, unit: count, why: "a fault suite puts one in a world; 200 is a fault every 1.5 s of a 5-minute run"}
+  world_extent: {min: 1.0, max: 100000.0, value: 100.0, unit: m, why: "every position within this of the origin, and no room, garage or obstacle larger: a lab arena is 5 m across, and the solvability check and the pictures grid the whole world"}
+  tree_nodes: {min: 10, max: 1000000, value: 5000, unit: nodes, why: "the packaged trees have 60 nodes with their includes"}
+  include_depth: {min: 1, max: 100, value: 16, unit: levels, why: "the packaged trees include three levels deep"}
+  image_bytes: {min: 1024, max: 1073741824, value: 67108864, unit: bytes, why: "a 640x480 frame is at most 1 MB as PNG or BMP; 64 MiB leaves room for any format"}
+  cloud_bytes: {min: 1024, max: 4294967296, value: 67108864, unit: bytes, why: "a 480x640x3 float64 cloud is 7.4 MB"}
+  frame_side: {min: 64, max: 100000, value: 4096, unit: px, why: "a recorded frame's array may be no wider or taller: the D435 streams at most 1920x1080"}
+  recording_events_bytes: {min: 1024, max: 17179869184, value: 268435456, unit: bytes, why: "a recording's events.jsonl grows by about 5 kB a second: a 5-minute run writes 1.5 MB"}
