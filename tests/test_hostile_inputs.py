@@ -234,7 +234,8 @@ def test_detect_checks_image_and_cloud_headers_before_decoding(tmp_path, special
     import cv2
 
     huge_png_header(tmp_path / "huge.png")
-    assert_refused(["detect", str(tmp_path / "huge.png")], "not a readable image")
+    assert_refused(["detect", str(tmp_path / "huge.png")],
+                   "expected 640x480, the header claims 900000000 pixels")
     cv2.imwrite(str(tmp_path / "small.png"), np.zeros((48, 64, 3), np.uint8))
     assert_refused(["detect", str(tmp_path / "small.png")], "expected 640x480, got 64x48")
     (tmp_path / "text.png").write_text("not an image")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import io
 import json
+import re
 from pathlib import Path
 
 import cv2
@@ -54,8 +55,11 @@ def load_image(path: Path, width: int, height: int, max_bytes: int) -> np.ndarra
     try:
         with PIL.Image.open(io.BytesIO(data)) as header:
             size = header.size
-    except (PIL.UnidentifiedImageError, PIL.Image.DecompressionBombError, OSError,
-            ValueError) as exc:
+    except PIL.Image.DecompressionBombError as exc:  # its header claims a huge image
+        claimed = re.search(r"\((\d+) pixels\)", str(exc))
+        raise InputError(str(path), "IMAGE", f"expected {width}x{height}, the header claims "
+                         f"{claimed.group(1) if claimed else 'far more'} pixels") from None
+    except (PIL.UnidentifiedImageError, OSError, ValueError) as exc:
         raise InputError(str(path), "IMAGE", f"not a readable image file "
                          f"({exc.__class__.__name__})") from None
     if size != (width, height):
