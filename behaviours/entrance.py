@@ -13,8 +13,7 @@ from franklin_bt.control import PathFollower
 from franklin_bt.garage_estimation import GarageEstimate
 from franklin_bt.garage_model import default_shape
 from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angle
-from franklin_bt.goals import parking_approach
-from franklin_bt.planning import densify
+from franklin_bt.goals import park_path
 from franklin_bt.registry import Param, register
 
 
@@ -35,7 +34,7 @@ class VerifyEntrance(TurnAndLook):
                     "the garage estimate puts it fails the check",
                     default="config:behaviours.verify_tolerance", minimum=0.01, maximum=1.0),
               SETTLE)
-    READS = ("pose", "garage", "detections", "detections_time")
+    READS = ("pose", "garage", "detections", "detections_time", "map")
 
     def initialise(self) -> None:
         super().initialise()
@@ -52,10 +51,10 @@ class VerifyEntrance(TurnAndLook):
             off = self._misplaced()
             if off > self.params["tolerance"]:
                 return self.fail(f"the gate is {off * 100:.0f} cm from where the map put it")
-            return Status.SUCCESS
+            return self._way_in_clear()
         self._confirm_one()
         if len(self.confirmed) == 2:
-            return Status.SUCCESS
+            return self._way_in_clear()
         if self.looks > self.params["max_turns"]:
             return self.fail("entrance not confirmed")
         heading = self._unseen_pillar_heading()
@@ -63,6 +62,18 @@ class VerifyEntrance(TurnAndLook):
             self.turner.begin_heading(heading)
             return Status.RUNNING
         return self.turn(self.params["step"])
+
+    def _way_in_clear(self) -> Status:
+        """The gate is confirmed; the way Park will drive from here must pass no mapped
+        obstacle either. The staging point was chosen before an obstacle near the entrance
+        was in the map, and the robot stopped at the free cell nearest it: failing here,
+        the recovery chooses it again from the map as it now is."""
+        world_map, garage = read_or(self.bb, "map"), read_or(self.bb, "garage")
+        if world_map is not None and garage is not None and world_map.obstacle_on(
+                park_path(self.bb.pose, garage.pose, default_shape(), self.config),
+                self.config.goals.park_clearance) is not None:
+            return self.fail("an obstacle stands on the way into the garage")
+        return Status.SUCCESS
 
     def _expected(self) -> tuple[tuple[float, float], ...]:
         garage = read_or(self.bb, "garage")
@@ -132,14 +143,7 @@ class Park(FranklinBehaviour):
         pose = self.bb.pose
         if self.follower is None or self._rebuild_due(garage, pose):
             self.garage_pose = garage.pose
-            axis = parking_approach(garage.pose, default_shape(), self.config)
-            # Join the axis at its first point ahead of the robot, then follow it in: a
-            # point behind would turn the robot back toward what stands off the gate.
-            along = (axis - axis[0]) @ (axis[-1] - axis[0])
-            robot_along = (np.array([pose.x, pose.y]) - axis[0]) @ (axis[-1] - axis[0])
-            start = min(int(np.searchsorted(along, robot_along)), len(axis) - 1)
-            path = np.vstack(([pose.x, pose.y], axis[start:]))
-            dense = densify(path, self.config.mapping.resolution)
+            dense = park_path(pose, garage.pose, default_shape(), self.config)
             # The slow zone starts slow_zone in front of the gate, on the axis.
             shape = default_shape()
             gx, gy = garage.pose.transform(shape.outer_depth / 2 + self.config.goals.slow_zone, 0)

@@ -84,3 +84,14 @@ def parking_approach(garage: Pose2D, shape: GarageShape, config: Config) -> np.n
     end = np.array(shape.interior_centre(garage))
     n = int(config.goals.approach_points) + 2
     return np.linspace(start, end, n)
+
+
+def park_path(robot: Pose2D, garage: Pose2D, shape: GarageShape, config: Config) -> np.ndarray:
+    """The way Park drives: from the robot it joins the axis at its first point ahead,
+    then follows it into the garage (a point behind would turn the robot back toward
+    what stands off the gate); points every map cell."""
+    axis = parking_approach(garage, shape, config)
+    along = (axis - axis[0]) @ (axis[-1] - axis[0])
+    robot_along = (np.array([robot.x, robot.y]) - axis[0]) @ (axis[-1] - axis[0])
+    start = min(int(np.searchsorted(along, robot_along)), len(axis) - 1)
+    return densify(np.vstack(([robot.x, robot.y], axis[start:])), config.mapping.resolution)

@@ -101,3 +101,20 @@ def test_close_in_both_pillars_are_confirmed_against_one_estimate(config):
             break
     assert status == Status.SUCCESS
     assert h.behaviour.confirmed_against == default_shape().pillar_centres(moved.pose)
+
+
+def test_verify_fails_when_the_map_shows_an_obstacle_on_the_way_in(config):
+    """The staging point was chosen before an obstacle near the entrance was mapped, and
+    the robot stopped at the free cell nearest it: with the way in blocked from there, the
+    attempt fails so that the recovery chooses the staging point again."""
+    from tests.harness import with_map
+
+    x, y = staging(config)
+    for obstacles, expected in (([], Status.SUCCESS),
+                                ([("red", *GARAGE.transform(0.25 + 0.35, 0.03))],
+                                 Status.FAILURE)):
+        h = Harness(node("VerifyEntrance"), config, Pose2D(x, y, 1.5), view=view)
+        h.writer.garage = GATE
+        with_map(h, obstacles)
+        assert h.run() == expected
+    assert h.behaviour.feedback_message == "an obstacle stands on the way into the garage"
