@@ -1,11 +1,16 @@
 """Reading a file the user names, bounded before anything is read: only a regular file
-(a FIFO would block, a directory cannot be read), and only up to a size."""
+(a FIFO would block, a directory cannot be read), and only up to a size; a .npy array
+only once its header has been checked (a header may claim any size)."""
 
 from __future__ import annotations
 
 import os
 import stat
+from collections.abc import Callable
 from pathlib import Path
+from typing import BinaryIO
+
+import numpy as np
 
 from franklin_bt.errors import InputError
 
@@ -38,3 +43,22 @@ def read_bounded(path: str | Path, max_bytes: int, what: str = "",
         raise InputError(str(path), what, f"more than the limit of {max_bytes} bytes "
                          f"({limit})")
     return data
+
+
+def read_npy(stream: BinaryIO, check: Callable[[tuple[int, ...], bool, np.dtype], None]
+             ) -> np.ndarray:
+    """A .npy array from `stream`. `check(shape, fortran_order, dtype)` sees its header
+    first and raises ValueError to refuse it; then exactly its data is read. ValueError
+    or EOFError when the stream is not a .npy array or ends early."""
+    version = np.lib.format.read_magic(stream)
+    read_header = np.lib.format.read_array_header_1_0 if version == (1, 0) else \
+        np.lib.format.read_array_header_2_0
+    shape, fortran, dtype = read_header(stream)
+    check(shape, fortran, dtype)
+    if dtype.hasobject:
+        raise ValueError("an array of Python objects")
+    size = int(np.prod(shape)) * dtype.itemsize
+    data = stream.read(size)
+    if len(data) != size:
+        raise EOFError(f"the data ends after {len(data)} of {size} bytes")
+    return np.frombuffer(data, dtype=dtype).reshape(shape, order="F" if fortran else "C").copy()

@@ -83,13 +83,17 @@ class Grid:
         """Cells the robot's centre can reach from (x, y), or from the free cell nearest it
         within `search`: the planner's 8-connected moves, as a flood fill."""
         start = self.nearest_free(x, y, search)
-        grid = self.free.astype(np.uint8)
         if start is None:
-            return np.zeros(grid.shape, dtype=bool)
-        i, j = self.cell(*start)
-        mask = np.zeros((grid.shape[0] + 2, grid.shape[1] + 2), dtype=np.uint8)
-        cv2.floodFill(grid, mask, (j, i), 2, flags=8)
-        return grid == 2
+            return np.zeros(self.free.shape, dtype=bool)
+        return connected(self.free, *self.cell(*start))
+
+
+def connected(free: np.ndarray, i: int, j: int) -> np.ndarray:
+    """The free cells 8-connected to cell (i, j) (free itself): a flood fill."""
+    grid = free.astype(np.uint8)
+    mask = np.zeros((grid.shape[0] + 2, grid.shape[1] + 2), dtype=np.uint8)
+    cv2.floodFill(grid, mask, (j, i), 2, flags=8)
+    return grid == 2
 
 
 class WorldMap:
@@ -241,10 +245,11 @@ class WorldMap:
         footprint = self.garage_shape.footprint(garage)
         if footprint.distance(landmark.x, landmark.y) == 0.0:
             return False
-        steps = np.linspace(0.0, 1.0, self.m.sight_samples)
-        return any(footprint.distance(pose.x + f * (landmark.x - pose.x),
-                                      pose.y + f * (landmark.y - pose.y)) == 0.0
-                   for f in steps)
+        steps = np.linspace(0.0, 1.0, self.m.sight_samples)[:, None]
+        sight = np.array([pose.x, pose.y]) + steps * [landmark.x - pose.x, landmark.y - pose.y]
+        local = Pose2D(footprint.cx, footprint.cy, footprint.yaw).inverse_transform_points(sight)
+        return bool(np.any((np.abs(local[:, 0]) <= footprint.half_x) &
+                           (np.abs(local[:, 1]) <= footprint.half_y)))
 
     def _hidden(self, pose: Pose2D, landmark: Landmark) -> bool:
         """Behind a nearer known obstacle: not seeing it then is no evidence it is gone."""

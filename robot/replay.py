@@ -26,7 +26,7 @@ from franklin_bt.robot.recording import FORMAT, VERSION, decode_cloud
 
 from franklin_bt.config import Config, load_config
 from franklin_bt.errors import InputError
-from franklin_bt.input_files import read_bounded
+from franklin_bt.input_files import read_bounded, read_npy
 
 _EPS = 1e-6  # s: a reading stamped at a tick's time belongs to that tick
 
@@ -132,21 +132,16 @@ class Recording:
         if not path.is_file():  # dropped by a writer that fell behind: a stale frame
             return None
         side = int(self.limits.frame_side)
+
+        def check(shape: tuple[int, ...], fortran: bool, found: np.dtype) -> None:
+            if not fits(shape) or found != np.dtype(dtype) or fortran or \
+                    any(n > side for n in shape):
+                raise ValueError(f"{member} is {found} {shape}, not a frame of "
+                                 f"{np.dtype(dtype)} up to {side} px a side")
+
         try:
             with zipfile.ZipFile(path) as archive, archive.open(f"{member}.npy") as handle:
-                version = np.lib.format.read_magic(handle)
-                read_header = np.lib.format.read_array_header_1_0 if version == (1, 0) \
-                    else np.lib.format.read_array_header_2_0
-                shape, fortran, found_dtype = read_header(handle)
-                if not fits(shape) or found_dtype != np.dtype(dtype) or fortran or \
-                        any(n > side for n in shape):
-                    raise ValueError(f"{member} is {found_dtype} {shape}, not a frame of "
-                                     f"{np.dtype(dtype)} up to {side} px a side")
-                size = int(np.prod(shape)) * np.dtype(dtype).itemsize
-                data = handle.read(size)
-                if len(data) != size:
-                    raise EOFError(f"{member} ends after {len(data)} of {size} bytes")
-                return np.frombuffer(data, dtype=dtype).reshape(shape).copy()
+                return read_npy(handle, check)
         except (zipfile.BadZipFile, KeyError, ValueError, OSError, EOFError,
                 zlib.error) as exc:
             self.damaged.append(f"{path}: damaged ({exc.__class__.__name__}: "

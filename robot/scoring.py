@@ -6,9 +6,11 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+import numpy as np
 from franklin_bt.robot.contacts import OBSTACLE, PILLAR, SIDE_WALL
 from franklin_bt.robot.world import World
 
+from franklin_bt.garage_model import GarageShape
 from franklin_bt.geometry import Pose2D, wrap_angle
 
 
@@ -29,16 +31,19 @@ def garage_offset(world: World, pose: Pose2D) -> GarageOffset:
     return GarageOffset(lateral=-gy, depth=-(gx - g.interior_centre_x), yaw=heading)
 
 
+def inside_garage(garage: GarageShape, gx, gy, radius: float, back_tolerance: float):
+    """The task's parked rule for a disc centred at (gx, gy) in the garage frame (numbers
+    or arrays): the whole disc behind the pillar line and within the side and back walls."""
+    front = garage.outer_depth / 2
+    back = -garage.outer_depth / 2 + garage.wall_thickness - back_tolerance
+    return (gx + radius <= front) & (gx - radius >= back) & \
+        (np.abs(gy) + radius <= garage.interior_width / 2)
+
+
 def footprint_inside(world: World, pose: Pose2D, robot_radius: float,
                      back_tolerance: float) -> bool:
-    """The whole disc behind the pillar line and within the side walls and back wall."""
-    g = world.garage
     gx, gy = world.garage_pose.inverse_transform(pose.x, pose.y)
-    front = g.outer_depth / 2
-    back = -g.outer_depth / 2 + g.wall_thickness - back_tolerance
-    side = g.interior_width / 2
-    return gx + robot_radius <= front and gx - robot_radius >= back and \
-        abs(gy) + robot_radius <= side
+    return bool(inside_garage(world.garage, gx, gy, robot_radius, back_tolerance))
 
 
 def is_parked(world: World, pose: Pose2D, speed: float, contact_kinds: Iterable[str],

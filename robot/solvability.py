@@ -13,11 +13,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import cv2
 import numpy as np
+from franklin_bt.robot.scoring import inside_garage
 from franklin_bt.robot.world import World
 
 from franklin_bt.config import Config, load_config
+from franklin_bt.mapping import connected
 
 
 @dataclass(frozen=True)
@@ -31,16 +32,20 @@ class FreeSpace:
 
     def centres(self) -> tuple[np.ndarray, np.ndarray]:
         """World coordinates of every cell centre, as two grids (x, y)."""
-        ny, nx = self.free.shape
-        xs = self.x0 + (np.arange(nx) + 0.5) * self.resolution
-        ys = self.y0 + (np.arange(ny) + 0.5) * self.resolution
-        return np.meshgrid(xs, ys)
+        return _centres(self.x0, self.y0, self.free.shape, self.resolution)
 
     def cell(self, x: float, y: float) -> tuple[int, int] | None:
         i, j = int((y - self.y0) // self.resolution), int((x - self.x0) // self.resolution)
         if 0 <= i < self.free.shape[0] and 0 <= j < self.free.shape[1]:
             return i, j
         return None
+
+
+def _centres(x0: float, y0: float, shape: tuple[int, int],
+             resolution: float) -> tuple[np.ndarray, np.ndarray]:
+    ny, nx = shape
+    return np.meshgrid(x0 + (np.arange(nx) + 0.5) * resolution,
+                       y0 + (np.arange(ny) + 0.5) * resolution)
 
 
 def _extent(world: World, reach: float) -> tuple[float, float, float, float]:
@@ -59,9 +64,8 @@ def free_space(world: World, disc_radius: float, resolution: float) -> FreeSpace
     """Where a disc of `disc_radius` may stand: clear of obstacles, garage walls and
     room walls."""
     x0, y0, w, h = _extent(world, disc_radius)
-    space = FreeSpace(np.zeros((math.ceil(h / resolution), math.ceil(w / resolution)), bool),
-                      x0, y0, resolution)
-    gx, gy = space.centres()
+    gx, gy = _centres(x0, y0, (math.ceil(h / resolution), math.ceil(w / resolution)),
+                      resolution)
     blocked = np.zeros(gx.shape, dtype=bool)
     for ob in world.obstacles:
         blocked |= np.hypot(gx - ob.x, gy - ob.y) < ob.radius + disc_radius
@@ -79,26 +83,19 @@ def free_space(world: World, disc_radius: float, resolution: float) -> FreeSpace
 
 def parked_cells(world: World, space: FreeSpace, disc_radius: float) -> np.ndarray:
     """Free cells where the disc lies wholly inside the garage, behind the pillar line."""
-    g = world.garage
     gx, gy = space.centres()
-    c, s = math.cos(world.garage_pose.yaw), math.sin(world.garage_pose.yaw)
-    dx, dy = gx - world.garage_pose.x, gy - world.garage_pose.y
-    lx, ly = c * dx + s * dy, -s * dx + c * dy
-    inside = (lx + disc_radius <= g.outer_depth / 2) & \
-        (lx - disc_radius >= -g.outer_depth / 2 + g.wall_thickness) & \
-        (np.abs(ly) + disc_radius <= g.interior_width / 2)
-    return space.free & inside
+    local = world.garage_pose.inverse_transform_points(np.column_stack((gx.ravel(),
+                                                                       gy.ravel())))
+    inside = inside_garage(world.garage, local[:, 0], local[:, 1], disc_radius, 0.0)
+    return space.free & inside.reshape(gx.shape)
 
 
 def reachable(space: FreeSpace, x: float, y: float) -> np.ndarray:
-    """Cells the disc's centre can reach from (x, y): 8-connected flood fill."""
+    """Cells the disc's centre can reach from (x, y)."""
     start = space.cell(x, y)
     if start is None or not space.free[start]:
         return np.zeros(space.free.shape, dtype=bool)
-    grid = space.free.astype(np.uint8)
-    mask = np.zeros((grid.shape[0] + 2, grid.shape[1] + 2), dtype=np.uint8)
-    cv2.floodFill(grid, mask, (start[1], start[0]), 2, flags=8)
-    return grid == 2
+    return connected(space.free, *start)
 
 
 def is_solvable(world: World, config: Config | None = None) -> bool:

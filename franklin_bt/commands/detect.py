@@ -14,7 +14,7 @@ import PIL.Image
 
 from franklin_bt.config import Config
 from franklin_bt.errors import InputError
-from franklin_bt.input_files import read_bounded
+from franklin_bt.input_files import read_bounded, read_npy
 from franklin_bt.perception import Perception
 
 
@@ -31,21 +31,20 @@ def load_cloud(path: Path, shape: tuple[int, int], max_bytes: int) -> np.ndarray
     """The cloud, its shape and type checked from the .npy header before the data is
     read: a header may claim any size."""
     data = read_bounded(path, max_bytes, "--cloud", "input.cloud_bytes")
-    stream = io.BytesIO(data)
+
+    def check(array_shape: tuple[int, ...], fortran: bool, dtype: np.dtype) -> None:
+        if array_shape != (*shape, 3) or not np.issubdtype(dtype, np.floating):
+            raise InputError(str(path), "--cloud", f"expected a float array of shape "
+                             f"{(*shape, 3)}, got {dtype} {array_shape}")
+
     try:
-        version = np.lib.format.read_magic(stream)
-        header = np.lib.format.read_array_header_1_0 if version == (1, 0) else \
-            np.lib.format.read_array_header_2_0
-        array_shape, _, dtype = header(stream)
-    except (ValueError, OSError, SyntaxError, EOFError) as exc:
-        raise InputError(str(path), "--cloud", f"not a numpy .npy array ({exc})") from None
-    if array_shape != (*shape, 3) or not np.issubdtype(dtype, np.floating):
-        raise InputError(str(path), "--cloud", f"expected a float array of shape "
-                         f"{(*shape, 3)}, got {dtype} {array_shape}")
-    try:
-        return np.load(io.BytesIO(data), allow_pickle=False)
-    except (ValueError, OSError, EOFError) as exc:  # a header that promised more data
+        return read_npy(io.BytesIO(data), check)
+    except InputError:
+        raise
+    except EOFError as exc:  # a header that promised more data
         raise InputError(str(path), "--cloud", f"a damaged .npy array ({exc})") from None
+    except (ValueError, OSError, SyntaxError) as exc:
+        raise InputError(str(path), "--cloud", f"not a numpy .npy array ({exc})") from None
 
 
 def load_image(path: Path, width: int, height: int, max_bytes: int) -> np.ndarray:
