@@ -1,4 +1,4 @@
-"""The `franklin` command (shared/spec/cli.md).
+"""The `franklin` command.
 
 Exit codes: 0 success, 1 the mission ran and failed (robot stopped), 2 bad input,
 3 internal error. Every error is one line on stderr naming the file and key or line.

@@ -1,5 +1,5 @@
 """One simulated mission end to end: world, robot, tree, runner, and the scored result
-(shared/spec/cli.md's result.json). Used by `franklin run` and by the benchmark."""
+(result.json, with the course's keys). Used by `franklin run` and by the benchmark."""
 
 from __future__ import annotations
 

@@ -10,7 +10,7 @@ from franklin_bt.robot.world import World
 
 from franklin_bt.geometry import Rectangle, wrap_angle
 
-# Contact kinds as result.json names them (shared/spec/cli.md).
+# Contact kinds as result.json names them.
 OBSTACLE, SIDE_WALL, PILLAR, BACK_WALL, ROOM_WALL = (
     "obstacle", "side_wall", "pillar", "back_wall", "room_wall")
 

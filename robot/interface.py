@@ -47,7 +47,7 @@ class Clock(ABC):
 
 
 class Turtlebot(ABC):
-    """The lab robot's interface (shared/spec/robot-api.md)."""
+    """The lab robot's interface, call for call."""
 
     clock: Clock
 

@@ -1,4 +1,4 @@
-"""World files, format version 1 (shared/spec/world-format.md): load, validate, write.
+"""World files, format version 1 (docs/world-format.md): load, validate, write.
 
 Validation is strict: an unknown key, a wrong type or unphysical geometry is refused with
 one line that names the file, the key and its line, before anything runs.

@@ -1,4 +1,4 @@
-"""`franklin bench` and `franklin bench-table` (shared/spec/cli.md)."""
+"""`franklin bench` and `franklin bench-table`."""
 
 from __future__ import annotations
 

@@ -23,7 +23,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     detect.add_argument("image", type=Path)
     detect.add_argument("--cloud", type=Path, default=None,
                         help="organised 480x640x3 cloud, optical frame, metres (.npy)")
-    detect.add_argument("--json", action="store_true", help="print JSON (shared/spec/cli.md)")
+    detect.add_argument("--json", action="store_true", help="print JSON")
     detect.set_defaults(handler=run_detect)
 
 

@@ -43,7 +43,7 @@ simulator:
   ambient: {value: 0.72, unit: ratio, why: "share of brightness a face gets with its back to the light; real walls differ by about 25 %"}
 
 # Paint colours in OpenCV HSV (H 0-179), mean and per-pixel texture standard deviation,
-# measured on the real lab frames (shared/real-frames/colour-stats.md).
+# measured on real lab frames (third-party data, not in this repository).
 colours:
   yellow: {value: [29, 168, 206], unit: hsv, why: "garage paint, real mean H29 S168 V159; V before shading, which darkens it by about 23 % on average"}
   yellow_std: {value: [1.7, 15, 17], unit: hsv, why: "real texture of the garage paint"}

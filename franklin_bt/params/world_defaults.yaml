@@ -1,4 +1,4 @@
-# Defaults of the world format, version 1 (shared/spec/world-format.md). They belong to
+# Defaults of the world format, version 1 (docs/world-format.md). They belong to
 # the format, not to a user's config: the same world file must give the same run everywhere.
 garage:
   outer_width: {value: 0.585, unit: m, why: "A3 document boxes, entrance side (task.md)"}

@@ -1,5 +1,5 @@
 """A stand-in for the lab's `robolab_turtlebot` (ROS 1), with its API, shapes and units
-(shared/spec/robot-api.md), for testing the adapter where there is no robot.
+(as robot/interface.py describes it), for testing the adapter where there is no robot.
 
 Time is fake ROS time: `sleep` advances it at once, so runs are instant and repeatable.
 What the adapter did is kept on the instance (`commands`, `sounds`, `flags`) and the
