@@ -20,12 +20,14 @@ class EmergencyStop(py_trees.decorators.Decorator):
     a walls-only estimate may be off by more than the clearance kept). If so, the
     forward command is cancelled (turning in place stays allowed: a disc sweeps nothing new
     turning), and the spot goes into the map as a hazard, so the child's next plan goes
-    round it. With no fresh frame for `safety.camera_timeout` the robot holds still.
-    The child's status passes through: the guard only vetoes motion."""
+    round it. The cloud's points are carried from where the robot stood at its capture to
+    where it stands now (the pose history). With no fresh frame or cloud for
+    `safety.camera_timeout` the robot holds still. The child's status passes through:
+    the guard only vetoes motion."""
 
     KIND = "decorator"
     PARAMS = ()
-    READS = ("pose", "velocity", "detections_time", "map", "garage")
+    READS = ("pose", "velocity", "detections_time", "map", "garage", "pose_history")
 
     def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
                  params: dict | None = None) -> None:
@@ -42,6 +44,7 @@ class EmergencyStop(py_trees.decorators.Decorator):
         self.clock = kwargs["clock"]
         config = kwargs["config"]
         self.timeout = config.safety.camera_timeout
+        self.compensate = bool(config.perception.latency_compensation)
         camera = CameraModel.from_config(config, self.robot.get_rgb_K())
         self.zone = DangerZone(config, camera)
 
@@ -49,8 +52,12 @@ class EmergencyStop(py_trees.decorators.Decorator):
         linear, angular = read_or(self.bb, "cmd_vel", (0.0, 0.0))
         if (linear, angular) == (0.0, 0.0):
             return self.decorated.status
+        now = self.clock.now()
         frame_time = read_or(self.bb, "detections_time")
-        if frame_time is None or self.clock.now() - frame_time > self.timeout:
+        cloud = self.robot.get_point_cloud()
+        cloud_stamp = self.robot.get_point_cloud_stamp()
+        if frame_time is None or now - frame_time > self.timeout or \
+                (cloud_stamp is not None and now - cloud_stamp.time > self.timeout):
             self.bb.cmd_vel = (0.0, 0.0)
             self.blind_ticks += 1
             self.feedback_message = "no fresh camera frame: holding still"
@@ -64,8 +71,13 @@ class EmergencyStop(py_trees.decorators.Decorator):
         if garage is not None and garage.gate_known and pose is not None and \
                 world_map is not None:
             known_garage = (garage.pose.relative_to(pose), world_map.garage_shape)
-        danger = self.zone.check(self.robot.get_point_cloud(), max(linear, measured),
-                                 known_garage)
+        history = read_or(self.bb, "pose_history")
+        moved = None
+        if self.compensate and cloud_stamp is not None and history is not None and \
+                len(history):
+            moved = history.motion(cloud_stamp.time, now)
+        danger = self.zone.check(cloud, max(linear, measured),
+                                 known_garage, moved)
         if danger is not None:
             self.bb.cmd_vel = (0.0, angular)
             self.stops += 1

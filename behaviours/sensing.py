@@ -1,5 +1,5 @@
 """Sensing leaves, ticked first on every tick: the filtered pose, and the newest frame
-folded into the map and the garage estimate."""
+folded into the map and the garage estimate, from where the robot stood at its capture."""
 
 from __future__ import annotations
 
@@ -8,32 +8,41 @@ import math
 import numpy as np
 from franklin_bt.behaviours.base import FranklinBehaviour, read_or
 from franklin_bt.robot.camera_model import CameraModel
+from franklin_bt.robot.interface import Stamp
 from py_trees.common import Status
 
+from franklin_bt.cloud_alignment import carried_to
 from franklin_bt.estimation import OdometryFilter
 from franklin_bt.garage_estimation import GarageEstimator
 from franklin_bt.mapping import WorldMap
 from franklin_bt.perception import Detections, Perception
+from franklin_bt.pose_history import PoseHistory
 from franklin_bt.registry import register
 
 
 @register
 class Localise(FranklinBehaviour):
-    """Odometry through the Kalman filter onto the blackboard; succeeds every tick."""
+    """Odometry through the Kalman filter onto the blackboard, at the odometry's stamp, and
+    into the pose history; succeeds every tick."""
 
     READS = ("cmd_sent",)
-    WRITES = ("pose", "velocity")
+    WRITES = ("pose", "velocity", "pose_history")
 
     def setup(self, **kwargs) -> None:
         super().setup(**kwargs)
         self.filter = OdometryFilter(self.config)
+        self.history = PoseHistory(self.config.estimation.pose_history)
+        self.bb.pose_history = self.history
 
     def update(self) -> Status:
         self.filter.command(*read_or(self.bb, "cmd_sent", (0.0, 0.0)))
-        pose = self.filter.update(self.robot.get_odometry(), self.now())
+        odometry, stamp = self.robot.get_odometry(), self.robot.get_odometry_stamp()
+        measured_at = self.now() if stamp is None else stamp.time
+        pose = self.filter.update(odometry, measured_at)
         if not self.filter.ready:
             self.feedback_message = "waiting for odometry"
             return Status.RUNNING
+        self.history.add(measured_at, pose)
         self.bb.pose = pose
         self.bb.velocity = self.filter.velocity
         return Status.SUCCESS
@@ -42,9 +51,11 @@ class Localise(FranklinBehaviour):
 @register
 class Perceive(FranklinBehaviour):
     """The newest camera frame into detections, the obstacle map and the garage estimate;
-    each frame is processed once. Succeeds every tick once a frame has arrived."""
+    each frame is processed once (by its stamp). What it shows is placed from the pose at
+    its capture, with the cloud carried to that moment (`cloud_alignment`). Succeeds
+    every tick once a frame has arrived."""
 
-    READS = ("pose",)
+    READS = ("pose", "pose_history")
     WRITES = ("detections", "detections_time", "map", "garage", "garage_heading")
 
     def setup(self, **kwargs) -> None:
@@ -58,18 +69,20 @@ class Perceive(FranklinBehaviour):
         self.bb.garage_heading = None
         self.bb.detections = Detections()
         self.bb.detections_time = None
+        self.compensate = bool(self.config.perception.latency_compensation)
+        self.cloud_timeout = float(self.config.safety.camera_timeout)
         self._last_image = None
+        self._last_stamp: Stamp | None = None
         self._last_sample = None
 
     def update(self) -> Status:
-        image = self.robot.get_rgb_image()
+        image, stamp = self.robot.get_rgb_image(), self.robot.get_rgb_stamp()
         pose = read_or(self.bb, "pose")
         if image is None or pose is None:
             self.feedback_message = "waiting for the camera"
             return Status.RUNNING
-        if image is self._last_image:  # the same frame as last tick: nothing new
+        if not self._is_new(image, stamp):  # the message of last tick again: nothing new
             return Status.SUCCESS
-        self._last_image = image
         k = int(self.config.safety.freeze_stride)
         sample = np.asarray(image)[::k, ::k]
         if self._last_sample is not None and np.array_equal(sample, self._last_sample):
@@ -78,15 +91,41 @@ class Perceive(FranklinBehaviour):
             self.feedback_message = "camera frozen"
             return Status.SUCCESS
         self._last_sample = sample.copy()
-        detections = self.perception.detect(image, self.robot.get_point_cloud())
+        captured = self.now() if stamp is None else stamp.time
+        view_pose, cloud = self._view(pose, captured)
+        detections = self.perception.detect(image, cloud)
         known = read_or(self.bb, "garage")  # the garage hides what stands behind it
-        self.map.add_view(detections, pose, known.pose if known is not None else None)
-        pillars, points = detections.placed_in(pose)
-        self.bb.garage = self.garage.add_view(pillars, points, pose)
+        self.map.add_view(detections, view_pose, known.pose if known is not None else None)
+        pillars, points = detections.placed_in(view_pose)
+        self.bb.garage = self.garage.add_view(pillars, points, view_pose)
         if detections.yellow_u is not None:  # remembered for when the view has turned away
             cam = self.perception.camera
-            self.bb.garage_heading = pose.yaw + math.atan2(cam.cx - detections.yellow_u, cam.fx)
+            self.bb.garage_heading = view_pose.yaw + math.atan2(cam.cx - detections.yellow_u,
+                                                                cam.fx)
         self.bb.detections = detections
-        self.bb.detections_time = self.now()
+        self.bb.detections_time = captured
         self.bb.map = self.map
         return Status.SUCCESS
+
+    def _is_new(self, image: np.ndarray, stamp: Stamp | None) -> bool:
+        """By the stamp where the robot gives one; by the array object where it does not."""
+        seen = stamp == self._last_stamp if stamp is not None else image is self._last_image
+        self._last_image, self._last_stamp = image, stamp
+        return not seen
+
+    def _view(self, pose, captured: float):
+        """The pose the frame was seen from, and the cloud as at that moment: a cloud older
+        than `safety.camera_timeout` is no cloud (seen, not placed)."""
+        cloud, cloud_stamp = self.robot.get_point_cloud(), self.robot.get_point_cloud_stamp()
+        if cloud is not None and cloud_stamp is not None and \
+                captured - cloud_stamp.time > self.cloud_timeout:
+            cloud = None
+        history = read_or(self.bb, "pose_history")
+        if not self.compensate or history is None or not len(history):
+            return pose, cloud
+        view_pose = history.at(captured)
+        if cloud is not None and cloud_stamp is not None and cloud_stamp.time != captured:
+            cloud = carried_to(cloud, self.perception.camera,
+                               history.motion(cloud_stamp.time, captured),
+                               self.config.perception.carry_fill_gap)
+        return view_pose, cloud

@@ -43,9 +43,12 @@ class DangerZone:
         return v * self.s.latency + v * v / (2.0 * self.s.deceleration) + self.s.front_margin
 
     def check(self, cloud: np.ndarray, speed: float,
-              garage: tuple[Pose2D, GarageShape] | None = None) -> Danger | None:
+              garage: tuple[Pose2D, GarageShape] | None = None,
+              moved: Pose2D | None = None) -> Danger | None:
         """`garage`: where the garage is believed to be, in the robot frame, with its shape:
-        its walls are what parking drives toward, so points on them do not count."""
+        its walls are what parking drives toward, so points on them do not count.
+        `moved`: the pose the cloud was captured from, in the robot frame now: the points
+        are carried into the present before the corridor is checked."""
         if cloud is None or speed <= 0.0:
             return None
         k = self.stride
@@ -58,6 +61,10 @@ class DangerZone:
             forward = cp * zo - sp * yo + cam.mount_x
             left = cam.mount_y - xo
             up = cam.mount_z - sp * zo - cp * yo
+            if moved is not None:
+                c, s = math.cos(moved.yaw), math.sin(moved.yaw)
+                forward, left = (moved.x + c * forward - s * left,
+                                 moved.y + s * forward + c * left)
             half_width = self.radius + self.s.side_margin
             # Nearest possible candidates first: a cheap box before the disc's front edge.
             near = (forward > 0.0) & (forward < self.radius + reach) & \

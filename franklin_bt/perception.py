@@ -200,9 +200,24 @@ class Perception:
         cuts = np.nonzero(np.diff(ranges[order]) > self.p.depth_gap)[0] + 1
         groups = [g for g in np.split(order, cuts) if len(g) >= self._enough * 0.8]
         if len(groups) <= 1:
-            return [self._placed_at(blob, points, colour, self.p.obstacle_radius)]
+            groups = [order]
         return [self._placed_at(blob, points[g], colour, self.p.obstacle_radius)
+                if self._one_cylinder(points[g]) else Placed(blob, colour=colour)
                 for g in groups]
+
+    def _one_cylinder(self, points: np.ndarray) -> bool:
+        """Whether the points can be one cylinder's face: across the line of sight it spans
+        no more than the cylinder is wide. Wider, they lie on what stands behind the blob
+        (the cloud and the colour frame disagree: the robot moved between their captures
+        in a way odometry did not see), and the blob is seen, not placed."""
+        rel = points[:, :2] - np.array([self.camera.mount_x, self.camera.mount_y])
+        centre = np.median(rel, axis=0)
+        distance = float(np.hypot(*centre))
+        if distance == 0.0:
+            return False
+        across = (rel[:, 0] * centre[1] - rel[:, 1] * centre[0]) / distance
+        low, high = np.percentile(across, (5.0, 95.0))
+        return high - low <= self.p.max_surface_spread
 
     @property
     def _enough(self) -> int:

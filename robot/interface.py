@@ -27,6 +27,16 @@ class BumperEvent:
 
 
 @dataclass(frozen=True)
+class Stamp:
+    """When a message's content was captured (`header.stamp`, s on the robot's clock) and
+    its place in its stream (`header.seq`): a reading with the same stamp as the last one
+    is the same message again, not a new one."""
+
+    time: float
+    seq: int
+
+
+@dataclass(frozen=True)
 class ButtonEvent:
     """Same fields as kobuki_msgs/ButtonEvent: button 0..2."""
 
@@ -70,6 +80,20 @@ class Turtlebot(ABC):
     @abstractmethod
     def get_point_cloud(self) -> np.ndarray | None:
         """480x640x3 float32 in the optical frame (x right, y down, z forward), NaN holes."""
+
+    @abstractmethod
+    def get_odometry_stamp(self) -> Stamp | None:
+        """The stamp of the reading `get_odometry` returned last; None if unknown."""
+
+    @abstractmethod
+    def get_rgb_stamp(self) -> Stamp | None:
+        """The stamp of the frame `get_rgb_image` returned last: its capture time, earlier
+        than the present by the camera's latency; None if unknown. Read it right after
+        the frame: on the lab robot a new message may arrive at any moment."""
+
+    @abstractmethod
+    def get_point_cloud_stamp(self) -> Stamp | None:
+        """The stamp of the cloud `get_point_cloud` returned last; None if unknown."""
 
     @abstractmethod
     def get_depth_image(self) -> np.ndarray | None:

@@ -6,6 +6,12 @@ imported only when this adapter is built. On top of passing calls through, the a
 limits speed and acceleration to the config's, stops the base at once on a bumper press,
 runs a watchdog that stops the base when the control loop is late, and converts what
 ROS hands over to the interface's types (float arrays, frozen events).
+
+Camera frames are read from the library's newest messages (`rgb_msg`, `pc_msg`) with
+numpy (`ros_messages`), once per message: every reader of one message (perception, the
+emergency stop, the recorder) gets the same read-only array, and its stamp. The
+library's own conversions (a Python loop over 307,200 points for a cloud) are used only
+where a message attribute is missing.
 """
 
 from __future__ import annotations
@@ -23,14 +29,17 @@ from franklin_bt.robot.interface import (
     BumperEvent,
     ButtonEvent,
     Clock,
+    Stamp,
     Turtlebot,
 )
+from franklin_bt.robot.ros_messages import cloud_array, image_array, stamp_of
 from franklin_bt.robot.watchdog import Watchdog
 
 from franklin_bt.config import Config
 from franklin_bt.errors import InputError
 
 MODULE = "robolab_turtlebot"
+_ABSENT = object()  # a library without the message attribute
 
 
 class RobotUnavailable(InputError):
@@ -79,6 +88,8 @@ class LabTurtlebot(Turtlebot):
         self._sent = (0.0, 0.0)  # the base starts at rest: the first command ramps from 0
         self._sent_at = self.clock.now()
         self._lock = threading.Lock()  # the loop, the watchdog and bumper callbacks all send
+        self._converted: dict[str, tuple[Any, Stamp | None, np.ndarray | None]] = {}
+        self._odometry_stamp: Stamp | None = None
         self.watchdog = Watchdog(self.clock.now, self.stop, self.period, lab.watchdog_late,
                                  lab.watchdog_poll)
         self._wait_for_driver(lab.startup_timeout)
@@ -87,7 +98,7 @@ class LabTurtlebot(Turtlebot):
     def _wait_for_driver(self, timeout: float) -> None:
         """Odometry and a camera frame must arrive, or the driver is not running."""
         start = self.clock.now()
-        while self._ros.get_odometry() is None or self._ros.get_rgb_image() is None:
+        while self._ros.get_odometry() is None or self.get_rgb_image() is None:
             if self.clock.now() - start > timeout:
                 missing = "odometry" if self._ros.get_odometry() is None else "camera frames"
                 raise RobotUnavailable(
@@ -130,17 +141,47 @@ class LabTurtlebot(Turtlebot):
 
     def get_odometry(self) -> np.ndarray | None:
         odometry = self._ros.get_odometry()
+        self._odometry_stamp = stamp_of(getattr(self._ros, "odom", None))
         return None if odometry is None else np.asarray(odometry, dtype=float).copy()
+
+    def get_odometry_stamp(self) -> Stamp | None:
+        return self._odometry_stamp
 
     def reset_odometry(self) -> None:
         self._ros.reset_odometry()
 
     def get_rgb_image(self) -> np.ndarray | None:
-        return self._ros.get_rgb_image()
+        return self._newest("rgb_msg", image_array, self._ros.get_rgb_image, np.uint8)
+
+    def get_rgb_stamp(self) -> Stamp | None:
+        return self._converted.get("rgb_msg", (None, None, None))[1]
 
     def get_point_cloud(self) -> np.ndarray | None:
-        cloud = self._ros.get_point_cloud()
-        return None if cloud is None else np.asarray(cloud, dtype=np.float32)
+        return self._newest("pc_msg", cloud_array, self._ros.get_point_cloud, np.float32)
+
+    def get_point_cloud_stamp(self) -> Stamp | None:
+        return self._converted.get("pc_msg", (None, None, None))[1]
+
+    def _newest(self, topic: str, convert: Callable[[Any], np.ndarray],
+                library_call: Callable[[], Any], dtype: type) -> np.ndarray | None:
+        """The newest message of `topic` as an array, converted once per message (the same
+        message object, or one with the same stamp, is not converted again)."""
+        msg = getattr(self._ros, topic, _ABSENT)
+        if msg is _ABSENT:  # an older library: its own conversion, no stamp
+            array = library_call()
+            return None if array is None else np.asarray(array, dtype=dtype)
+        if msg is None:
+            return None
+        last_msg, last_stamp, last_array = self._converted.get(topic, (None, None, None))
+        stamp = stamp_of(msg)
+        if msg is last_msg or (stamp is not None and stamp == last_stamp):
+            return last_array
+        try:
+            array = convert(msg)
+        except ValueError as exc:
+            raise RobotUnavailable(f"{topic}: {exc}") from None
+        self._converted[topic] = (msg, stamp, array)
+        return array
 
     def get_depth_image(self) -> np.ndarray | None:
         return self._ros.get_depth_image()

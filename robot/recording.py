@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Turtlebot
+from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Stamp, Turtlebot
 
 from franklin_bt.config import Config
 from franklin_bt.errors import InputError
@@ -95,13 +95,13 @@ class RecordingWriter:
         with self._lock:
             self._events.write(json.dumps({"t": round(t, 6), "kind": kind, **fields}) + "\n")
 
-    def frame(self, t: float, kind: str, array: np.ndarray) -> None:
+    def frame(self, t: float, kind: str, array: np.ndarray, stamp: Stamp | None) -> None:
         """A new colour image (kind "image") or cloud ("cloud"), seen at time t."""
         with self._lock:
             index = self.counts[kind + "s"]
             self.counts[kind + "s"] += 1
         name = f"{kind}s/{index:06d}.npz"
-        self.event(t, kind, file=name)
+        self.event(t, kind, file=name, **stamp_fields(stamp))
         item = (name, kind, np.array(array, copy=True))
         if not self.drop_when_behind:
             self._queue.put(item)
@@ -139,6 +139,10 @@ class RecordingWriter:
         self._write_manifest()
 
 
+def stamp_fields(stamp: Stamp | None) -> dict[str, Any]:
+    return {} if stamp is None else {"stamp": round(stamp.time, 6), "seq": int(stamp.seq)}
+
+
 class RecordingTurtlebot(Turtlebot):
     """Any robot, with everything the tree reads and does written to a recording."""
 
@@ -152,15 +156,20 @@ class RecordingTurtlebot(Turtlebot):
     def _now(self) -> float:
         return self.clock.now()
 
-    def _new(self, kind: str, value: Any) -> bool:
-        """True the first time a reading is handed out (the same array object, or the same
-        odometry, is one reading)."""
-        last = self._last.get(kind)
-        same = last is value if kind != "odometry" else (
-            last is not None and value is not None and np.array_equal(last, value))
-        if same or value is None:
+    def _new(self, kind: str, value: Any, stamp: Stamp | None) -> bool:
+        """True the first time a reading is handed out: a new stamp where the robot gives
+        them; otherwise a new array object (the same odometry values: one reading)."""
+        if value is None:
             return False
-        self._last[kind] = value
+        if stamp is not None:
+            identity: Any = stamp
+        elif kind == "odometry":
+            identity = tuple(float(v) for v in value)
+        else:
+            identity = id(value)
+        if self._last.get(kind) == identity:
+            return False
+        self._last[kind] = identity
         return True
 
     def cmd_velocity(self, linear: float = 0.0, angular: float = 0.0) -> None:
@@ -169,9 +178,20 @@ class RecordingTurtlebot(Turtlebot):
 
     def get_odometry(self) -> np.ndarray | None:
         odometry = self.inner.get_odometry()
-        if self._new("odometry", odometry):
-            self.writer.event(self._now(), "odometry", value=[float(v) for v in odometry])
+        stamp = self.inner.get_odometry_stamp()
+        if self._new("odometry", odometry, stamp):
+            self.writer.event(self._now(), "odometry", value=[float(v) for v in odometry],
+                              **stamp_fields(stamp))
         return odometry
+
+    def get_odometry_stamp(self) -> Stamp | None:
+        return self.inner.get_odometry_stamp()
+
+    def get_rgb_stamp(self) -> Stamp | None:
+        return self.inner.get_rgb_stamp()
+
+    def get_point_cloud_stamp(self) -> Stamp | None:
+        return self.inner.get_point_cloud_stamp()
 
     def reset_odometry(self) -> None:
         self.inner.reset_odometry()
@@ -179,14 +199,16 @@ class RecordingTurtlebot(Turtlebot):
 
     def get_rgb_image(self) -> np.ndarray | None:
         image = self.inner.get_rgb_image()
-        if self._new("image", image):
-            self.writer.frame(self._now(), "image", image)
+        stamp = self.inner.get_rgb_stamp()
+        if self._new("image", image, stamp):
+            self.writer.frame(self._now(), "image", image, stamp)
         return image
 
     def get_point_cloud(self) -> np.ndarray | None:
         cloud = self.inner.get_point_cloud()
-        if self._new("cloud", cloud):
-            self.writer.frame(self._now(), "cloud", cloud)
+        stamp = self.inner.get_point_cloud_stamp()
+        if self._new("cloud", cloud, stamp):
+            self.writer.frame(self._now(), "cloud", cloud, stamp)
         return cloud
 
     def get_depth_image(self) -> np.ndarray | None:

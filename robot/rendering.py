@@ -88,6 +88,15 @@ class Frame:
         return np.clip(mm, 0, 65535).astype(np.uint16)
 
 
+def _add_grain(bgr: np.ndarray, brighter: np.ndarray, darker: np.ndarray, row: int) -> None:
+    """bgr + brighter - darker, both grains read circularly from `row` on."""
+    h = bgr.shape[0]
+    for dst, src in ((slice(0, h - row), slice(row, h)), (slice(h - row, h), slice(0, row))):
+        if dst.start != dst.stop:
+            cv2.add(bgr[dst], brighter[src], dst=bgr[dst])
+            cv2.subtract(bgr[dst], darker[src], dst=bgr[dst])
+
+
 def _overlap(n: int, shift: int) -> tuple[slice, slice]:
     """Source and destination ranges of a 1-D shift by `shift` cells."""
     return slice(max(0, -shift), min(n, n - shift)), slice(max(0, shift), min(n, n + shift))
@@ -239,15 +248,18 @@ class Renderer:
         planes = np.empty((3, cam.height, cam.width), dtype=_FLOAT)  # the cloud, x y z
         for plane in planes:
             _fill_border(plane, _overlap(cam.height, shift[1])[1], _overlap(cam.width, shift[0])[1])
-        pick = np.random.default_rng([self.seed, 2, index]).integers(len(self.noise_bank), size=2)
+        rng = np.random.default_rng([self.seed, 2, index])
+        pick = rng.integers(len(self.noise_bank), size=2)
         noise, (brighter, darker) = self.noise_bank[pick[0]], self.colour_noise_bank[pick[1]]
+        grain_row = int(rng.integers(cam.height))
         _raycast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
                  self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
                  boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
                  self.textures, noise, float(self.world.sensors.depth_max), bgr, depth)
         _cloud_planes(depth, self.xn, self.yn, shift[0], shift[1], planes)
-        cv2.add(bgr, brighter, dst=bgr)  # the sensor's grain, saturating as its counts do
-        cv2.subtract(bgr, darker, dst=bgr)
+        # The sensor's grain, saturating as its counts do, from a random row of the bank's
+        # entry on: two frames of a robot standing still never get the same grain.
+        _add_grain(bgr, brighter, darker, grain_row)
         cloud = np.moveaxis(planes, 0, -1)
         for array in (bgr, depth, cloud):
             array.flags.writeable = False

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Clock, Turtlebot
+from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Clock, Stamp, Turtlebot
 from franklin_bt.robot.recording import FORMAT, VERSION, decode_cloud
 
 from franklin_bt.config import Config, load_config
@@ -33,14 +33,19 @@ _EPS = 1e-6  # s: a reading stamped at a tick's time belongs to that tick
 
 @dataclass
 class Stream:
-    """Time-ordered readings of one kind."""
+    """Time-ordered readings of one kind, with their messages' stamps."""
 
     times: list[float]
     values: list[Any]
+    stamps: list[Stamp]
 
     def at(self, t: float) -> Any:
         i = bisect.bisect_right(self.times, t + _EPS)
         return self.values[i - 1] if i else None
+
+    def stamp_at(self, t: float) -> Stamp | None:
+        i = bisect.bisect_right(self.times, t + _EPS)
+        return self.stamps[i - 1] if i else None
 
 
 class Recording:
@@ -112,7 +117,8 @@ class Recording:
 
     def stream(self, kind: str, value: Callable[[dict[str, Any]], Any]) -> Stream:
         chosen = [e for e in self.events if e["kind"] == kind]
-        return Stream([float(e["t"]) for e in chosen], [value(e) for e in chosen])
+        return Stream([float(e["t"]) for e in chosen], [value(e) for e in chosen],
+                      [event_stamp(e, i) for i, e in enumerate(chosen)])
 
     def load_image(self, name: str) -> np.ndarray | None:
         return self._member(name, "bgr", lambda s: len(s) == 3 and s[2] == 3, np.uint8)
@@ -160,12 +166,28 @@ def _event(line: bytes) -> dict[str, Any] | None:
     t = event.get("t")
     if isinstance(t, bool) or not isinstance(t, int | float) or not math.isfinite(t):
         return None
+    if "stamp" in event and not _stamp_fields_fit(event):
+        return None
     if event["kind"] in ("image", "cloud"):
         name = event.get("file")
         if not isinstance(name, str) or not name or Path(name).is_absolute() or \
                 ".." in Path(name).parts:
             return None  # a frame file lies inside the recording's folder
     return event
+
+
+def _stamp_fields_fit(event: dict[str, Any]) -> bool:
+    stamp, seq = event.get("stamp"), event.get("seq")
+    return isinstance(stamp, int | float) and not isinstance(stamp, bool) and \
+        math.isfinite(stamp) and isinstance(seq, int) and not isinstance(seq, bool)
+
+
+def event_stamp(event: dict[str, Any], index: int) -> Stamp:
+    """The message's stamp as recorded; a recording without stamps has the time the tree
+    read it and its place in the log."""
+    if "stamp" in event:
+        return Stamp(float(event["stamp"]), int(event["seq"]))
+    return Stamp(float(event["t"]), index)
 
 
 class ReplayClock(Clock):
@@ -191,8 +213,8 @@ class ReplayTurtlebot(Turtlebot):
         self._pending = [e for e in recording.events if e["kind"] in ("bumper", "button")]
         self._bumper_cbs: list[Callable[[BumperEvent], None]] = []
         self._button_cbs: list[Callable[[ButtonEvent], None]] = []
-        self._loaded: dict[str, tuple[str | None, Any]] = {"image": (None, None),
-                                                           "cloud": (None, None)}
+        self._loaded: dict[str, tuple[str | None, Any, Stamp | None]] = {
+            "image": (None, None, None), "cloud": (None, None, None)}
         self.commands: list[tuple[float, float, float]] = []
         self.sounds: list[tuple[float, int]] = []
         K = recording.manifest.get("rgb_K")
@@ -213,12 +235,13 @@ class ReplayTurtlebot(Turtlebot):
     def _frame(self, kind: str, stream: Stream, load: Callable[[str], Any]) -> Any:
         """The same array object for as long as the same frame is current, as a live
         robot hands it out: Perceive processes each frame once."""
-        name = stream.at(self.clock.now())
+        now = self.clock.now()
+        name = stream.at(now)
         loaded_name = self._loaded[kind][0]
         if name is not None and name != loaded_name:
             fresh = load(name)
             if fresh is not None:
-                self._loaded[kind] = (name, fresh)
+                self._loaded[kind] = (name, fresh, stream.stamp_at(now))
         return self._loaded[kind][1]
 
     def cmd_velocity(self, linear: float = 0.0, angular: float = 0.0) -> None:
@@ -227,6 +250,15 @@ class ReplayTurtlebot(Turtlebot):
     def get_odometry(self) -> np.ndarray | None:
         odometry = self._odometry.at(self.clock.now())
         return None if odometry is None else odometry.copy()
+
+    def get_odometry_stamp(self) -> Stamp | None:
+        return self._odometry.stamp_at(self.clock.now())
+
+    def get_rgb_stamp(self) -> Stamp | None:
+        return self._loaded["image"][2]
+
+    def get_point_cloud_stamp(self) -> Stamp | None:
+        return self._loaded["cloud"][2]
 
     def reset_odometry(self) -> None:
         """The recorded odometry already holds the reset's effect."""

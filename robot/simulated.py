@@ -1,14 +1,17 @@
 """The simulated TurtleBot: the lab robot's interface over a world file.
 
 Time advances only when the simulation steps (`clock.sleep`, `advance`), so a mission runs
-as fast as the computer allows. Odometry is published at its rate, camera frames exist
-at the camera's rate and are rendered only when read; callbacks fire inside the step
-where their event happens, as ROS would deliver them.
+as fast as the computer allows. Odometry, colour and cloud are streams of their own, each
+captured at its rate and arriving after its latency and jitter (`sensor_stream`): a frame
+shows the world as it was at its capture, from the pose the robot had then, and carries
+that time in its stamp. Frames are rendered only when read; callbacks fire inside the
+step where their event happens, as ROS would deliver them.
 """
 
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -22,14 +25,17 @@ from franklin_bt.robot.interface import (
     BumperEvent,
     ButtonEvent,
     Clock,
+    Stamp,
     Turtlebot,
 )
 from franklin_bt.robot.odometry_model import OdometryModel
 from franklin_bt.robot.rendering import Frame, Renderer
 from franklin_bt.robot.scoring import garage_offset, is_parked
+from franklin_bt.robot.sensor_stream import SensorStream
 from franklin_bt.robot.world import Obstacle, World
 
 from franklin_bt.config import Config, load_config, world_defaults
+from franklin_bt.errors import InputError
 from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angle
 
 
@@ -38,6 +44,23 @@ class ContactRecord:
     t: float
     object: str  # kind, as result.json names it
     name: str
+
+
+_CAPTURES_KEPT = 8  # a cloud arrives up to about 4 captures after the colour of its capture
+
+
+@dataclass
+class CameraTopic:
+    """What one camera topic hands out now: its newest message's frame and sequence."""
+
+    stream: SensorStream
+    frame: Frame | None = None
+    seq: int = 0
+    frozen: Frame | None = None  # the picture a frozen camera keeps sending
+
+    @property
+    def stamp(self) -> Stamp | None:
+        return None if self.frame is None else Stamp(self.frame.time, self.seq)
 
 
 class SimClock(Clock):
@@ -61,9 +84,15 @@ class SimulatedTurtlebot(Turtlebot):
         self.seed = seed if seed is not None else (world.seed if world.seed is not None else 0)
         sim = self.config.simulator
         self.dt = 1.0 / sim.physics_rate
-        self._steps_per_odometry = max(1, round(sim.physics_rate / self.config.robot.odometry_rate))
-        self._frame_rate = self.config.camera.frame_rate
-        self.radius = self.config.robot.radius
+        robot, cam = self.config.robot, self.config.camera
+        self._steps_per_odometry = max(1, round(sim.physics_rate / robot.odometry_rate))
+        self._frame_rate = cam.frame_rate
+        captures_per_cloud = cam.frame_rate / cam.cloud_rate
+        if abs(captures_per_cloud - round(captures_per_cloud)) > 1e-9:
+            raise InputError("config", "camera.cloud_rate", "expected a whole fraction of "
+                             f"camera.frame_rate ({cam.frame_rate:g} Hz): a cloud is made "
+                             "from one capture")
+        self.radius = robot.radius
         self.clock = SimClock(self)
 
         self.step_index = 0
@@ -75,13 +104,24 @@ class SimulatedTurtlebot(Turtlebot):
         self.renderer = Renderer(world, self.config, self.seed)
         self.faults = FaultSchedule(world.faults, half_view_angle(self.config.camera))
         self._fault_rng = np.random.default_rng([self.seed, 6])
-        self._frozen: Frame | None = None
         self._glitch_release: dict[int, int] = {}  # bumper -> step of its release
 
+        def stream(rate: float, latency: float, jitter: float, n: int) -> SensorStream:
+            return SensorStream(1.0 / rate, latency, jitter,
+                                np.random.default_rng([self.seed, 7, n]))
+
+        self._odometry_stream = stream(1.0 / (self._steps_per_odometry * self.dt),
+                                       robot.odometry_latency, robot.odometry_jitter, 0)
+        self._odometry_sent: deque[np.ndarray] = deque()  # captured, not yet arrived
         self._odometry: np.ndarray | None = None
-        self._frame_index = 0
-        self._frame_pose = self.pose
-        self._frame: Frame | None = None
+        self._odometry_stamp: Stamp | None = None
+        self.colour_topic = CameraTopic(stream(cam.frame_rate, cam.colour_latency,
+                                               cam.colour_jitter, 1))
+        self.cloud_topic = CameraTopic(stream(cam.cloud_rate, cam.cloud_latency,
+                                              cam.cloud_jitter, 2))
+        oldest = max(t.stream.reach for t in (self.colour_topic, self.cloud_topic))
+        self._poses: deque[Pose2D] = deque([self.pose], maxlen=math.ceil(oldest / self.dt) + 2)
+        self._captures: dict[int, Frame] = {}  # rendered captures, by capture number
         self._bumper_cbs: list[Callable[[BumperEvent], None]] = []
         self._button_cbs: list[Callable[[ButtonEvent], None]] = []
         self._touching: dict[str, int | None] = {}
@@ -112,14 +152,27 @@ class SimulatedTurtlebot(Turtlebot):
         self._update_contacts()
         self._release_buttons()
         self._inject_faults()
-        if self.step_index % self._steps_per_odometry == 0:
-            self._odometry = self.odometry_model.sample()
-        frame_index = math.floor(self.time * self._frame_rate + 1e-9)
-        if frame_index != self._frame_index:
-            self._frame_index = frame_index
-            self._frame_pose = self.pose
+        self._poses.append(self.pose)
+        self._publish_odometry()
+        for topic in (self.colour_topic, self.cloud_topic):
+            topic.stream.advance(self.time)
         if self.step_index % 5 == 0:
             self.trajectory.append(self._trajectory_row())
+
+    def _publish_odometry(self) -> None:
+        if self.step_index % self._steps_per_odometry == 0:
+            self._odometry_sent.append(self.odometry_model.sample())
+        stream = self._odometry_stream
+        before = stream.newest or 0
+        if stream.advance(self.time):
+            for _ in range(stream.newest - before):
+                self._odometry = self._odometry_sent.popleft()
+            self._odometry_stamp = Stamp(stream.capture_time(stream.newest), stream.newest)
+
+    def pose_at(self, t: float) -> Pose2D:
+        """The true pose at time `t` of the last moments (the oldest kept, if older)."""
+        back = self.step_index - round(t / self.dt)
+        return self._poses[-1 - min(max(back, 0), len(self._poses) - 1)]
 
     def _trajectory_row(self) -> tuple[float, float, float, float]:
         return (self.time, self.pose.x, self.pose.y, self.pose.yaw)
@@ -195,28 +248,47 @@ class SimulatedTurtlebot(Turtlebot):
     def get_odometry(self) -> np.ndarray | None:
         return None if self._odometry is None else self._odometry.copy()
 
+    def get_odometry_stamp(self) -> Stamp | None:
+        return self._odometry_stamp
+
     def reset_odometry(self) -> None:
         self.odometry_model.request_reset()
 
+    def newest(self, topic: CameraTopic) -> Frame | None:
+        """The topic's newest arrived frame (rendered on first read), None before the
+        first; the camera faults holding now decide what the new message carries."""
+        k = topic.stream.newest
+        if k is None or (topic.frame is not None and topic.seq == k):
+            return topic.frame
+        now = self.time
+        if self.faults.holding("camera_drop", now) and topic.frame is not None:
+            return topic.frame  # no new message: the last one stays the newest
+        t = topic.stream.capture_time(k)
+        if self.faults.holding("camera_freeze", now) and topic.frame is not None:
+            topic.frozen = topic.frozen or topic.frame
+            topic.frame, topic.seq = topic.frozen.repeated(self._capture_number(t), t), k
+            return topic.frame
+        topic.frozen = None
+        topic.frame, topic.seq = self._capture(t, now), k
+        return topic.frame
+
     def current_frame(self) -> Frame | None:
-        """The newest camera frame (rendered on first read), None before the first."""
-        if self._frame_index == 0:
-            return None
-        if self._frame is None or self._frame.index != self._frame_index:
-            now = self.time
-            if self.faults.holding("camera_drop", now) and self._frame is not None:
-                return self._frame  # no new frame: the last one stays the newest
-            frozen = self.faults.holding("camera_freeze", now)
-            if frozen and self._frame is not None:
-                self._frozen = self._frozen or self._frame
-                self._frame = self._frozen.repeated(self._frame_index,
-                                                    self._frame_index / self._frame_rate)
-                return self._frame
-            self._frozen = None
-            frame = self.renderer.render(self._frame_pose, self._frame_index,
-                                         self._frame_index / self._frame_rate)
-            self._frame = self._degraded(frame, now)
-        return self._frame
+        """The newest colour frame."""
+        return self.newest(self.colour_topic)
+
+    def _capture_number(self, t: float) -> int:
+        return round(t * self._frame_rate)
+
+    def _capture(self, t: float, now: float) -> Frame:
+        """The camera's capture at `t`, rendered once for both topics that may carry it."""
+        number = self._capture_number(t)
+        frame = self._captures.get(number)
+        if frame is None:
+            frame = self._degraded(self.renderer.render(self.pose_at(t), number, t), now)
+            self._captures[number] = frame
+            for old in sorted(self._captures)[:-_CAPTURES_KEPT]:
+                del self._captures[old]
+        return frame
 
     def _degraded(self, frame: Frame, now: float) -> Frame:
         """The lighting and depth faults holding now, applied to a fresh frame."""
@@ -272,19 +344,28 @@ class SimulatedTurtlebot(Turtlebot):
         self.world = replace(self.world, obstacles=(*self.world.obstacles, obstacle))
         self.geometry = ContactGeometry(self.world, self.radius)
         self.renderer.set_world(self.world)
+        self._captures.clear()
 
     # Frame arrays are shared between reads of the same frame and read-only: writing into
     # one raises at once instead of corrupting what the next reader sees.
     def get_rgb_image(self) -> np.ndarray | None:
-        frame = self.current_frame()
+        frame = self.newest(self.colour_topic)
         return None if frame is None else frame.bgr
 
+    def get_rgb_stamp(self) -> Stamp | None:
+        self.newest(self.colour_topic)
+        return self.colour_topic.stamp
+
     def get_point_cloud(self) -> np.ndarray | None:
-        frame = self.current_frame()
+        frame = self.newest(self.cloud_topic)
         return None if frame is None else frame.cloud()
 
+    def get_point_cloud_stamp(self) -> Stamp | None:
+        self.newest(self.cloud_topic)
+        return self.cloud_topic.stamp
+
     def get_depth_image(self) -> np.ndarray | None:
-        frame = self.current_frame()
+        frame = self.newest(self.cloud_topic)
         return None if frame is None else frame.depth_image()
 
     def get_rgb_K(self) -> np.ndarray:

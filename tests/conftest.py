@@ -16,6 +16,11 @@ def config():
     return load_config()
 
 
+# s: a robot standing still has its first colour frame and cloud by then (the first cloud
+# is captured at 1/15 s and arrives up to 0.12 s later)
+FIRST_FRAMES = 0.2
+
+
 def world_from(text: str, source: str = "test.yaml") -> World:
     return parse_world_text(textwrap.dedent(text), source)
 

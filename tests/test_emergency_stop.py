@@ -15,7 +15,7 @@ from franklin_bt import blackboard
 from franklin_bt.danger_zone import DangerZone
 from franklin_bt.garage_model import default_shape
 from franklin_bt.geometry import Pose2D
-from tests.conftest import NOISELESS
+from tests.conftest import FIRST_FRAMES, NOISELESS
 
 
 def scene(make_sim, obstacle_at=None, garage="[3.0, 2.5, 180]"):
@@ -23,7 +23,7 @@ def scene(make_sim, obstacle_at=None, garage="[3.0, 2.5, 180]"):
     if obstacle_at:
         text += f"obstacles:\n  - {{position: {list(obstacle_at)}, colour: blue}}\n"
     sim = make_sim(text + NOISELESS)
-    sim.advance(0.1)
+    sim.advance(FIRST_FRAMES)
     return sim
 
 

@@ -46,17 +46,36 @@ def test_missing_module_is_one_clear_line_and_exit_code_2(tmp_path):
     assert len(lines) == 1 and "robolab_turtlebot" in lines[0] and "Singularity" in lines[0]
 
 
-def test_adapter_subscribes_to_colour_and_cloud_and_converts_types(lab, ros):
+def test_adapter_subscribes_to_colour_and_cloud_and_reads_the_messages_itself(lab, ros):
     bot = fake(ros)
     assert bot.flags == {"rgb": True, "depth": False, "pc": True}
+    ros.sleep(0.3)  # the first cloud has arrived
     odometry = lab.get_odometry()
     assert odometry.dtype == float and odometry.shape == (3,)
     cloud = lab.get_point_cloud()
     assert cloud.dtype == np.float32 and cloud.shape == (480, 640, 3)
     assert np.isnan(cloud[0, 0, 2]) and cloud[300, 10, 2] == pytest.approx(1.5)
-    bot.odometry = None
-    assert lab.get_odometry() is None
+    assert lab.get_rgb_image().shape == (480, 640, 3)
+    assert bot.conversions == {"rgb": 0, "pc": 0}  # the library's slow ones never ran
     assert lab.get_rgb_K()[0, 0] == 610.0
+
+
+def test_one_message_is_one_array_with_its_stamp_and_a_new_one_is_new(lab, ros, config):
+    bot = fake(ros)
+    ros.sleep(0.3)
+    image, cloud = lab.get_rgb_image(), lab.get_point_cloud()
+    image_stamp, cloud_stamp = lab.get_rgb_stamp(), lab.get_point_cloud_stamp()
+    assert lab.get_rgb_image() is image and lab.get_point_cloud() is cloud
+    assert lab.get_rgb_stamp() == image_stamp
+    # The stamp is the capture time: older than now by at least the topic's latency.
+    now = ros.get_time()
+    assert now - image_stamp.time >= config.camera.colour_latency - 1e-6
+    assert now - cloud_stamp.time >= config.camera.cloud_latency - 1e-6
+    ros.sleep(1.0 / config.camera.cloud_rate)
+    assert lab.get_rgb_image() is not image and lab.get_point_cloud() is not cloud
+    assert lab.get_rgb_stamp().seq > image_stamp.seq
+    assert lab.get_point_cloud_stamp().seq == cloud_stamp.seq + 1
+    assert bot.get_rgb_image() is not bot.get_rgb_image()  # the library: new arrays each call
 
 
 def test_camera_intrinsics_from_the_robot_override_the_config(lab, config):
@@ -192,7 +211,7 @@ def test_ctrl_c_ends_the_mission_stopped(ros, config, tmp_path):
 def test_an_exception_inside_a_tick_leaves_the_base_stopped(ros, config, tmp_path):
     def break_camera_soon(bot):
         bot.scripted.append((ros.get_time() + 1.0,
-                             lambda: bot.fail_on.update(get_rgb_image=RuntimeError("usb"))))
+                             lambda: bot.fail_on.update(rgb_msg=RuntimeError("usb"))))
 
     with pytest.raises(RuntimeError, match="usb"):
         run_on_fake(ros, config, tmp_path, break_camera_soon)

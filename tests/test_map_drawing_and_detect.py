@@ -15,7 +15,7 @@ from franklin_bt.geometry import Pose2D
 from franklin_bt.map_drawing import draw_map
 from franklin_bt.mapping import Landmark, WorldMap
 from franklin_bt.planning import plan
-from tests.conftest import world_from
+from tests.conftest import FIRST_FRAMES, world_from
 
 
 def test_map_picture_shows_obstacles_garage_goal_and_path(config):
@@ -52,7 +52,7 @@ def test_detect_command_reports_json_with_floor_positions(tmp_path, config):
     sim = SimulatedTurtlebot(world_from(
         "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.5, 0, 180]}\n"
         "obstacles:\n  - {position: [0.8, -0.3], colour: green}\n"), config)
-    sim.advance(0.04)
+    sim.advance(FIRST_FRAMES)
     cv2.imwrite(str(tmp_path / "f.png"), sim.get_rgb_image())
     np.save(tmp_path / "c.npy", sim.get_point_cloud())
     out = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "detect",

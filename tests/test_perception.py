@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 from franklin_bt.perception import Perception
-from tests.conftest import NOISELESS, world_from
+from tests.conftest import FIRST_FRAMES, NOISELESS, world_from
 
 # Real lab frames are third-party data, not in the repository: FRANKLIN_REAL_FRAMES names
 # their folder (.ci/run sets it); without it their tests are skipped and say so.
@@ -59,7 +59,7 @@ obstacles:
 def frame_of(config, text, seed=1):
     from franklin_bt.robot.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(text), config, seed=seed)
-    sim.advance(0.04)
+    sim.advance(FIRST_FRAMES)
     return sim, sim.get_rgb_image(), sim.get_point_cloud()
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from franklin_bt.robot.camera_model import CameraModel
 
-from tests.conftest import NOISELESS
+from tests.conftest import FIRST_FRAMES, NOISELESS
 
 FACING_GARAGE = """
 version: 1
@@ -22,7 +22,7 @@ obstacles:
 
 
 def first_frame(sim):
-    sim.advance(0.04)  # the first frame is published at 1/30 s
+    sim.advance(FIRST_FRAMES)
     return sim.current_frame()
 
 
@@ -175,6 +175,7 @@ def camera_cloud_unshifted(frame):
 def test_same_world_and_seed_give_identical_frames_and_poses(make_sim):
     def run(seed):
         sim = make_sim(FACING_GARAGE, seed=seed)
+        sim.advance(FIRST_FRAMES)
         frames = []
         for k in range(15):
             sim.cmd_velocity(0.2, 0.3 * math.sin(k))
@@ -192,7 +193,7 @@ def test_same_world_and_seed_give_identical_frames_and_poses(make_sim):
 
 def test_frame_arrays_are_read_only(make_sim):
     sim = make_sim(FACING_GARAGE)
-    sim.advance(0.1)
+    sim.advance(FIRST_FRAMES)
     with pytest.raises(ValueError):
         sim.get_rgb_image()[0, 0] = 0
     with pytest.raises(ValueError):

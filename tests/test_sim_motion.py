@@ -68,12 +68,19 @@ def test_turning_in_place_does_not_move_the_centre(make_sim):
     assert sim.pose.yaw == pytest.approx(1.5, abs=0.01)
 
 
-def test_odometry_is_none_before_the_first_message(make_sim):
+def test_odometry_is_none_before_the_first_message_which_arrives_after_its_latency(
+        make_sim, config):
     sim = make_sim(OPEN_ARENA)
-    assert sim.get_odometry() is None
-    sim.step()
-    sim.step()
+    robot = config.robot
+    captured = 1.0 / robot.odometry_rate
+    while sim.get_odometry() is None:
+        assert sim.get_odometry_stamp() is None
+        assert sim.time <= captured + robot.odometry_latency + robot.odometry_jitter + 1e-9
+        sim.step()
+    assert sim.time >= captured + robot.odometry_latency - 1e-9
     np.testing.assert_array_equal(sim.get_odometry(), [0.0, 0.0, 0.0])
+    stamp = sim.get_odometry_stamp()
+    assert stamp.seq == 1 and stamp.time == pytest.approx(captured)
 
 
 def test_noiseless_odometry_matches_truth(make_sim):
@@ -101,10 +108,11 @@ def test_odometry_reset_takes_effect_with_the_next_sample(make_sim):
     sim = make_sim(OPEN_ARENA + NOISELESS)
     drive(sim, 0.2, 0.0, 2.0)
     before = sim.get_odometry()
+    asked = sim.time
     sim.reset_odometry()
     np.testing.assert_array_equal(sim.get_odometry(), before)  # asynchronous
-    sim.step()
-    sim.step()
+    while sim.get_odometry_stamp().time <= asked:  # the next sample, once it has arrived
+        sim.step()
     np.testing.assert_allclose(sim.get_odometry(), [0.0, 0.0, 0.0], atol=0.005)
     drive(sim, 0.2, 0.0, 1.0)
     assert sim.get_odometry()[0] > 0.15

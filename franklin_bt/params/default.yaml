@@ -14,6 +14,8 @@ robot:
   max_angular_accel: {min: 0.1, max: 10.0, value: 2.0, unit: rad/s^2, why: "TurtleBot velocity smoother default (task.md)"}
   command_timeout: {min: 0.05, max: 5.0, value: 0.5, unit: s, why: "the Kobuki stops when no velocity command arrives for this long"}
   odometry_rate: {min: 1.0, max: 1000.0, value: 50.0, unit: Hz, why: "Kobuki driver publishes odometry at 50 Hz"}
+  odometry_latency: {min: 0.0, max: 1.0, value: 0.01, unit: s, why: "simulator: a Kobuki odometry message reaches the program about 10 ms after its stamp (serial link and the driver's loop)"}
+  odometry_jitter: {min: 0.0, max: 1.0, value: 0.004, unit: s, why: "simulator: the delay above varies by up to this much, message to message"}
   bumper_arc: {value: 180.0, unit: deg, why: "Kobuki bumpers cover the front half of the disc; contacts behind press nothing"}
   bumper_centre_arc: {value: 60.0, unit: deg, why: "the centre bumper covers +-30 deg around the heading"}
 
@@ -28,7 +30,12 @@ camera:
   fy: {value: 615.0, unit: px, why: "square pixels on the D435: fy equals fx"}
   cx: {value: 320.0, unit: px, why: "image centre"}
   cy: {value: 240.0, unit: px, why: "image centre"}
-  frame_rate: {value: 30.0, unit: Hz, why: "D435 colour and cloud streams"}
+  frame_rate: {min: 1.0, max: 120.0, value: 30.0, unit: Hz, why: "D435 capture rate, and the colour stream's: colour and depth are captured together"}
+  cloud_rate: {min: 1.0, max: 120.0, value: 15.0, unit: Hz, why: "the registered cloud is published for every other capture: the lab laptop's realsense driver cannot register and serialise 307,200 points 30 times a second"}
+  colour_latency: {min: 0.0, max: 1.0, value: 0.035, unit: s, why: "simulator: a D435 colour frame over USB 3 and ROS reaches the program tens of milliseconds after its capture"}
+  colour_jitter: {min: 0.0, max: 1.0, value: 0.01, unit: s, why: "simulator: the colour delay varies by up to this much, frame to frame"}
+  cloud_latency: {min: 0.0, max: 1.0, value: 0.1, unit: s, why: "simulator: registering depth to colour and serialising the cloud puts it about 0.1 s behind its capture"}
+  cloud_jitter: {min: 0.0, max: 1.0, value: 0.02, unit: s, why: "simulator: the cloud delay varies by up to this much, cloud to cloud"}
 
 simulator:
   physics_rate: {value: 100.0, unit: Hz, why: "twice the required 50 Hz, so a 0.7 m/s robot moves 7 mm a step and contacts are resolved finely"}
@@ -86,6 +93,8 @@ generator:
 # Perception (franklin_bt/perception.py). HSV in OpenCV's scale (H 0-179); each colour is
 # one or more [lower, upper] bands.
 perception:
+  latency_compensation: {value: true, unit: bool, why: "place each frame from the pose at its capture time and carry the cloud to the colour frame's capture; off only to measure what latency costs (franklin perf latency)"}
+  carry_fill_gap: {min: 0.0, max: 0.5, value: 0.03, unit: m, why: "a pixel left empty by carrying the cloud, between two neighbours this close in depth, lies on their surface: a 5 cm cylinder's front spans less than 3 cm in depth"}
   yellow: {value: [[22, 120, 85, 35, 255, 255]], unit: hsv, why: "garage paint band of the write-up; holds the real frames' 5-95 % range"}
   violet: {value: [[118, 70, 65, 140, 255, 135]], unit: hsv, why: "pillar paint band of the write-up; real violet sits at V 77-106"}
   red: {value: [[0, 150, 80, 8, 255, 255], [172, 150, 80, 179, 255, 255]], unit: hsv, why: "both ends of the hue circle (the write-up missed H 172-179); S and V lowered to the real cylinder's 5th percentiles"}
@@ -108,6 +117,7 @@ perception:
   border_margin: {value: 2, unit: px, why: "a pillar blob this close to the image's left or right edge is cut by it and is not placed"}
   pillar_half_depth: {value: 0.025, unit: m, why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
   obstacle_radius: {value: 0.0265, unit: m, why: "obstacle cylinder radius (task.md): the visible surface lies this far in front of the axis"}
+  max_surface_spread: {min: 0.01, max: 1.0, value: 0.08, unit: m, why: "the middle 90 % of an obstacle blob's points span at most this across the line of sight: a cylinder's face is 5.3 cm wide, plus 1 cm of depth noise and a pixel of blur on each side; wider is the floor or a wall behind the blob"}
   floor_band: {value: [0.02, 0.40], unit: m, why: "heights of cloud points that belong to an object, not the floor or beyond the garage height"}
 
 # Odometry filter (franklin_bt/estimation.py): state x, y, yaw, speed, turn rate.
@@ -120,6 +130,7 @@ estimation:
   odometry_position: {value: 0.003, unit: m, why: "odometry quantisation and jitter per reading"}
   odometry_yaw: {value: 0.005, unit: rad, why: "gyro-fused heading jitter per reading"}
   reset_jump: {value: 0.25, unit: m, why: "a reading this far from the prediction is an odometry reset, absorbed without moving the estimate"}
+  pose_history: {min: 0.1, max: 10.0, value: 1.0, unit: s, why: "filtered poses kept by time: a frame is placed from the pose at its capture, and the oldest a fresh frame can be is camera_timeout (0.5 s)"}
 
 # Path following and turning (franklin_bt/control.py).
 control:
