@@ -46,9 +46,6 @@ class ContactRecord:
     name: str
 
 
-_CAPTURES_KEPT = 8  # a cloud arrives up to about 4 captures after the colour of its capture
-
-
 @dataclass
 class CameraTopic:
     """What one camera topic hands out now: its newest message's frame and sequence."""
@@ -122,6 +119,7 @@ class SimulatedTurtlebot(Turtlebot):
         oldest = max(t.stream.reach for t in (self.colour_topic, self.cloud_topic))
         self._poses: deque[Pose2D] = deque([self.pose], maxlen=math.ceil(oldest / self.dt) + 2)
         self._captures: dict[int, Frame] = {}  # rendered captures, by capture number
+        self._captures_kept = math.ceil(oldest * cam.frame_rate) + 1  # all a topic may need
         self._bumper_cbs: list[Callable[[BumperEvent], None]] = []
         self._button_cbs: list[Callable[[ButtonEvent], None]] = []
         self._touching: dict[str, int | None] = {}
@@ -286,7 +284,7 @@ class SimulatedTurtlebot(Turtlebot):
         if frame is None:
             frame = self._degraded(self.renderer.render(self.pose_at(t), number, t), now)
             self._captures[number] = frame
-            for old in sorted(self._captures)[:-_CAPTURES_KEPT]:
+            for old in sorted(self._captures)[:-self._captures_kept]:
                 del self._captures[old]
         return frame
 

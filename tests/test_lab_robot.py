@@ -216,3 +216,69 @@ def test_an_exception_inside_a_tick_leaves_the_base_stopped(ros, config, tmp_pat
     with pytest.raises(RuntimeError, match="usb"):
         run_on_fake(ros, config, tmp_path, break_camera_soon)
     assert fake(ros).commands[-1][1:] == (0.0, 0.0)
+
+
+# -- the lab adapter over a simulated robot, with real-shaped messages ----------------
+
+def test_a_whole_mission_through_the_adapter_parks_and_processes_each_frame_once(config):
+    from franklin_bt.behaviours.sensing import Perceive
+    from franklin_bt.robot.lab import LabTurtlebot
+    from franklin_bt.robot.robolab_fake import FakeRobolab
+    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.world import load_world
+
+    from franklin_bt.runner import MissionRunner
+    from franklin_bt.tree_file import load_tree
+    from franklin_bt.tree_paths import resolve_tree
+
+    sim = SimulatedTurtlebot(load_world("worlds/visible_entrance.yaml", config), config)
+    fake = FakeRobolab(config, sim)
+    lab = LabTurtlebot(config, module=fake)
+    tree = load_tree(resolve_tree("park_visible"), config)
+    perceive = next(n for n in tree.root.iterate() if isinstance(n, Perceive))
+    processed: list = []
+    started: list[float] = []
+
+    def press_button_and_count_frames(now: float) -> None:
+        if not started:  # the leaves are set up by the first tick
+            started.append(now)
+            detect = perceive.perception.detect
+            perceive.perception.detect = lambda *a: (processed.append(lab.get_rgb_stamp()),
+                                                     detect(*a))[1]
+        elif len(started) == 1 and now - started[0] >= config.runner.button_delay:
+            started.append(now)
+            sim.press_button(0)
+
+    try:
+        outcome = MissionRunner(tree, lab, config, out=None, time_limit=60.0,
+                                before_tick=press_button_and_count_frames).run()
+    finally:
+        lab.close()
+    sim.advance(0.5)
+    assert outcome.reason == "parked" and sim.is_parked() and not sim.contacts
+    assert fake.instances[0].commands[-1][1:] == (0.0, 0.0)
+    assert len(processed) > 100 and len(set(processed)) == len(processed)  # none twice
+    assert fake.instances[0].conversions == {"rgb": 0, "pc": 0}
+    assert lab.watchdog.trips == 0
+
+
+def test_a_frame_seen_again_is_not_new_and_new_messages_with_old_pixels_are_frozen(
+        lab, ros, config):
+    import py_trees
+
+    from tests.scene_sensing import sensing_tree
+
+    tree, root, _ = sensing_tree(config, lab)
+    perceive = root.children[1]
+    storage = py_trees.blackboard.Blackboard.storage
+    ros.sleep(0.3)
+    tree.tick()
+    first = storage["/detections_time"]
+    assert first == pytest.approx(lab.get_rgb_stamp().time)  # the capture time, not now
+    assert perceive.feedback_message != "camera frozen"
+    tree.tick()  # no new message since: the same frame, neither processed nor frozen
+    assert perceive.feedback_message != "camera frozen"
+    ros.sleep(1.0 / config.camera.frame_rate)
+    tree.tick()  # a new message with the same picture: the scripted camera is frozen
+    assert perceive.feedback_message == "camera frozen"
+    assert storage["/detections_time"] == first

@@ -1,8 +1,9 @@
-"""`franklin perf sim`: the simulator's speed figures, measured on one core."""
+"""`franklin perf sim|skills|lab|latency`: speed and accuracy figures, printed."""
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import statistics
 import time
@@ -33,6 +34,25 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         help="maps also planned by the plain-Python A* (slow)")
     skills.add_argument("--seed", type=int, default=77)
     skills.set_defaults(handler=bench_skills)
+    lab = psub.add_parser("lab", help="missions through the lab adapter and a robolab that "
+                          "behaves like the real one: tick time, cloud conversion, watchdog")
+    lab.add_argument("--tree", default="park_with_obstacles")
+    lab.add_argument("--minutes", type=float, default=5.0,
+                     help="simulated minutes of missions, one after another")
+    lab.add_argument("--seed", type=int, default=21, help="variant-3 worlds of this seed")
+    lab.add_argument("--json", action="store_true", help="the figures as one JSON object")
+    lab.set_defaults(handler=bench_lab)
+    latency = psub.add_parser("latency", help="map error of an obstacle seen while turning, "
+                              "with and without latency compensation")
+    latency.add_argument("--distance", type=float, default=2.0, help="m to the obstacle")
+    latency.add_argument("--turn-rate", type=float, default=1.0, help="rad/s")
+    latency.add_argument("--cloud-latency", type=float, default=0.12, help="s")
+    latency.add_argument("--seconds", type=float, default=14.0,
+                         help="simulated seconds of turning (two turns at 1 rad/s)")
+    latency.add_argument("--start", type=float, default=-40.0,
+                         help="deg from facing the obstacle at the start")
+    latency.add_argument("--json", action="store_true")
+    latency.set_defaults(handler=bench_latency)
 
 
 def one_core() -> None:
@@ -112,3 +132,62 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
           f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
     return 0
 
+
+
+def bench_lab(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.lab_benchmark import LabFigures, conversion_times, lab_missions
+
+    figures = LabFigures()
+    conversion_times(config, figures, repeats=30, robolab_repeats=3)
+    lab_missions(config, args.tree, 60.0 * args.minutes, args.seed, figures)
+    out = figures.as_json()
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    ratio = out["robolab_cloud_convert_ms"] / out["cloud_convert_ms"]
+    print(f"cloud conversion, 480x640:  {out['cloud_convert_ms']:.2f} ms in the adapter "
+          f"(target <= 10); robolab's own {out['robolab_cloud_convert_ms']:.0f} ms "
+          f"({ratio:.0f}x)")
+    print(f"missions:                   {sum(figures.outcomes.values())} in "
+          f"{out['sim_time_s']:.0f} s of ROS time ({_outcomes(figures.outcomes)})")
+    print(f"tick time:                  median {1000 * out['tick_median_s']:.1f} ms, 99th pct "
+          f"{1000 * out['tick_p99_s']:.1f} ms over {out['ticks']} ticks (target <= 60)")
+    slowest = ", ".join(f"{1000 * s:.0f} ms ({leaf.rsplit('/', 1)[-1]})"
+                        for s, leaf in out["slowest_ticks"][:3])
+    print(f"slowest ticks:              {slowest}")
+    print(f"watchdog trips:             {out['watchdog_trips']}  (target 0)")
+    print(f"frames processed twice:     {out['frames_processed_twice']} of "
+          f"{out['frames_processed']}  (target 0)")
+    return 0
+
+
+def _outcomes(outcomes) -> str:
+    return ", ".join(f"{reason} {count}" for reason, count in sorted(outcomes.items()))
+
+
+def bench_latency(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.lab_benchmark import map_error_turning
+
+    cases = {"compensated": (True, False), "uncompensated": (False, False),
+             "uncompensated_paired": (False, True)}
+    results = {name: map_error_turning(config, compensated, distance=args.distance,
+                                       turn_rate=args.turn_rate,
+                                       cloud_latency=args.cloud_latency, seconds=args.seconds,
+                                       start_deg=args.start, paired=paired)
+               for name, (compensated, paired) in cases.items()}
+    if args.json:
+        print(json.dumps({name: {"views": r.views, "placed": r.placed,
+                                 "landmarks": r.landmarks,
+                                 "error_m": None if r.error_m is None else round(r.error_m, 4)}
+                          for name, r in results.items()}))
+        return 0
+    print(f"obstacle {args.distance:g} m away, turning at {args.turn_rate:g} rad/s, cloud "
+          f"{args.cloud_latency:g} s late (target <= 3 cm with compensation):")
+    labels = {"compensated": "with compensation",
+              "uncompensated": "without",
+              "uncompensated_paired": "without, colour as late as the cloud"}
+    for name, r in results.items():
+        error = "not in the map" if r.error_m is None else f"{100 * r.error_m:.1f} cm"
+        print(f"  {labels[name]:38s} map error {error}; placed in {r.placed} of {r.views} "
+              f"views, {r.landmarks} red landmark(s)")
+    return 0

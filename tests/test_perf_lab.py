@@ -1,0 +1,34 @@
+"""`franklin perf lab` and `perf latency` as a user calls them: the figures they promise."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+
+def franklin(*args):
+    return subprocess.run([sys.executable, "-m", "franklin_bt.cli", *args],
+                          capture_output=True, text=True)
+
+
+def test_perf_lab_json_has_the_timing_figures_of_whole_missions():
+    result = franklin("perf", "lab", "--json", "--minutes", "0.1")
+    assert result.returncode == 0, result.stderr
+    figures = json.loads(result.stdout)
+    for key in ("tick_p99_s", "cloud_convert_ms", "watchdog_trips", "frames_processed_twice"):
+        assert key in figures
+    assert figures["ticks"] > 100 and figures["sim_time_s"] >= 6.0
+    assert figures["frames_processed"] > 50
+    # The library's own per-point conversion, timed in the same process, is the slow one.
+    assert figures["robolab_cloud_convert_ms"] > 5 * figures["cloud_convert_ms"]
+    assert sum(figures["outcomes"].values()) >= 1
+
+
+def test_perf_latency_json_reports_the_map_error_with_and_without_compensation():
+    result = franklin("perf", "latency", "--json", "--seconds", "7")
+    assert result.returncode == 0, result.stderr
+    figures = json.loads(result.stdout)
+    assert set(figures) == {"compensated", "uncompensated", "uncompensated_paired"}
+    assert figures["compensated"]["error_m"] <= 0.03
+    assert figures["uncompensated_paired"]["error_m"] > 0.15
