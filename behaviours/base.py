@@ -6,11 +6,11 @@ from __future__ import annotations
 from typing import Any
 
 import py_trees
-from py_trees.common import Access, Status
+from py_trees.common import Status
 
-from franklin_bt.blackboard import KEYS
-from franklin_bt.config import Config
-from franklin_bt.registry import Param
+from franklin_bt.bt.blackboard import declare, read_or
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.core.config import Config
 
 
 class FranklinBehaviour(py_trees.behaviour.Behaviour):
@@ -31,16 +31,9 @@ class FranklinBehaviour(py_trees.behaviour.Behaviour):
         super().__init__(name=name)
         self.params = dict(params or {})
         self.bb = self.attach_blackboard_client(name=name)
-        remap = remap or {}
-        for key in self.READS:
-            self.bb.register_key(key=key, access=Access.READ, remap_to=remap.get(key))
-        for key in self.WRITES:
-            self.bb.register_key(key=key, access=Access.WRITE, remap_to=remap.get(key))
-        if "failure_reason" not in self.WRITES:  # every leaf may say why it failed
-            self.bb.register_key(key="failure_reason", access=Access.WRITE,
-                                 remap_to=remap.get("failure_reason"))
-        for key in (*self.READS, *self.WRITES):
-            assert key in KEYS, f"{type(self).__name__} uses undeclared key {key}"
+        writes = self.WRITES if "failure_reason" in self.WRITES else \
+            (*self.WRITES, "failure_reason")  # every leaf may say why it failed
+        declare(self.bb, type(self).__name__, self.READS, writes, remap)
         self.robot = None
         self.clock = None
         self.config: Config | None = None
@@ -65,14 +58,6 @@ class FranklinBehaviour(py_trees.behaviour.Behaviour):
     def terminate(self, new_status: Status) -> None:
         if "cmd_vel" in self.WRITES:
             self.bb.cmd_vel = (0.0, 0.0)
-
-
-def read_or(bb, key: str, default: Any = None) -> Any:
-    """A key's value, or `default` while nobody has written it yet."""
-    try:
-        return getattr(bb, key)
-    except KeyError:
-        return default
 
 
 def gate_known(bb) -> bool:

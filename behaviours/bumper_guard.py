@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import py_trees
-from franklin_bt.behaviours.base import read_or
-from py_trees.common import Access, Status
+from py_trees.common import Status
 
-from franklin_bt.registry import Param, register
+from franklin_bt.behaviours.base import read_or
+from franklin_bt.bt.blackboard import declare
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.bt.registry import register
 
 
 @register
@@ -19,23 +21,20 @@ class BumperGuard(py_trees.decorators.Decorator):
     PARAMS = (Param("recovery", str, "name", "what to do on contact", default="none",
                     choices=("none", "back_off")),
               Param("retries", int, "count", "recoveries before failing",
-                    default="config:behaviours.bumper_retries", minimum=0, maximum=10),
+                    default="config:behaviours.bumper_retries"),
               Param("back_off_distance", float, "m", "how far to back up",
-                    default="config:behaviours.back_off_distance", minimum=0.0, maximum=0.5),
+                    default="config:behaviours.bumper_back_off_distance"),
               Param("back_off_speed", float, "m/s", "how fast to back up",
-                    default="config:behaviours.back_off_speed", minimum=0.01, maximum=0.3))
+                    default="config:behaviours.reverse_speed"))
     READS = ("bumper", "pose", "map")
     WRITES = ("cmd_vel", "failure_reason")
 
     def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
-                 params: dict | None = None) -> None:
+                 params: dict | None = None, remap: dict[str, str] | None = None) -> None:
         super().__init__(name=name, child=child)
         self.params = dict(params or {})
         self.bb = self.attach_blackboard_client(name=name)
-        for key in self.READS:
-            self.bb.register_key(key=key, access=Access.READ)
-        self.bb.register_key(key="cmd_vel", access=Access.WRITE)
-        self.bb.register_key(key="failure_reason", access=Access.WRITE)
+        declare(self.bb, type(self).__name__, self.READS, self.WRITES, remap)
         self.robot = None
         self.clock = None
         self.recoveries = 0

@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import math
 
-from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
 from py_trees.common import Status
 
-from franklin_bt.garage_model import default_shape
-from franklin_bt.registry import Param, register
+from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.bt.registry import register
+from franklin_bt.core.garage_model import default_shape
 
 
 class Condition(FranklinBehaviour):
@@ -59,7 +60,7 @@ class CloseToGarage(Condition):
     """The robot's centre is within `distance` of the estimated garage footprint."""
 
     PARAMS = (Param("distance", float, "m", "how close counts",
-                    default="config:behaviours.close_to_garage", minimum=0.0, maximum=5.0),)
+                    default="config:behaviours.close_to_garage"),)
     READS = ("pose", "garage")
 
     def check(self) -> bool:
@@ -76,7 +77,7 @@ class AtGoal(Condition):
     """The robot is within `tolerance` of the goal."""
 
     PARAMS = (Param("tolerance", float, "m", "how close counts",
-                    default="config:behaviours.goal_tolerance", minimum=0.0, maximum=2.0),)
+                    default="config:behaviours.arrival_tolerance"),)
     READS = ("pose", "goal")
 
     def check(self) -> bool:

@@ -4,12 +4,12 @@ nothing drives blind."""
 from __future__ import annotations
 
 import py_trees
-from franklin_bt.behaviours.base import read_or
-from franklin_bt.robot.camera_model import CameraModel
-from py_trees.common import Access
 
-from franklin_bt.danger_zone import DangerZone
-from franklin_bt.registry import register
+from franklin_bt.behaviours.base import read_or
+from franklin_bt.bt.blackboard import declare
+from franklin_bt.bt.registry import register
+from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.skills.danger_zone import DangerZone
 
 
 @register
@@ -19,23 +19,22 @@ class EmergencyStop(py_trees.decorators.Decorator):
     of the believed garage aside once the gate has placed it (parking drives toward them;
     a walls-only estimate may be off by more than the clearance kept). If so, the
     forward command is cancelled (turning in place stays allowed: a disc sweeps nothing new
-    turning), and the spot goes into the map as a hazard, so the child's next plan goes
-    round it. The cloud's points are carried from where the robot stood at its capture to
-    where it stands now (the pose history). With no fresh frame or cloud for
-    `safety.camera_timeout` the robot holds still. The child's status passes through:
-    the guard only vetoes motion."""
+    turning), and the spot goes on the `hazards` key, which Perceive puts in the map before
+    the child's next plan, so that it goes round it. The cloud's points are carried from
+    where the robot stood at its capture to where it stands now (the pose history). With
+    no fresh frame or cloud for `safety.camera_timeout` the robot holds still. The child's
+    status passes through: the guard only vetoes motion."""
 
     KIND = "decorator"
     PARAMS = ()
     READS = ("pose", "velocity", "detections_time", "map", "garage", "pose_history")
+    WRITES = ("cmd_vel", "hazards")
 
     def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
-                 params: dict | None = None) -> None:
+                 params: dict | None = None, remap: dict[str, str] | None = None) -> None:
         super().__init__(name=name, child=child)
         self.bb = self.attach_blackboard_client(name=name)
-        for key in self.READS:
-            self.bb.register_key(key=key, access=Access.READ)
-        self.bb.register_key(key="cmd_vel", access=Access.WRITE)
+        declare(self.bb, type(self).__name__, self.READS, self.WRITES, remap)
         self.stops = 0
         self.blind_ticks = 0
 
@@ -47,6 +46,7 @@ class EmergencyStop(py_trees.decorators.Decorator):
         self.compensate = bool(config.perception.latency_compensation)
         camera = CameraModel.from_config(config, self.robot.get_rgb_K())
         self.zone = DangerZone(config, camera)
+        self.bb.hazards = ()
 
     def update(self):
         linear, angular = read_or(self.bb, "cmd_vel", (0.0, 0.0))
@@ -82,6 +82,6 @@ class EmergencyStop(py_trees.decorators.Decorator):
             self.bb.cmd_vel = (0.0, angular)
             self.stops += 1
             self.feedback_message = f"something {danger.gap:.2f} m ahead: stopped"
-            if pose is not None and world_map is not None:
-                world_map.add_hazard(*pose.transform(danger.x, danger.y))
+            if pose is not None:
+                self.bb.hazards = (*self.bb.hazards, pose.transform(danger.x, danger.y))
         return self.decorated.status

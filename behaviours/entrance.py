@@ -5,16 +5,17 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
-from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
 from py_trees.common import Status
 
-from franklin_bt.control import PathFollower
-from franklin_bt.garage_estimation import GarageEstimate
-from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import Pose2D, half_view_angle, wrap_angle
-from franklin_bt.goals import park_path
-from franklin_bt.registry import Param, register
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.bt.registry import register
+from franklin_bt.core.garage_model import default_shape
+from franklin_bt.core.geometry import Pose2D, half_view_angle, wrap_angle
+from franklin_bt.skills.control import PathFollower
+from franklin_bt.skills.garage_estimation import GarageEstimate
+from franklin_bt.skills.goals import park_path
 
 
 @register
@@ -27,12 +28,12 @@ class VerifyEntrance(TurnAndLook):
     at in turn, and each must show within `tolerance` of where the estimate puts it."""
 
     PARAMS = (Param("step", float, "deg", "turn when no pillar is in view",
-                    default="config:behaviours.verify_turn", minimum=5.0, maximum=90.0),
+                    default="config:behaviours.verify_turn_angle"),
               Param("max_turns", int, "count", "turns before giving up",
-                    default="config:behaviours.verify_turns", minimum=1, maximum=30),
+                    default="config:behaviours.verify_turn_limit"),
               Param("tolerance", float, "m", "a pillar seen farther than this from where "
                     "the garage estimate puts it fails the check",
-                    default="config:behaviours.verify_tolerance", minimum=0.01, maximum=1.0),
+                    default="config:behaviours.verify_tolerance"),
               SETTLE)
     READS = ("pose", "garage", "detections", "detections_time", "map")
 

@@ -5,11 +5,12 @@ from __future__ import annotations
 import math
 from typing import ClassVar
 
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
 from py_trees.common import Status
 
-from franklin_bt.control import TurnInPlace
-from franklin_bt.registry import Param, register
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.bt.registry import register
+from franklin_bt.skills.control import TurnInPlace
 
 
 @register
@@ -37,9 +38,8 @@ class BackUp(FranklinBehaviour):
     Nothing behind the robot is seen, so the distance is short and the speed slow."""
 
     PARAMS = (Param("distance", float, "m", "how far to reverse",
-                    default="config:behaviours.back_up_distance", minimum=0.0, maximum=0.5),
-              Param("speed", float, "m/s", "how fast", default="config:behaviours.back_off_speed",
-                    minimum=0.01, maximum=0.3))
+                    default="config:behaviours.back_up_distance"),
+              Param("speed", float, "m/s", "how fast", default="config:behaviours.reverse_speed"))
     READS = ("pose", "map")
     WRITES = ("cmd_vel",)
 
@@ -66,7 +66,7 @@ class Stop(FranklinBehaviour):
     """Command zero velocity until the filtered speed says the robot is at rest."""
 
     PARAMS = (Param("speed", float, "m/s", "below this the robot counts as stopped",
-                    default="config:behaviours.stopped_speed", minimum=0.0),)
+                    default="config:behaviours.stopped_speed"),)
     READS = ("velocity",)
     WRITES = ("cmd_vel",)
 

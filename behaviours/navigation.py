@@ -5,20 +5,22 @@ from __future__ import annotations
 
 import math
 
-from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
-from franklin_bt.behaviours.helpers import Navigator, StepTurner, garage_clearance
-from franklin_bt.behaviours.turn_and_look import SETTLE
 from py_trees.common import Status
 
-from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import wrap_angle
-from franklin_bt.goals import approach_goal, way_in
-from franklin_bt.registry import Param, register
+from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
+from franklin_bt.behaviours.turn_and_look import SETTLE
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.bt.registry import register
+from franklin_bt.core.garage_model import default_shape
+from franklin_bt.core.geometry import wrap_angle
+from franklin_bt.skills.goals import approach_goal, way_in
+from franklin_bt.skills.navigator import Navigator, NavStatus, garage_clearance
+from franklin_bt.skills.step_turner import StepTurner
 
 TOLERANCE = Param("tolerance", float, "m", "success this close to the goal",
-                  default="config:behaviours.goal_tolerance", minimum=0.005, maximum=1.0)
+                  default="config:behaviours.arrival_tolerance")
 REPLAN = Param("replan_period", float, "s", "replan at least this often",
-               default="config:behaviours.replan_period", minimum=0.1, maximum=30.0)
+               default="config:behaviours.replan_period")
 LOOK = Param("look", bool, "", "turn to look at ground beside the path the camera has not "
              "seen before driving over it", default="config:behaviours.look_before_driving")
 
@@ -53,13 +55,25 @@ class SetApproachGoal(FranklinBehaviour):
         return Status.SUCCESS
 
 
+class _Navigating(FranklinBehaviour):
+    """A leaf that drives with the navigator: it shows the path it follows, and hands the
+    poses of finished looks to the map's owner (`looks`)."""
+
+    nav: Navigator
+
+    def report(self, status: NavStatus) -> None:
+        self.bb.path = self.nav.path
+        if status.looked_from is not None:
+            self.bb.looks = (*read_or(self.bb, "looks", ()), status.looked_from)
+
+
 @register
-class GoToGoal(FranklinBehaviour):
+class GoToGoal(_Navigating):
     """Plan with A* over the map and follow the path; replan when the map changes."""
 
     PARAMS = (TOLERANCE, REPLAN, LOOK)
     READS = ("pose", "map", "garage", "goal")
-    WRITES = ("cmd_vel", "path", "failure_reason")
+    WRITES = ("cmd_vel", "path", "looks", "failure_reason")
 
     def initialise(self) -> None:
         self.nav = Navigator(self.config, self.params["tolerance"],
@@ -70,7 +84,7 @@ class GoToGoal(FranklinBehaviour):
 
     def update(self) -> Status:
         status = self.nav.step(self.bb.pose, self.now(), self.bb.map, read_or(self.bb, "garage"))
-        self.bb.path = self.nav.path
+        self.report(status)
         if status.failure:
             return self.fail(status.failure)
         self.drive(status.command.linear, status.command.angular)
@@ -78,17 +92,17 @@ class GoToGoal(FranklinBehaviour):
 
 
 @register
-class DriveAroundGarage(FranklinBehaviour):
+class DriveAroundGarage(_Navigating):
     """Circle the garage in steps, facing it after each, until both pillars have shown the
     gate; goes the short way round toward where the entrance is believed to be."""
 
     PARAMS = (Param("radius", float, "m", "distance kept from the garage centre",
-                    default="config:behaviours.circle_radius", minimum=0.4, maximum=3.0),
+                    default="config:behaviours.circle_radius"),
               Param("step", float, "deg", "angle advanced around the garage per look",
-                    default="config:behaviours.circle_step", minimum=5.0, maximum=120.0),
+                    default="config:behaviours.circle_step"),
               TOLERANCE, REPLAN, LOOK, SETTLE)
     READS = ("pose", "map", "garage", "detections", "detections_time")
-    WRITES = ("cmd_vel", "path", "failure_reason")
+    WRITES = ("cmd_vel", "path", "looks", "failure_reason")
 
     def initialise(self) -> None:
         self.nav = None
@@ -114,7 +128,7 @@ class DriveAroundGarage(FranklinBehaviour):
                 return self.fail("went all the way round without seeing the entrance")
             self._next_leg(pose, garage)
         status = self.nav.step(pose, self.now(), self.bb.map, garage)
-        self.bb.path = self.nav.path
+        self.report(status)
         if status.failure:
             return self.fail(status.failure)
         self.drive(status.command.linear, status.command.angular)

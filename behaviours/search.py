@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import math
 
-from franklin_bt.behaviours.base import gate_known, read_or
-from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
 from py_trees.common import Status
 
-from franklin_bt.registry import Param, register
+from franklin_bt.behaviours.base import gate_known, read_or
+from franklin_bt.behaviours.turn_and_look import SETTLE, TurnAndLook
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.bt.registry import register
 
 
 @register
@@ -17,9 +18,9 @@ class SearchRotate(TurnAndLook):
     """Turn in steps until the garage is seen (write-up: 20 deg)."""
 
     PARAMS = (Param("step", float, "deg", "turn between looks",
-                    default="config:behaviours.search_step", minimum=1.0, maximum=90.0),
+                    default="config:behaviours.search_step"),
               Param("max_steps", int, "count", "turns before giving up",
-                    default="config:behaviours.search_max_steps", minimum=1, maximum=100),
+                    default="config:behaviours.search_max_steps"),
               SETTLE)
 
     def after_look(self) -> Status:
@@ -36,10 +37,9 @@ class TurnToMostYellow(TurnAndLook):
     each look turns by the bearing of the yellow centroid, until within tolerance."""
 
     PARAMS = (Param("tolerance", float, "deg", "centred when the yellow is this close to "
-                    "the image centre", default="config:behaviours.yellow_tolerance",
-                    minimum=0.5, maximum=20.0),
+                    "the image centre", default="config:behaviours.yellow_tolerance"),
               Param("max_looks", int, "count", "looks before giving up",
-                    default="config:behaviours.yellow_looks", minimum=1, maximum=20),
+                    default="config:behaviours.yellow_looks"),
               SETTLE)
 
     READS = (*TurnAndLook.READS, "garage_heading")
@@ -74,9 +74,9 @@ class LookForSecondPillar(TurnAndLook):
     5 deg, twice each way); succeeds once both pillars have shown the gate."""
 
     PARAMS = (Param("step", float, "deg", "turn between looks",
-                    default="config:behaviours.wiggle_step", minimum=1.0, maximum=30.0),
+                    default="config:behaviours.wiggle_step"),
               Param("count", int, "count", "turns each way",
-                    default="config:behaviours.wiggle_count", minimum=1, maximum=10),
+                    default="config:behaviours.wiggle_count"),
               SETTLE)
 
     def initialise(self) -> None:
@@ -102,7 +102,7 @@ class LookAround(TurnAndLook):
     refreshed all round before the task is tried again."""
 
     PARAMS = (Param("step", float, "deg", "turn between looks",
-                    default="config:behaviours.look_around_step", minimum=10.0, maximum=180.0),
+                    default="config:behaviours.look_around_step"),
               SETTLE)
 
     def after_look(self) -> Status:

@@ -6,18 +6,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
-from franklin_bt.robot.camera_model import CameraModel
-from franklin_bt.robot.interface import Stamp
 from py_trees.common import Status
 
-from franklin_bt.cloud_alignment import carried_to
-from franklin_bt.estimation import OdometryFilter
-from franklin_bt.garage_estimation import GarageEstimator
-from franklin_bt.mapping import WorldMap
-from franklin_bt.perception import Detections, Perception
-from franklin_bt.pose_history import PoseHistory
-from franklin_bt.registry import register
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.bt.registry import register
+from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.robot.interface import Stamp
+from franklin_bt.skills.cloud_alignment import carried_to
+from franklin_bt.skills.estimation import OdometryFilter
+from franklin_bt.skills.garage_estimation import GarageEstimator
+from franklin_bt.skills.mapping import WorldMap
+from franklin_bt.skills.perception import Detections, Perception
+from franklin_bt.skills.pose_history import PoseHistory
 
 
 @register
@@ -52,10 +52,11 @@ class Localise(FranklinBehaviour):
 class Perceive(FranklinBehaviour):
     """The newest camera frame into detections, the obstacle map and the garage estimate;
     each frame is processed once (by its stamp). What it shows is placed from the pose at
-    its capture, with the cloud carried to that moment (`cloud_alignment`). Succeeds
-    every tick once a frame has arrived."""
+    its capture, with the cloud carried to that moment (`cloud_alignment`). Owns the map:
+    the hazards and looks other leaves report go into it first. Succeeds every tick once
+    a frame has arrived."""
 
-    READS = ("pose", "pose_history")
+    READS = ("pose", "pose_history", "hazards", "looks")
     WRITES = ("detections", "detections_time", "map", "garage", "garage_heading")
 
     def setup(self, **kwargs) -> None:
@@ -76,6 +77,7 @@ class Perceive(FranklinBehaviour):
         self._last_sample = None
 
     def update(self) -> Status:
+        self.map.take_reports(read_or(self.bb, "hazards", ()), read_or(self.bb, "looks", ()))
         image, stamp = self.robot.get_rgb_image(), self.robot.get_rgb_stamp()
         pose = read_or(self.bb, "pose")
         if image is None or pose is None:
@@ -104,7 +106,6 @@ class Perceive(FranklinBehaviour):
                                                                 cam.fx)
         self.bb.detections = detections
         self.bb.detections_time = captured
-        self.bb.map = self.map
         return Status.SUCCESS
 
     def _is_new(self, image: np.ndarray, stamp: Stamp | None) -> bool:

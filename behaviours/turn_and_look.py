@@ -5,14 +5,14 @@ from __future__ import annotations
 
 import math
 
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
-from franklin_bt.behaviours.helpers import StepTurner
 from py_trees.common import Status
 
-from franklin_bt.registry import Param
+from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.bt.node_spec import Param
+from franklin_bt.skills.step_turner import StepTurner
 
 SETTLE = Param("settle", float, "s", "wait after each turn for a frame taken at rest",
-               default="config:behaviours.settle_time", minimum=0.0, maximum=5.0)
+               default="config:behaviours.settle_time")
 
 
 class TurnAndLook(FranklinBehaviour):

@@ -24,6 +24,9 @@ from types import ModuleType
 from typing import Any
 
 import numpy as np
+
+from franklin_bt.core.config import Config
+from franklin_bt.core.errors import InputError
 from franklin_bt.robot.interface import (
     PRESSED,
     BumperEvent,
@@ -34,9 +37,6 @@ from franklin_bt.robot.interface import (
 )
 from franklin_bt.robot.ros_messages import cloud_array, image_array, stamp_of
 from franklin_bt.robot.watchdog import Watchdog
-
-from franklin_bt.config import Config
-from franklin_bt.errors import InputError
 
 MODULE = "robolab_turtlebot"
 _ABSENT = object()  # a library without the message attribute

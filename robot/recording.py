@@ -26,10 +26,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Stamp, Turtlebot
 
-from franklin_bt.config import Config
-from franklin_bt.errors import InputError
+from franklin_bt.core.config import Config
+from franklin_bt.core.errors import InputError
+from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Stamp, Turtlebot
 
 FORMAT = "franklin-recording"
 VERSION = 1

@@ -21,12 +21,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from franklin_bt.core.config import Config, load_config
+from franklin_bt.core.errors import InputError
+from franklin_bt.core.input_files import read_bounded, read_npy
 from franklin_bt.robot.interface import BumperEvent, ButtonEvent, Clock, Stamp, Turtlebot
 from franklin_bt.robot.recording import FORMAT, VERSION, decode_cloud
-
-from franklin_bt.config import Config, load_config
-from franklin_bt.errors import InputError
-from franklin_bt.input_files import read_bounded, read_npy
 
 _EPS = 1e-6  # s: a reading stamped at a tick's time belongs to that tick
 

@@ -15,6 +15,7 @@ import struct
 from dataclasses import dataclass, field
 
 import numpy as np
+
 from franklin_bt.robot.interface import Stamp
 
 FLOAT32, FLOAT64 = 7, 8  # sensor_msgs/PointField datatypes

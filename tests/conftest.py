@@ -5,10 +5,10 @@ from __future__ import annotations
 import textwrap
 
 import pytest
-from franklin_bt.robot.simulated import SimulatedTurtlebot
-from franklin_bt.robot.world import World, parse_world_text
 
-from franklin_bt.config import load_config
+from franklin_bt.core.config import load_config
+from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+from franklin_bt.robot.sim.world import World, parse_world_text
 
 
 @pytest.fixture(scope="session")

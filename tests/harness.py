@@ -14,10 +14,10 @@ import numpy as np
 import py_trees
 from py_trees.common import Access, Status
 
-from franklin_bt import blackboard
-from franklin_bt.garage_estimation import GarageEstimate
-from franklin_bt.geometry import Pose2D, wrap_angle
-from franklin_bt.perception import Blob, Detections, Placed
+from franklin_bt.bt import blackboard
+from franklin_bt.core.geometry import Pose2D, wrap_angle
+from franklin_bt.skills.garage_estimation import GarageEstimate
+from franklin_bt.skills.perception import Blob, Detections, Placed
 
 
 class ScriptedClock:
@@ -97,6 +97,7 @@ class Harness:
         for _ in range(count):
             self.writer.cmd_vel = (0.0, 0.0)
             self.tree.tick()
+            self._hand_reports_to_the_map()
             linear, angular = self.writer.cmd_vel
             self.writer.velocity = (linear, angular)
             p = self.writer.pose
@@ -113,6 +114,13 @@ class Harness:
                     self.writer.garage = self.gate
             self.statuses.append(self.behaviour.status)
         return self.behaviour.status
+
+    def _hand_reports_to_the_map(self) -> None:
+        """As Perceive does: hazards and looks other leaves reported go into the map."""
+        storage = py_trees.blackboard.Blackboard.storage
+        world_map = storage.get("/map")
+        if world_map is not None:
+            world_map.take_reports(storage.get("/hazards") or (), storage.get("/looks") or ())
 
     def _look_with_the_camera(self) -> None:
         """As Perceive does with each frame: the map's viewed area grows by the view."""
@@ -151,9 +159,9 @@ def pillars_in_view(pose: Pose2D, world_points: list[tuple[float, float]],
 
 def node(name: str, params: dict | None = None):
     """A behaviour by its registered name, with its parameter defaults from the config."""
-    from franklin_bt.config import load_config
-    from franklin_bt.registry import lookup
-    from franklin_bt.tree_file import parameter_default
+    from franklin_bt.bt.registry import lookup
+    from franklin_bt.bt.tree_file import parameter_default
+    from franklin_bt.core.config import load_config
 
     spec = lookup(name)
     config = load_config()
@@ -164,7 +172,7 @@ def node(name: str, params: dict | None = None):
 
 def with_map(h: Harness, obstacles=()):
     """A WorldMap on the harness's blackboard holding the given (colour, x, y)."""
-    from franklin_bt.mapping import Landmark, WorldMap
+    from franklin_bt.skills.mapping import Landmark, WorldMap
 
     m = WorldMap(h.config)
     m.obstacles = [Landmark(c, x, y) for c, x, y in obstacles]

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from franklin_bt.geometry import Pose2D
+from franklin_bt.core.geometry import Pose2D
 from tests.harness import pillars_in_view, seen
 
 GARAGE_AT = (2.0, -1.0)  # world point the garage is at

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import py_trees
-from franklin_bt.behaviours.sensing import Localise, Perceive
 
-from franklin_bt import blackboard
+from franklin_bt.behaviours.sensing import Localise, Perceive
+from franklin_bt.bt import blackboard
 
 WORLD = """
 version: 1

@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from franklin_bt.cli import main
-from franklin_bt.commands.bench import markdown_table
+from franklin_bt.cli.bench import markdown_table
 
 SUMMARY_KEYS = {"count", "parked", "success_rate", "contacts", "obstacle_contacts",
                 "median_sim_time_s", "p90_abs_lateral_m", "p90_abs_yaw_deg", "wall_time_s"}
 
 
+@pytest.mark.slow
 def test_bench_runs_worlds_in_parallel_and_writes_json_and_plots(tmp_path, capsys):
     out = tmp_path / "b.json"
     code = main(["bench", "park_visible", "--worlds", "worlds/visible_entrance.yaml",
@@ -40,6 +43,7 @@ def test_bench_runs_worlds_in_parallel_and_writes_json_and_plots(tmp_path, capsy
     assert "worlds/visible_entrance.yaml: failed (time limit) -> parked (parked)" in text
 
 
+@pytest.mark.slow
 def test_failures_are_plotted_with_their_trajectory(tmp_path, capsys):
     cfg = tmp_path / "short.yaml"
     cfg.write_text("runner: {time_limit: 4.0}\n")
@@ -70,7 +74,7 @@ def test_readme_table_is_written_between_its_markers(tmp_path):
 
 
 def test_the_hosts_share_of_the_cpu_comes_from_proc_stat(tmp_path, monkeypatch):
-    from franklin_bt import host_cpu
+    from franklin_bt.bench import host_cpu
 
     stat = tmp_path / "stat"
     monkeypatch.setattr(host_cpu, "PROC_STAT", stat)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from franklin_bt.geometry import Pose2D
+from franklin_bt.core.geometry import Pose2D
 from tests.harness import Harness, node, with_map
 
 

@@ -3,10 +3,10 @@ reason `bumper`, or backs off and retries when configured to."""
 
 from __future__ import annotations
 
-from franklin_bt.behaviours.bumper_guard import BumperGuard
 from py_trees.common import Status
 
-from franklin_bt.geometry import Pose2D
+from franklin_bt.behaviours.bumper_guard import BumperGuard
+from franklin_bt.core.geometry import Pose2D
 from tests.harness import Harness, node
 
 

@@ -7,8 +7,8 @@ import math
 
 from py_trees.common import Status
 
-from franklin_bt.garage_estimation import GarageEstimate
-from franklin_bt.geometry import Pose2D
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.garage_estimation import GarageEstimate
 from tests.harness import check
 
 GATE = GarageEstimate(Pose2D(2.0, 0.0, math.pi), 0.02, 0.05, "pillars", gate_views=1)

@@ -8,7 +8,7 @@ import math
 import numpy as np
 from py_trees.common import Status
 
-from franklin_bt.mapping import Landmark
+from franklin_bt.skills.mapping import Landmark
 from tests.harness import Harness, node, with_map
 
 
@@ -24,7 +24,7 @@ def test_go_to_goal_drives_around_remembered_obstacles(config):
         if status != Status.RUNNING:
             break
     assert status == Status.SUCCESS
-    assert math.hypot(h.pose.x - 2.0, h.pose.y) <= config.behaviours.goal_tolerance
+    assert math.hypot(h.pose.x - 2.0, h.pose.y) <= config.behaviours.arrival_tolerance
     assert closest >= config.robot.radius + 0.0265  # never touched it
     assert h.command == (0.0, 0.0)
 
@@ -85,9 +85,9 @@ def test_go_to_goal_fails_with_no_path(config):
 def test_an_uncertain_garage_is_passed_farther_off(config):
     """Past a garage known from its walls alone (spread 7.5 cm) the path keeps that much
     more clearance than past one the gate has placed (1 cm)."""
-    from franklin_bt.garage_estimation import GarageEstimate
-    from franklin_bt.garage_model import default_shape
-    from franklin_bt.geometry import Pose2D
+    from franklin_bt.core.garage_model import default_shape
+    from franklin_bt.core.geometry import Pose2D
+    from franklin_bt.skills.garage_estimation import GarageEstimate
 
     garage = Pose2D(1.2, 0.45, 0.0)
     footprint = default_shape().footprint(garage)

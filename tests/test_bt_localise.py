@@ -10,7 +10,7 @@ from tests.scene_sensing import WORLD, sensing_tree
 
 
 def test_localise_waits_for_odometry_then_publishes_the_filtered_pose(config):
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(WORLD), config)
     tree, root, reader = sensing_tree(config, sim)
     tree.tick()

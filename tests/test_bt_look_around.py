@@ -7,7 +7,7 @@ import math
 
 from py_trees.common import Status
 
-from franklin_bt.geometry import Pose2D, wrap_angle
+from franklin_bt.core.geometry import Pose2D, wrap_angle
 from tests.harness import Harness, node, seen
 
 

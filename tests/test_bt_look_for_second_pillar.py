@@ -6,8 +6,8 @@ import math
 
 from py_trees.common import Status
 
-from franklin_bt.garage_estimation import GarageEstimate
-from franklin_bt.geometry import Pose2D
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.garage_estimation import GarageEstimate
 from tests.harness import Harness, node, seen
 from tests.scene_garage_ahead import garage_view
 

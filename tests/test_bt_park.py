@@ -7,9 +7,9 @@ import math
 
 from py_trees.common import Status
 
-from franklin_bt.garage_estimation import GarageEstimate
-from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import Pose2D
+from franklin_bt.core.garage_model import default_shape
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.garage_estimation import GarageEstimate
 from tests.harness import Harness, node
 
 GARAGE = Pose2D(1.5, 0.3, math.radians(170))

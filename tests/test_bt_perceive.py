@@ -10,15 +10,15 @@ from tests.scene_sensing import WORLD, sensing_tree
 
 
 def test_perceive_fills_map_and_garage_from_the_camera(config):
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(WORLD), config)
     tree, _, reader = sensing_tree(config, sim)
     for _ in range(5):
         sim.clock.sleep(0.1)
         tree.tick()
     assert reader.detections.garage_seen
-    assert [(lm.colour, round(lm.x, 1), round(lm.y, 1)) for lm in reader.map.obstacles] == \
-        [("red", 0.9, -0.3)] or abs(reader.map.obstacles[0].y + 0.35) < 0.03
+    (red,) = reader.map.obstacles  # the one cylinder, and nothing else
+    assert red.colour == "red" and math.hypot(red.x - 0.9, red.y + 0.35) < 0.03
     g = reader.garage
     assert g.gate_known
     assert math.hypot(g.pose.x - 1.6, g.pose.y - 0.1) < 0.03
@@ -30,7 +30,8 @@ def test_a_frame_read_again_as_a_new_array_is_not_new_and_not_frozen(config):
     """As robolab hands out a fresh array on every call: the stamp says it is the frame
     already processed, so it is neither processed again nor taken for a frozen camera."""
     import py_trees
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
+
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 
     class CopyingRobot(SimulatedTurtlebot):
         def get_rgb_image(self):

@@ -6,7 +6,7 @@ from __future__ import annotations
 import py_trees
 from py_trees.common import Status
 
-from franklin_bt.tree_nodes import RecoveryNode
+from franklin_bt.bt.tree_nodes import RecoveryNode
 
 
 class Scripted(py_trees.behaviour.Behaviour):

@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import cv2
+import pytest
 
 from franklin_bt.cli import main
 
@@ -19,6 +20,7 @@ def franklin(*args):
                           capture_output=True, text=True)
 
 
+@pytest.mark.slow
 def test_run_writes_result_and_trajectory(tmp_path, capsys):
     code = main(["run", "park_visible", "--world", "worlds/visible_entrance.yaml",
                  "--out", str(tmp_path), "--seed", "4"])
@@ -35,6 +37,7 @@ def test_run_writes_result_and_trajectory(tmp_path, capsys):
     assert "WaitForButton" in out and "parked" in out
 
 
+@pytest.mark.slow
 def test_run_that_fails_exits_1_with_a_reason(tmp_path):
     done = franklin("run", "trees/park_visible.yaml", "--world", "worlds/visible_entrance.yaml",
                     "--time-limit", "3", "--out", str(tmp_path), "--quiet")
@@ -54,6 +57,7 @@ def test_run_bad_input_exits_2_in_one_line(tmp_path):
     assert done.returncode == 2 and "packaged trees: find_and_park" in done.stderr
 
 
+@pytest.mark.slow
 def test_validate_and_render(tmp_path):
     done = franklin("validate", "trees/park_with_obstacles.yaml")
     assert done.returncode == 0 and "valid" in done.stdout

@@ -6,9 +6,9 @@ import subprocess
 import sys
 
 import cv2
-from franklin_bt.robot.world import load_world
 
 from franklin_bt.cli import main
+from franklin_bt.robot.sim.world import load_world
 
 
 def test_generate_writes_loadable_worlds(tmp_path, capsys):

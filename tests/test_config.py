@@ -2,18 +2,29 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 
-from franklin_bt.config import load_config, world_defaults
-from franklin_bt.errors import InputError
+from franklin_bt.core.config import load_config, world_defaults
+from franklin_bt.core.errors import InputError
 
 
-def test_every_parameter_has_a_unit_and_a_reason():
+def test_every_parameter_has_a_unit_and_a_reason_not_a_citation():
+    citation = re.compile(r"task\.md|write-up|issue \d|session", re.IGNORECASE)
     for config in (load_config(), world_defaults()):
         items = config.items()
         assert len(items) > 10
         for name, p in items:
-            assert p.unit and len(p.why) > 5, name
+            assert p.unit, name
+            assert len(p.why.split()) >= 4 and not citation.search(p.why), (name, p.why)
+
+
+def test_the_parameter_files_keep_to_the_line_length():
+    for path in (Path(__file__).parent.parent / "franklin_bt" / "params").glob("*.yaml"):
+        long = [n for n, line in enumerate(path.read_text().splitlines(), 1) if len(line) > 100]
+        assert not long, f"{path.name}: lines {long}"
 
 
 def test_override_replaces_only_the_named_value(tmp_path):
@@ -36,3 +47,15 @@ def test_bad_override_is_refused(tmp_path, text, message):
     f.write_text(text)
     with pytest.raises(InputError, match=message.replace("[", r"\[")):
         load_config(f)
+
+
+def test_the_lab_robot_runs_on_the_robot_software_parameters_only(tmp_path):
+    from franklin_bt.core.config import robot_only
+
+    both = tmp_path / "both.yaml"
+    both.write_text("robot: {radius: 0.18}\nsimulator: {physics_rate: 200.0}\n")
+    lab = robot_only(load_config(both))  # one user file may serve both robots
+    assert lab.robot.radius == 0.18 and lab.lab.watchdog_late > 0
+    for section in ("simulator", "colours", "generator", "bench"):
+        with pytest.raises(AttributeError, match=section):
+            getattr(lab, section)

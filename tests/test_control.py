@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from franklin_bt.control import PathFollower, StraightTo, TurnInPlace
-from franklin_bt.geometry import Pose2D
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.control import PathFollower, StraightTo, TurnInPlace
 from tests.conftest import NOISELESS
 
 OPEN = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [0, 5, 90]}\n"

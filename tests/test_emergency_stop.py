@@ -5,16 +5,16 @@ from __future__ import annotations
 
 import py_trees
 import pytest
+from py_trees.common import Status
+
 from franklin_bt.behaviours.base import FranklinBehaviour
 from franklin_bt.behaviours.emergency_stop import EmergencyStop
 from franklin_bt.behaviours.sensing import Localise, Perceive
-from franklin_bt.robot.camera_model import CameraModel
-from py_trees.common import Status
-
-from franklin_bt import blackboard
-from franklin_bt.danger_zone import DangerZone
-from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import Pose2D
+from franklin_bt.bt import blackboard
+from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.core.garage_model import default_shape
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.danger_zone import DangerZone
 from tests.conftest import FIRST_FRAMES, NOISELESS
 
 

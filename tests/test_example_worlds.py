@@ -5,8 +5,9 @@ from __future__ import annotations
 from importlib import resources
 
 import pytest
-from franklin_bt.robot.solvability import is_solvable
-from franklin_bt.robot.world import load_world
+
+from franklin_bt.robot.sim.solvability import is_solvable
+from franklin_bt.robot.sim.world import load_world
 
 EXAMPLES = sorted(p.name for p in resources.files("franklin_bt.worlds").iterdir()
                   if p.name.endswith(".yaml"))

@@ -6,14 +6,14 @@ import math
 
 import numpy as np
 import pytest
-from franklin_bt.robot.fault_suite import with_fault
-from franklin_bt.robot.faults import KINDS
-from franklin_bt.robot.generator import WorldGenerator
-from franklin_bt.robot.solvability import is_solvable
 
-from franklin_bt.commands.bench import markdown_table
-from franklin_bt.errors import InputError
-from franklin_bt.goals import staging_point
+from franklin_bt.bench.fault_suite import with_fault
+from franklin_bt.cli.bench import markdown_table
+from franklin_bt.core.errors import InputError
+from franklin_bt.robot.sim.faults import KINDS
+from franklin_bt.robot.sim.generator import WorldGenerator
+from franklin_bt.robot.sim.solvability import is_solvable
+from franklin_bt.skills.goals import staging_point
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -30,7 +30,7 @@ def test_each_kind_is_added_once_and_timed_ones_fall_in_the_window(kind, config)
 def test_an_appearing_obstacle_stands_in_the_way_and_keeps_the_world_solvable(config):
     from dataclasses import replace
 
-    from franklin_bt.robot.world import Obstacle
+    from franklin_bt.robot.sim.world import Obstacle
 
     placed = 0
     for index in range(4):
@@ -55,7 +55,7 @@ def test_an_appearing_obstacle_stands_in_the_way_and_keeps_the_world_solvable(co
 
 
 def test_bench_refuses_an_unknown_fault_kind():
-    from franklin_bt.commands.bench import _fault_kinds
+    from franklin_bt.cli.bench import _fault_kinds
 
     with pytest.raises(InputError, match="--fault"):
         _fault_kinds("earthquake")

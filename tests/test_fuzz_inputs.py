@@ -13,14 +13,14 @@ from pathlib import Path
 
 import pytest
 import yaml
-from franklin_bt.robot.world import parse_world_text
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from franklin_bt import cli
-from franklin_bt.config import load_config
-from franklin_bt.errors import InputError
-from franklin_bt.tree_file import load_tree
+from franklin_bt.bt.tree_file import load_tree
+from franklin_bt.core.config import load_config
+from franklin_bt.core.errors import InputError
+from franklin_bt.robot.sim.world import parse_world_text
 
 FUZZ = settings(max_examples=100, deadline=None, derandomize=True,
                 suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -221,7 +221,8 @@ class _NoMissions:
 @pytest.fixture(scope="module")
 def no_missions(tmp_path_factory):
     """Runs in a scratch folder (commands write files) holding the example worlds."""
-    from franklin_bt import bench, runner
+    from franklin_bt.bench import runs as bench
+    from franklin_bt.bt import runner
 
     guard = _NoMissions()
     mp = pytest.MonkeyPatch()

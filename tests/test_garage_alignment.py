@@ -6,13 +6,13 @@ import math
 
 import numpy as np
 import pytest
-from franklin_bt.robot.simulated import SimulatedTurtlebot
 
-from franklin_bt.garage_alignment import align_to_walls, sees_inner_faces
-from franklin_bt.garage_estimation import GarageEstimate, GarageEstimator
-from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import Pose2D, wrap_angle
-from franklin_bt.perception import Perception
+from franklin_bt.core.garage_model import default_shape
+from franklin_bt.core.geometry import Pose2D, wrap_angle
+from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+from franklin_bt.skills.garage_alignment import align_to_walls, sees_inner_faces
+from franklin_bt.skills.garage_estimation import GarageEstimate, GarageEstimator
+from franklin_bt.skills.perception import Perception
 from tests.conftest import world_from
 
 TRUE = Pose2D(1.6, 0.3, math.radians(160))

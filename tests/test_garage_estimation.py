@@ -6,12 +6,12 @@ import math
 
 import numpy as np
 import pytest
-from franklin_bt.robot.simulated import SimulatedTurtlebot
 
-from franklin_bt.garage_estimation import GarageEstimator, fit_line_ransac
-from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import Pose2D
-from franklin_bt.perception import Perception
+from franklin_bt.core.garage_model import default_shape
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+from franklin_bt.skills.garage_estimation import GarageEstimator, fit_line_ransac
+from franklin_bt.skills.perception import Perception
 from tests.conftest import world_from
 
 TRUE = Pose2D(1.6, 0.3, math.radians(160))
@@ -173,9 +173,9 @@ def test_the_inner_walls_turn_the_estimate_no_farther_than_a_push_could(config):
     look at the gate again."""
     import math
 
-    from franklin_bt.garage_estimation import GarageEstimate, GarageEstimator
-    from franklin_bt.garage_model import default_shape
-    from franklin_bt.geometry import Pose2D, wrap_angle
+    from franklin_bt.core.garage_model import default_shape
+    from franklin_bt.core.geometry import Pose2D, wrap_angle
+    from franklin_bt.skills.garage_estimation import GarageEstimate, GarageEstimator
 
     shape = default_shape()
     truth = Pose2D(1.2, 0.0, math.pi)

@@ -68,9 +68,9 @@ YAML_CASES = {
 def imported():
     """What the commands import on first use (the simulator, its compiled renderer): the
     bounds are on reading the file, not on Python's start."""
-    from franklin_bt.registry import nodes
+    from franklin_bt.bt.registry import nodes
 
-    for module in ("franklin_bt.mission", "franklin_bt.replay_video"):
+    for module in ("franklin_bt.missions.mission", "franklin_bt.missions.replay_video"):
         importlib.import_module(module)
     nodes()  # the behaviours, registered on first lookup
 
@@ -176,6 +176,7 @@ def test_hostile_tree_and_config_files_are_refused(name, tmp_path):
     assert_refused(["--config", str(config), "config"], says)
 
 
+@pytest.mark.slow
 def test_a_tree_of_too_many_nodes_is_refused(tmp_path):
     tree = tmp_path / "wide.yaml"
     tree.write_text(TREE_HEAD + "  Sequence:\n    children:\n" + "".join(

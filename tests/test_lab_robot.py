@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from franklin_bt.robot.interface import BumperEvent, ButtonEvent
 
 FAKE = Path(__file__).parent / "fake_robolab"
@@ -69,8 +70,8 @@ def test_one_message_is_one_array_with_its_stamp_and_a_new_one_is_new(lab, ros, 
     assert lab.get_rgb_stamp() == image_stamp
     # The stamp is the capture time: older than now by at least the topic's latency.
     now = ros.get_time()
-    assert now - image_stamp.time >= config.camera.colour_latency - 1e-6
-    assert now - cloud_stamp.time >= config.camera.cloud_latency - 1e-6
+    assert now - image_stamp.time >= config.simulator.colour_latency - 1e-6
+    assert now - cloud_stamp.time >= config.simulator.cloud_latency - 1e-6
     ros.sleep(1.0 / config.camera.cloud_rate)
     assert lab.get_rgb_image() is not image and lab.get_point_cloud() is not cloud
     assert lab.get_rgb_stamp().seq > image_stamp.seq
@@ -79,7 +80,7 @@ def test_one_message_is_one_array_with_its_stamp_and_a_new_one_is_new(lab, ros, 
 
 
 def test_camera_intrinsics_from_the_robot_override_the_config(lab, config):
-    from franklin_bt.robot.camera_model import CameraModel
+    from franklin_bt.core.camera_model import CameraModel
 
     camera = CameraModel.from_config(config, lab.get_rgb_K())
     assert (camera.fx, camera.fy, camera.cx, camera.cy) == (610.0, 611.0, 318.0, 243.0)
@@ -159,8 +160,8 @@ def test_no_driver_is_a_clear_error_after_the_startup_timeout(ros, config):
 # -- whole missions on the fake robot: always stopped at the end ---------------------
 
 def run_on_fake(ros, config, tmp_path, script=None, time_limit=5.0):
-    from franklin_bt.mission import run_on_lab_robot
-    from franklin_bt.tree_paths import resolve_tree
+    from franklin_bt.bt.tree_paths import resolve_tree
+    from franklin_bt.missions.mission import run_on_lab_robot
 
     original = ros.Turtlebot.__init__
 
@@ -220,16 +221,16 @@ def test_an_exception_inside_a_tick_leaves_the_base_stopped(ros, config, tmp_pat
 
 # -- the lab adapter over a simulated robot, with real-shaped messages ----------------
 
+@pytest.mark.slow
 def test_a_whole_mission_through_the_adapter_parks_and_processes_each_frame_once(config):
     from franklin_bt.behaviours.sensing import Perceive
+    from franklin_bt.bt.runner import MissionRunner
+    from franklin_bt.bt.tree_file import load_tree
+    from franklin_bt.bt.tree_paths import resolve_tree
     from franklin_bt.robot.lab import LabTurtlebot
-    from franklin_bt.robot.robolab_fake import FakeRobolab
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
-    from franklin_bt.robot.world import load_world
-
-    from franklin_bt.runner import MissionRunner
-    from franklin_bt.tree_file import load_tree
-    from franklin_bt.tree_paths import resolve_tree
+    from franklin_bt.robot.sim.robolab_fake import FakeRobolab
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.world import load_world
 
     sim = SimulatedTurtlebot(load_world("worlds/visible_entrance.yaml", config), config)
     fake = FakeRobolab(config, sim)
@@ -245,7 +246,7 @@ def test_a_whole_mission_through_the_adapter_parks_and_processes_each_frame_once
             detect = perceive.perception.detect
             perceive.perception.detect = lambda *a: (processed.append(lab.get_rgb_stamp()),
                                                      detect(*a))[1]
-        elif len(started) == 1 and now - started[0] >= config.runner.button_delay:
+        elif len(started) == 1 and now - started[0] >= config.simulator.button_delay:
             started.append(now)
             sim.press_button(0)
 

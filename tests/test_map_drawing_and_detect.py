@@ -10,11 +10,11 @@ import sys
 import cv2
 import numpy as np
 
-from franklin_bt.garage_estimation import GarageEstimate
-from franklin_bt.geometry import Pose2D
-from franklin_bt.map_drawing import draw_map
-from franklin_bt.mapping import Landmark, WorldMap
-from franklin_bt.planning import plan
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.garage_estimation import GarageEstimate
+from franklin_bt.skills.mapping import Landmark, WorldMap
+from franklin_bt.skills.planning import plan
+from franklin_bt.viz.map_drawing import draw_map
 from tests.conftest import FIRST_FRAMES, world_from
 
 
@@ -35,7 +35,7 @@ def test_map_picture_shows_obstacles_garage_goal_and_path(config):
 
 
 def test_map_picture_tints_the_ground_the_camera_has_not_looked_at(config):
-    from franklin_bt.robot.drawing import BGR
+    from franklin_bt.viz.arena_drawing import BGR
 
     m = WorldMap(config)
     grid = m.grid(Pose2D(0, 0, 0), None)
@@ -48,7 +48,7 @@ def test_map_picture_tints_the_ground_the_camera_has_not_looked_at(config):
 
 
 def test_detect_command_reports_json_with_floor_positions(tmp_path, config):
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(
         "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.5, 0, 180]}\n"
         "obstacles:\n  - {position: [0.8, -0.3], colour: green}\n"), config)

@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from franklin_bt.geometry import Pose2D
-from franklin_bt.goals import free_goal, parking_approach, short_of, staging_point
-from franklin_bt.mapping import WorldMap
-from franklin_bt.perception import Blob, Detections, Placed
-from franklin_bt.planning import plan
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.goals import free_goal, parking_approach, short_of, staging_point
+from franklin_bt.skills.mapping import WorldMap
+from franklin_bt.skills.perception import Blob, Detections, Placed
+from franklin_bt.skills.planning import plan
 
 BLOB = Blob(320, 240, 500, (300, 200, 340, 280))
 

@@ -5,9 +5,11 @@ A handful per variant here; `franklin bench` runs the hundreds."""
 from __future__ import annotations
 
 import pytest
-from franklin_bt.robot.generator import WorldGenerator
 
-from franklin_bt.mission import run_simulated
+from franklin_bt.missions.mission import run_simulated
+from franklin_bt.robot.sim.generator import WorldGenerator
+
+pytestmark = pytest.mark.slow  # whole missions
 
 TREES = {1: "trees/park_visible.yaml", 2: "trees/find_and_park.yaml",
          3: "trees/park_with_obstacles.yaml"}
@@ -44,8 +46,9 @@ def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, seed
     glitches while it drives: the map, the garage estimate and the inner walls must put
     it right, and nothing may be touched on the way."""
     import numpy as np
-    from franklin_bt.robot.fault_suite import with_fault
-    from franklin_bt.robot.faults import KINDS
+
+    from franklin_bt.bench.fault_suite import with_fault
+    from franklin_bt.robot.sim.faults import KINDS
 
     world = WorldGenerator(3, seed=seed, config=config).generate(index)
     world = with_fault(world, kind, np.random.default_rng([seed, index, KINDS.index(kind)]),

@@ -7,11 +7,13 @@ import math
 from importlib import resources
 
 import pytest
-from franklin_bt.robot.solvability import is_solvable
-from franklin_bt.robot.world import load_world
 
-from franklin_bt.mission import run_simulated
+from franklin_bt.missions.mission import run_simulated
+from franklin_bt.robot.sim.solvability import is_solvable
+from franklin_bt.robot.sim.world import load_world
 from tests.conftest import world_from
+
+pytestmark = pytest.mark.slow  # whole missions
 
 TREE = "trees/park_with_obstacles.yaml"
 FORBIDDEN = ("obstacle", "side_wall", "pillar")

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
-from franklin_bt.perception import Perception
+from franklin_bt.skills.perception import Perception
 from tests.conftest import FIRST_FRAMES, NOISELESS, world_from
 
 # Real lab frames are third-party data, not in the repository: FRANKLIN_REAL_FRAMES names
@@ -57,7 +57,7 @@ obstacles:
 
 
 def frame_of(config, text, seed=1):
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(text), config, seed=seed)
     sim.advance(FIRST_FRAMES)
     return sim, sim.get_rgb_image(), sim.get_point_cloud()
@@ -166,9 +166,8 @@ def test_a_sliver_beside_a_nearer_cylinder_takes_none_of_its_depth(config, perce
     image), and a median over the whole shrunk rectangle once placed a red obstacle at
     0.52 m and at 1.63 m, on the robot's way (two frames of a generated arena). Placed,
     it must stand where a red one does; too thin to sample past its edges, it is not."""
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
-
-    from franklin_bt.geometry import Pose2D
+    from franklin_bt.core.geometry import Pose2D
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 
     sim = SimulatedTurtlebot(world_from(SLIVER_ARENA), config)
     pose = Pose2D(0.0, 0.0, yaw)

@@ -6,6 +6,10 @@ import json
 import subprocess
 import sys
 
+import pytest
+
+pytestmark = pytest.mark.slow  # whole missions
+
 
 def franklin(*args):
     return subprocess.run([sys.executable, "-m", "franklin_bt.cli", *args],

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from franklin_bt.planning import (
+from franklin_bt.skills.planning import (
     ADMISSIBLE,
     HEURISTICS,
     astar_cells,

@@ -10,11 +10,13 @@ import sys
 import cv2
 import numpy as np
 import pytest
+
+from franklin_bt.bt.tree_paths import resolve_tree
+from franklin_bt.core.errors import InputError
 from franklin_bt.robot.recording import decode_cloud, encode_cloud
 from franklin_bt.robot.replay import Recording, ReplayTurtlebot
 
-from franklin_bt.errors import InputError
-from franklin_bt.tree_paths import resolve_tree
+pytestmark = pytest.mark.slow  # whole missions
 
 WORLD = "worlds/visible_entrance.yaml"
 
@@ -22,8 +24,8 @@ WORLD = "worlds/visible_entrance.yaml"
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory):
     """A short simulated mission, recorded, and its tick log."""
-    from franklin_bt.config import load_config
-    from franklin_bt.mission import run_simulated
+    from franklin_bt.core.config import load_config
+    from franklin_bt.missions.mission import run_simulated
 
     folder = tmp_path_factory.mktemp("rec") / "mission"
     result = run_simulated(resolve_tree("park_visible"), WORLD, load_config(), time_limit=6.0,
@@ -62,7 +64,7 @@ def test_recording_holds_every_reading_with_its_time(recorded):
 
 
 def test_replay_gives_the_same_detections_map_and_decisions(recorded, tmp_path, config):
-    from franklin_bt.replay_video import replay
+    from franklin_bt.missions.replay_video import replay
 
     folder, _ = recorded
     log = tmp_path / "ticks.jsonl"
@@ -101,8 +103,10 @@ def test_replay_gives_the_same_detections_map_and_decisions(recorded, tmp_path, 
 def test_replay_robot_serves_the_newest_reading_and_the_same_frame_object(recorded):
     folder, _ = recorded
     robot = ReplayTurtlebot(Recording(folder))
-    assert robot.get_odometry() is None or robot.get_odometry().shape == (3,)
+    first_odometry = min(e["t"] for e in Recording(folder).events if e["kind"] == "odometry")
+    assert robot.clock.now() < first_odometry and robot.get_odometry() is None
     robot.clock.sleep(0.5)
+    assert robot.get_odometry().shape == (3,)
     first = robot.get_rgb_image()
     assert first is robot.get_rgb_image()  # one frame is one array, as on the robot
     robot.clock.sleep(0.1)

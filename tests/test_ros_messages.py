@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+
 from franklin_bt.robot import ros_messages as ros
 
 

@@ -5,12 +5,12 @@ from __future__ import annotations
 import json
 
 import pytest
-from franklin_bt.behaviours.base import FranklinBehaviour
 from py_trees.common import Status
 
-from franklin_bt.mission import run_simulated
-from franklin_bt.runner import MissionRunner
-from franklin_bt.tree_file import Tree
+from franklin_bt.behaviours.base import FranklinBehaviour
+from franklin_bt.bt.runner import MissionRunner
+from franklin_bt.bt.tree_file import Tree
+from franklin_bt.missions.mission import run_simulated
 from tests.conftest import world_from
 
 WORLD = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3, 0, 180]}\n"
@@ -34,7 +34,7 @@ class Drive(FranklinBehaviour):
 
 
 def run(config, leaf, **kwargs):
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(WORLD), config)
     runner = MissionRunner(Tree(leaf, "test", ""), sim, config, out=None, **kwargs)
     return runner, sim
@@ -67,9 +67,10 @@ def test_ctrl_c_stops_the_robot(config):
 
 def test_bumper_stops_the_mission_with_reason_bumper(config):
     import py_trees
+
     from franklin_bt.behaviours.bumper_guard import BumperGuard
     from franklin_bt.behaviours.sensing import Localise
-    from franklin_bt.robot.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 
     sim = SimulatedTurtlebot(world_from(
         "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [0, 3, 90]}\n"
@@ -99,7 +100,7 @@ def test_the_tick_log_records_statuses_and_blackboard_writes(config, tmp_path):
 
 
 def test_bad_tree_or_world_fails_before_the_robot_starts(config, tmp_path):
-    from franklin_bt.errors import InputError
+    from franklin_bt.core.errors import InputError
     bad = tmp_path / "bad.yaml"
     bad.write_text("version: 1\nroot:\n  Stopp: {}\n")
     with pytest.raises(InputError, match="closest: Stop"):

@@ -7,14 +7,14 @@ import math
 
 import numpy as np
 import pytest
-from franklin_bt.robot.camera_model import CameraModel
-from franklin_bt.robot.sensor_stream import SensorStream
 
-from franklin_bt.cloud_alignment import carried_to
-from franklin_bt.danger_zone import DangerZone
-from franklin_bt.geometry import Pose2D
-from franklin_bt.lab_benchmark import map_error_turning
-from franklin_bt.pose_history import PoseHistory
+from franklin_bt.bench.lab import map_error_turning
+from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.robot.sim.sensor_stream import SensorStream
+from franklin_bt.skills.cloud_alignment import carried_to
+from franklin_bt.skills.danger_zone import DangerZone
+from franklin_bt.skills.pose_history import PoseHistory
 from tests.conftest import FIRST_FRAMES, NOISELESS
 
 FACING = """
@@ -47,10 +47,10 @@ def test_a_frame_shows_the_world_from_the_pose_at_its_capture(make_sim, config):
     sim.advance(1.0)  # turning at full rate now
     image, stamp = sim.get_rgb_image(), sim.get_rgb_stamp()
     cloud_stamp = sim.get_point_cloud_stamp()
-    cam = config.camera
-    assert sim.time - cam.colour_latency - cam.colour_jitter - 1 / cam.frame_rate - 1e-9 \
-        <= stamp.time <= sim.time - cam.colour_latency + 1e-9
-    assert cloud_stamp.time <= sim.time - cam.cloud_latency + 1e-9
+    s = config.simulator
+    assert sim.time - s.colour_latency - s.colour_latency_jitter - 1 / config.camera.frame_rate \
+        - 1e-9 <= stamp.time <= sim.time - s.colour_latency + 1e-9
+    assert cloud_stamp.time <= sim.time - s.cloud_latency + 1e-9
     assert cloud_stamp.time < stamp.time  # the cloud is the later topic
     at_capture = sim.renderer.render(sim.pose_at(stamp.time), stamp.seq, stamp.time)
     now = sim.renderer.render(sim.pose, stamp.seq, stamp.time)

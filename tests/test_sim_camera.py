@@ -8,8 +8,8 @@ import math
 import cv2
 import numpy as np
 import pytest
-from franklin_bt.robot.camera_model import CameraModel
 
+from franklin_bt.core.camera_model import CameraModel
 from tests.conftest import FIRST_FRAMES, NOISELESS
 
 FACING_GARAGE = """

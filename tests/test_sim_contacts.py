@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 
 import pytest
-from franklin_bt.robot.interface import BUMPER_CENTRE, BUMPER_LEFT, BUMPER_RIGHT, PRESSED, RELEASED
 
+from franklin_bt.robot.interface import BUMPER_CENTRE, BUMPER_LEFT, BUMPER_RIGHT, PRESSED, RELEASED
 from tests.conftest import NOISELESS
 
 

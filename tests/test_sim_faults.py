@@ -7,8 +7,8 @@ import math
 import cv2
 import numpy as np
 import pytest
-from franklin_bt.robot.world import parse_world_text, world_to_dict
 
+from franklin_bt.robot.sim.world import parse_world_text, world_to_dict
 from tests.conftest import NOISELESS
 
 BASE = """
@@ -143,8 +143,8 @@ def test_an_obstacle_in_view_waits_until_its_place_is_in_the_camera_view(make_si
     ("{kind: obstacle, near: [0, 0, 1], in_view: true}", "in_view needs a position"),
 ])
 def test_in_view_is_refused_unless_a_flag_with_a_position(fault, message):
-    from franklin_bt.errors import InputError
+    from franklin_bt.core.errors import InputError
 
     with pytest.raises(InputError, match=message) as caught:
         parse_world_text(BASE + f"faults:\n  - {fault}\n")
-    assert "faults[0].in_view" in str(caught.value) or "in_view" in str(caught.value)
+    assert "faults[0].in_view" in str(caught.value)

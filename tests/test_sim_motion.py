@@ -71,13 +71,13 @@ def test_turning_in_place_does_not_move_the_centre(make_sim):
 def test_odometry_is_none_before_the_first_message_which_arrives_after_its_latency(
         make_sim, config):
     sim = make_sim(OPEN_ARENA)
-    robot = config.robot
-    captured = 1.0 / robot.odometry_rate
+    s = config.simulator
+    captured = 1.0 / config.robot.odometry_rate
     while sim.get_odometry() is None:
         assert sim.get_odometry_stamp() is None
-        assert sim.time <= captured + robot.odometry_latency + robot.odometry_jitter + 1e-9
+        assert sim.time <= captured + s.odometry_latency + s.odometry_latency_jitter + 1e-9
         sim.step()
-    assert sim.time >= captured + robot.odometry_latency - 1e-9
+    assert sim.time >= captured + s.odometry_latency - 1e-9
     np.testing.assert_array_equal(sim.get_odometry(), [0.0, 0.0, 0.0])
     stamp = sim.get_odometry_stamp()
     assert stamp.seq == 1 and stamp.time == pytest.approx(captured)

@@ -8,10 +8,10 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from franklin_bt.errors import InputError
-from franklin_bt.registry import nodes
-from franklin_bt.tree_file import load_tree
-from franklin_bt.tree_paths import packaged_trees, resolve_tree
+from franklin_bt.bt.registry import nodes
+from franklin_bt.bt.tree_file import load_tree
+from franklin_bt.bt.tree_paths import packaged_trees, resolve_tree
+from franklin_bt.core.errors import InputError
 
 
 def write(tmp_path, name, text):
@@ -89,7 +89,7 @@ BAD = [
     ("version: 1\nroot:\n  TurnBy: {angle: fast}\n",
      r"t.yaml:3: root.TurnBy.angle: expected a number in deg, got 'fast'"),
     ("version: 1\nroot:\n  TurnBy: {angle: 400}\n",
-     r"root.TurnBy.angle: expected at most 360 in deg"),
+     r"root.TurnBy.angle: expected at most 360 deg"),
     ("version: 1\nroot:\n  TurnBy: {}\n", r"root.TurnBy.angle: required parameter of TurnBy"),
     ("version: 1\nroot:\n  TurnBy: {angle: 3, speed: 2}\n",
      r"root.TurnBy.speed: unknown parameter of TurnBy \(its parameters: angle\)"),
@@ -147,8 +147,8 @@ def test_timeout_follows_the_injected_clock(tmp_path, config):
 
 def test_other_packages_can_register_behaviours(tmp_path, config):
     from franklin_bt.behaviours.base import FranklinBehaviour
-
-    from franklin_bt.registry import Param, register
+    from franklin_bt.bt.node_spec import Param
+    from franklin_bt.bt.registry import register
 
     @register
     class Wave(FranklinBehaviour):
@@ -167,20 +167,21 @@ def test_every_registered_node_is_documented():
     for name, spec in nodes().items():
         assert spec.doc, name
         for p in spec.params:
-            assert p.doc and p.unit is not None, (name, p.name)
+            # A number has a unit; flags, names and nodes are unitless.
+            assert p.doc and (p.unit or p.type in (bool, str, dict)), (name, p.name)
 
 
 def test_entry_point_modules_are_imported_into_the_registry(monkeypatch, tmp_path, config):
     import sys
     from importlib.metadata import EntryPoint
 
-    from franklin_bt import registry
+    from franklin_bt.bt import registry
 
     module = tmp_path / "franklin_extra_leaves.py"
     module.write_text(
         "from py_trees.common import Status\n"
         "from franklin_bt.behaviours.base import FranklinBehaviour\n"
-        "from franklin_bt.registry import register\n\n"
+        "from franklin_bt.bt.registry import register\n\n"
         "@register\nclass Dance(FranklinBehaviour):\n"
         "    '''Dances.'''\n"
         "    def update(self):\n        return Status.SUCCESS\n")

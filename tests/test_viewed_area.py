@@ -7,8 +7,8 @@ import math
 import numpy as np
 from py_trees.common import Status
 
-from franklin_bt.geometry import Pose2D
-from franklin_bt.viewed_area import ViewedArea
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.viewed_area import ViewedArea
 from tests.harness import Harness, node, with_map
 
 ORIGIN = Pose2D(0.0, 0.0, 0.0)

@@ -6,9 +6,9 @@ import math
 import textwrap
 
 import pytest
-from franklin_bt.robot.world import load_world, parse_world_text, write_world
 
-from franklin_bt.errors import InputError
+from franklin_bt.core.errors import InputError
+from franklin_bt.robot.sim.world import load_world, parse_world_text, write_world
 
 SPEC_EXAMPLE = """
 version: 1

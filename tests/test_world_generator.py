@@ -7,11 +7,11 @@ import math
 
 import numpy as np
 import pytest
-from franklin_bt.robot.camera_model import CameraModel
-from franklin_bt.robot.generator import WorldGenerator
-from franklin_bt.robot.solvability import is_solvable
-from franklin_bt.robot.world import load_world, write_world
 
+from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.robot.sim.generator import WorldGenerator
+from franklin_bt.robot.sim.solvability import is_solvable
+from franklin_bt.robot.sim.world import load_world, write_world
 from tests.conftest import world_from
 
 COUNT = 12

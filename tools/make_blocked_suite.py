@@ -19,13 +19,13 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from franklin_bt.robot.solvability import is_solvable
-from franklin_bt.robot.world import parse_world_text
 
-from franklin_bt.config import load_config
-from franklin_bt.errors import InputError
-from franklin_bt.garage_model import default_shape
-from franklin_bt.geometry import Pose2D
+from franklin_bt.core.config import load_config
+from franklin_bt.core.errors import InputError
+from franklin_bt.core.garage_model import default_shape
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.robot.sim.solvability import is_solvable
+from franklin_bt.robot.sim.world import parse_world_text
 
 OUT = Path("worlds/blocked")
 COLOURS = ("red", "green", "blue")

@@ -10,10 +10,10 @@ import math
 from pathlib import Path
 
 import yaml
-from franklin_bt.robot.solvability import is_solvable
-from franklin_bt.robot.world import parse_world_text
 
-from franklin_bt.config import load_config
+from franklin_bt.core.config import load_config
+from franklin_bt.robot.sim.solvability import is_solvable
+from franklin_bt.robot.sim.world import parse_world_text
 
 OUT = Path("worlds/hard")
 COLOURS = ("red", "green", "blue")

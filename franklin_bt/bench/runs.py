@@ -1,0 +1,233 @@
+"""Many missions on a process pool: results, a summary, comparisons and plots.
+
+Each run is one simulated mission in a worker process (the simulator, perception and
+planner are single-threaded; one process per core). Worlds come from files or from the
+generator by (variant, seed, index), so a suite is defined by a few numbers.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import multiprocessing
+import os
+import statistics
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from franklin_bt.core.config import Config, load_config
+
+OBSTACLE_LIKE = ("obstacle", "side_wall", "pillar")
+
+
+@dataclass(frozen=True)
+class Case:
+    tree: str
+    world_file: str | None = None
+    variant: int | None = None
+    seed: int | None = None
+    index: int | None = None
+    fault: str | None = None  # a fault of this kind is added to the world (fault suite)
+
+    @property
+    def label(self) -> str:
+        name = self.world_file or f"variant {self.variant} seed {self.seed} #{self.index}"
+        return f"{name} + {self.fault}" if self.fault else name
+
+
+def _worker_init(config_path: str | None) -> None:
+    import cv2
+
+    cv2.setNumThreads(1)  # one mission per core: no thread oversubscription
+    global _CONFIG
+    _CONFIG = load_config(config_path)
+
+
+_CONFIG: Config | None = None
+
+
+def run_case(case: Case) -> dict[str, Any]:
+    from franklin_bt.missions.mission import run_simulated
+    from franklin_bt.robot.sim.generator import WorldGenerator
+    from franklin_bt.robot.sim.world import load_world
+
+    config = _CONFIG or load_config()
+    if case.world_file:
+        world = load_world(case.world_file, config)
+    else:
+        world = WorldGenerator(case.variant, case.seed, config).generate(case.index)
+    if case.fault:
+        from franklin_bt.bench.fault_suite import with_fault
+        from franklin_bt.robot.sim.faults import KINDS
+
+        rng = np.random.default_rng([case.seed or 0, case.index or 0, KINDS.index(case.fault)])
+        world = with_fault(world, case.fault, rng, config)
+    try:
+        result = run_simulated(case.tree, case.label, config, world=world, stream=None)
+        data = dict(result.data)
+        step = config.bench.trajectory_step
+        if data["outcome"] != "parked":
+            last = -math.inf
+            data["trajectory"] = []
+            for t, x, y, _ in result.sim.trajectory:
+                if t - last >= step:
+                    data["trajectory"].append([round(x, 3), round(y, 3)])
+                    last = t
+    except Exception as exc:  # a crash is a failed run with its reason, not a lost bench
+        data = {"outcome": "failed", "reason": f"internal error: {exc.__class__.__name__}: "
+                f"{exc}", "parked": False, "contacts": [], "faults": [], "sim_time_s": 0.0,
+                "wall_time_s": 0.0, "distance_m": 0.0, "ticks": 0,
+                "final_pose": [0, 0, 0], "garage_offset": [0, 0, 0],
+                "world": case.label, "tree": case.tree, "seed": world.seed}
+    g = world.garage_pose
+    data["garage_pose"] = [g.x, g.y, math.degrees(g.yaw)]
+    data["variant"] = case.variant
+    data["case"] = case.label
+    if case.fault:
+        data["fault"] = case.fault
+    return data
+
+
+def run_cases(cases: list[Case], jobs: int, config_path: str | None = None,
+              progress: bool = True) -> tuple[list[dict], float]:
+    start = time.perf_counter()
+    results: list[dict | None] = [None] * len(cases)
+    done = parked = 0
+    ctx = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    with ctx.Pool(jobs, initializer=_worker_init, initargs=(config_path,)) as pool:
+        for i, result in pool.imap_unordered(_indexed, list(enumerate(cases))):
+            results[i] = result
+            done += 1
+            parked += result["outcome"] == "parked"
+            if progress:
+                _progress(done, len(cases), parked, time.perf_counter() - start)
+    if progress:
+        print(file=sys.stderr)
+    return [r for r in results if r is not None], time.perf_counter() - start
+
+
+def _indexed(item: tuple[int, Case]) -> tuple[int, dict]:
+    i, case = item
+    return i, run_case(case)
+
+
+def _progress(done: int, total: int, parked: int, elapsed: float) -> None:
+    width = 30
+    filled = int(width * done / total)
+    eta = elapsed / done * (total - done) if done else 0.0
+    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} "
+                     f"parked {parked}  {elapsed:5.0f} s elapsed, ~{eta:4.0f} s left ")
+    sys.stderr.flush()
+
+
+def percentile(values: list[float], q: float) -> float | None:
+    """Nearest-rank percentile: the smallest value at or above a share q of the values."""
+    if not values:
+        return None
+    ordered = sorted(values)
+    k = min(len(ordered) - 1, max(0, math.ceil(q * len(ordered)) - 1))
+    return ordered[k]
+
+
+def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str, Any]:
+    parked = [r for r in runs if r["outcome"] == "parked"]
+    b = config.bench
+    placed = [r for r in parked if abs(r["garage_offset"][0]) <= b.lateral_tolerance
+              and abs(r["garage_offset"][2]) <= b.yaw_tolerance]
+    failures = [r for r in runs if r["outcome"] != "parked"]
+    summary = {
+        "count": len(runs), "parked": len(parked),
+        "success_rate": round(len(parked) / len(runs), 4) if runs else 0.0,
+        "contacts": sum(len(r["contacts"]) for r in runs),
+        "obstacle_contacts": sum(1 for r in runs for c in r["contacts"]
+                                 if c["object"] == "obstacle"),
+        "forbidden_contact_runs": sum(1 for r in runs if any(
+            c["object"] in OBSTACLE_LIKE for c in r["contacts"])),
+        "median_sim_time_s": _round(statistics.median([r["sim_time_s"] for r in parked])
+                                    if parked else None),
+        "p90_abs_lateral_m": _round(percentile([abs(r["garage_offset"][0]) for r in parked],
+                                                0.9)),
+        "p90_abs_yaw_deg": _round(percentile([abs(r["garage_offset"][2]) for r in parked],
+                                              0.9)),
+        "well_placed_rate": round(len(placed) / len(parked), 4) if parked else 0.0,
+        "faults_fired": sum(1 for r in runs if r.get("faults")),
+        "failures_stopped_with_reason": all(r["reason"] for r in failures),
+        "failure_reasons": _count(r["reason"] for r in failures),
+        "wall_time_s": round(wall_time_s, 1),
+    }
+    return summary
+
+
+def _round(value: float | None) -> float | None:
+    return None if value is None else round(value, 4)
+
+
+def _count(items) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for item in items:
+        out[item] = out.get(item, 0) + 1
+    return dict(sorted(out.items(), key=lambda kv: -kv[1]))
+
+
+def table(summary: dict[str, Any], title: str = "") -> str:
+    rows = [("runs", summary["count"]),
+            ("parked", f"{summary['parked']} ({100 * summary['success_rate']:.1f} %)"),
+            ("runs touching an obstacle, side wall or pillar", summary["forbidden_contact_runs"]),
+            ("contacts (any)", summary["contacts"]),
+            ("runs in which a fault fired", summary.get("faults_fired", 0)),
+            ("median simulated time to park", _fmt(summary["median_sim_time_s"], " s")),
+            ("90th pct |lateral offset|", _fmt(summary["p90_abs_lateral_m"], " m")),
+            ("90th pct |heading offset|", _fmt(summary["p90_abs_yaw_deg"], " deg")),
+            ("parked within 3 cm and 5 deg", f"{100 * summary['well_placed_rate']:.1f} %"),
+            ("wall time", f"{summary['wall_time_s']:.0f} s" + stolen_note(summary))]
+    width = max(len(r[0]) for r in rows)
+    lines = [title] if title else []
+    lines += [f"  {name:<{width}}  {value}" for name, value in rows]
+    if summary["failure_reasons"]:
+        lines.append("  failures: " + ", ".join(f"{k} x{v}" for k, v in
+                                                summary["failure_reasons"].items()))
+    return "\n".join(lines)
+
+
+def stolen_note(summary: dict[str, Any]) -> str:
+    """The host's share of the CPU, beside a wall time it slowed (host_cpu.py)."""
+    stolen = summary.get("cpu_stolen_share")
+    return f" ({100 * stolen:.0f} % of the CPU taken by the host)" if stolen else ""
+
+
+def _fmt(value: float | None, unit: str) -> str:
+    return "-" if value is None else f"{value:.3g}{unit}"
+
+
+def compare(old: dict[str, Any], new: dict[str, Any]) -> str:
+    """What changed between two bench files, summary first, then runs by world."""
+    lines = ["what changed (old -> new):"]
+    for key in ("success_rate", "parked", "forbidden_contact_runs", "median_sim_time_s",
+                "p90_abs_lateral_m", "p90_abs_yaw_deg", "well_placed_rate", "wall_time_s"):
+        a, b = old["summary"].get(key), new["summary"].get(key)
+        if a != b:
+            lines.append(f"  {key}: {a} -> {b}")
+    before = {r["case"]: r for r in old["runs"]}
+    for r in new["runs"]:
+        o = before.get(r["case"])
+        if o is not None and o["outcome"] != r["outcome"]:
+            lines.append(f"  {r['case']}: {o['outcome']} ({o['reason']}) -> "
+                         f"{r['outcome']} ({r['reason']})")
+    if len(lines) == 1:
+        lines.append("  nothing")
+    return "\n".join(lines)
+
+
+def write(path: Path, runs: list[dict], summary: dict[str, Any]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"runs": runs, "summary": summary}, indent=1) + "\n")
+
+
+def default_jobs() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else \
+        (os.cpu_count() or 1)

@@ -1,0 +1,40 @@
+"""What a tree file may say of a node: its name, kind, factory and typed parameters."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from franklin_bt.core.schema import FLAG, NUMBER, TEXT, WHOLE, Field
+
+
+@dataclass(frozen=True)
+class Param:
+    """One parameter of a node: its type, unit and default (a config name or a value)."""
+
+    name: str
+    type: type | tuple[type, ...]
+    unit: str
+    doc: str
+    default: Any = None  # a value, or "config:section.name"
+    minimum: float | None = None
+    maximum: float | None = None
+    choices: tuple[str, ...] = ()
+    required: bool = False
+
+    @property
+    def field(self) -> Field:
+        """What the parameter may be, for the one check every file goes through."""
+        kind = {float: NUMBER, int: WHOLE, bool: FLAG, str: TEXT}.get(self.type, TEXT)
+        return Field(kind, self.unit, self.minimum, self.maximum, choices=self.choices)
+
+
+@dataclass(frozen=True)
+class NodeSpec:
+    name: str
+    kind: str  # "behaviour", "condition", "decorator", "composite"
+    factory: Any
+    params: tuple[Param, ...]
+    doc: str
+    reads: tuple[str, ...] = ()
+    writes: tuple[str, ...] = ()

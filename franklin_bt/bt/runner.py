@@ -1,0 +1,164 @@
+"""Runs a mission tree on a robot: ticks at a fixed rate on the robot's clock, sends the
+velocity the tree asked for after each tick, and always leaves the robot stopped."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Any
+
+import numpy as np
+import py_trees
+from py_trees.common import Status
+
+from franklin_bt.bt import blackboard
+from franklin_bt.bt.tick_log import TickLog, node_paths
+from franklin_bt.bt.tree_file import Tree
+from franklin_bt.core.config import Config
+from franklin_bt.robot.interface import Turtlebot
+
+
+@dataclass
+class RunOutcome:
+    status: str  # "success", "failure"
+    reason: str
+    ticks: int
+    sim_time_s: float
+    wall_time_s: float
+    paths: list[np.ndarray] = field(default_factory=list)
+    board: dict[str, Any] = field(default_factory=dict)  # every key's value at the end
+
+
+class MissionRunner:
+    def __init__(self, tree: Tree, robot: Turtlebot, config: Config, *,
+                 time_limit: float | None = None, realtime: bool = False,
+                 log_paths: tuple[Path, ...] = (), show_tree: bool = False,
+                 out: IO[str] | None = sys.stdout,
+                 before_tick: Callable[[float], None] | None = None,
+                 after_tick: Callable[[int, float, str, dict[str, Any]], None] | None = None
+                 ) -> None:
+        """`before_tick(now)` and `after_tick(tick, now, active_path, board)` are hooks for
+        the simulator's button and for drawing a replay (`board`: every key's value)."""
+        self.tree = tree
+        self.robot = robot
+        self.config = config
+        self.clock = robot.clock
+        self.time_limit = config.runner.time_limit if time_limit is None else time_limit
+        self.realtime = realtime
+        self.log_paths = tuple(log_paths)
+        self.show_tree = show_tree
+        self.out = out
+        self.before_tick = before_tick
+        self.after_tick = after_tick
+        limits = config.robot
+        self.max_linear, self.max_angular = limits.max_linear_speed, limits.max_angular_speed
+        self._start = 0.0
+
+    def _say(self, text: str) -> None:
+        if self.out is not None:
+            print(f"[{self.clock.now() - self._start:7.2f} s] {text}", file=self.out,
+                  flush=True)
+
+    def run(self) -> RunOutcome:
+        board = blackboard.reset()
+        self._start = self.clock.now()  # a lab robot's clock is ROS time, not 0 at launch
+        self.robot.register_bumper_event_cb(lambda m: board.bumper.event(m.bumper, m.state))
+        self.robot.register_button_event_cb(lambda m: board.button.event(m.button, m.state))
+        bt = py_trees.trees.BehaviourTree(self.tree.root)
+        log = TickLog(self.log_paths, self.tree.root)
+        names = node_paths(self.tree.root)
+        period = 1.0 / self.config.runner.tick_rate
+        ticks, reason, status = 0, "", "failure"
+        paths: list[np.ndarray] = []
+        wall_start = time.perf_counter()
+        last_tip = None
+        try:
+            bt.setup(robot=self.robot, clock=self.clock, config=self.config)
+            while True:
+                now = self.clock.now()
+                if self.before_tick:
+                    self.before_tick(now)
+                board.cmd_vel = (0.0, 0.0)
+                bt.tick()
+                ticks += 1
+                command = self._send(board.cmd_vel)
+                board.cmd_sent = command
+                log.record(ticks, now, command)
+                path = blackboard.read_or(board, "path")
+                if path is not None and (not paths or paths[-1] is not path):
+                    paths.append(path)
+                tip = bt.root.tip()
+                if self.after_tick:
+                    self.after_tick(ticks, now, names[tip.id] if tip is not None else "",
+                                    blackboard.values())
+                if tip is not None and tip.id != last_tip:
+                    last_tip = tip.id
+                    message = f" — {tip.feedback_message}" if tip.feedback_message else ""
+                    self._say(f"{names[tip.id]}{message}")
+                    if self.show_tree:
+                        print(py_trees.display.unicode_tree(bt.root, show_status=True),
+                              file=self.out)
+                if bt.root.status == Status.SUCCESS:
+                    status, reason = "success", "parked"
+                    break
+                if bt.root.status == Status.FAILURE:
+                    reason = board.failure_reason or _failed_leaf(bt.root) or "tree failed"
+                    break
+                if now - self._start + period > self.time_limit + 1e-9:
+                    reason = "time limit"
+                    break
+                if self.robot.is_shutting_down():
+                    reason = "shutdown"
+                    break
+                self._wait(now + period, wall_start)
+        except KeyboardInterrupt:
+            reason = "interrupted"
+        except Exception as exc:
+            reason = f"internal error: {exc.__class__.__name__}: {exc}"
+            raise
+        finally:
+            self._stop(bt)
+            log.close()
+            self._say(f"mission {'succeeded' if status == 'success' else 'failed'}: {reason}")
+        return RunOutcome(status, reason, ticks, self.clock.now() - self._start,
+                          time.perf_counter() - wall_start, paths, blackboard.values())
+
+    def _send(self, command: tuple[float, float]) -> tuple[float, float]:
+        linear, angular = command
+        if not (math.isfinite(linear) and math.isfinite(angular)):
+            linear, angular = 0.0, 0.0
+        linear = max(-self.max_linear, min(self.max_linear, linear))
+        angular = max(-self.max_angular, min(self.max_angular, angular))
+        self.robot.cmd_velocity(linear, angular)
+        return linear, angular
+
+    def _wait(self, next_tick: float, wall_start: float) -> None:
+        """Until the next tick is due on the robot's clock (a simulated clock has not moved
+        while the tree ticked; a real one has); with --realtime also on the wall clock. A
+        late tick is not made up by a burst: the next one is due a period after it."""
+        remaining = next_tick - self.clock.now()
+        if remaining > 0:
+            self.clock.sleep(remaining)
+        if self.realtime:
+            ahead = (self.clock.now() - self._start) - (time.perf_counter() - wall_start)
+            if ahead > 0:
+                time.sleep(ahead)
+
+    def _stop(self, bt: py_trees.trees.BehaviourTree) -> None:
+        """Halt every running node (their terminate() zero cmd_vel), then stop the base."""
+        try:
+            if bt.root.status == Status.RUNNING:
+                bt.root.stop(Status.INVALID)
+        finally:
+            self.robot.cmd_velocity(0.0, 0.0)
+
+
+def _failed_leaf(root: py_trees.behaviour.Behaviour) -> str:
+    for node in root.iterate():
+        if node.status == Status.FAILURE and not node.children and node.feedback_message:
+            return node.feedback_message
+    return ""

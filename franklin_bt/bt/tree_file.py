@@ -1,0 +1,315 @@
+"""Tree files: YAML that describes a py_trees tree, checked whole before anything runs.
+
+    version: 1
+    name: park_visible
+    parameters: {search_step: 20}        # values this file may use as "$search_step"
+    root:
+      Sequence:                          # a node is a mapping with one key: its type
+        name: Mission
+        memory: true
+        children:
+          - WaitForButton                # no parameters: the bare name will do
+          - SearchRotate: {step: $search_step}
+          - include: subtrees/park.yaml  # another file, with parameter overrides
+            with: {speed: 0.05}
+            remap: {goal: parking_goal}  # its blackboard key `goal` is ours `parking_goal`
+
+Loading never runs code from the file: it is read as plain data (see yamlfile), and node
+types come only from the registry. Includes stay where trees live: under the folder of the
+tree file being loaded, or among the packaged trees; an absolute path, a `..` out of those
+folders or a symlink that leaves them is refused. Node counts and include depth are
+bounded (`input.tree_nodes`, `input.include_depth`).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field, replace
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import py_trees
+
+from franklin_bt.bt.blackboard import KEYS
+from franklin_bt.bt.node_spec import NodeSpec, Param
+from franklin_bt.bt.registry import closest, lookup
+from franklin_bt.core.config import Config
+from franklin_bt.core.errors import InputError
+from franklin_bt.core.schema import check
+from franklin_bt.core.yamlfile import KeyPath, ReadLimits, YamlDocument, load_yaml_file
+
+TREE_VERSION = 1
+_REFERENCE = re.compile(r"^\$([A-Za-z_][A-Za-z0-9_]*)$")
+_NODE_KEYS = {"name", "children", "child"}
+
+
+@dataclass
+class Tree:
+    root: py_trees.behaviour.Behaviour
+    name: str
+    description: str
+    files: list[str] = field(default_factory=list)
+
+
+@dataclass
+class _Scope:
+    doc: YamlDocument
+    parameters: dict[str, Any]
+    remap: dict[str, str]
+    stack: tuple[str, ...]
+
+
+class TreeLoader:
+    def __init__(self, config: Config) -> None:
+        self.config = config
+        self.files: list[str] = []
+        self.limits = ReadLimits.from_config(config.input)
+        self.nodes = 0
+        self.roots: tuple[Path, ...] = ()  # the folders includes may come from
+
+    def load(self, path: str | Path) -> Tree:
+        path = Path(path)
+        self.roots = (path.resolve().parent,
+                      Path(str(resources.files("franklin_bt.trees"))).resolve())
+        doc = load_yaml_file(path, self.limits)
+        top = self._top(doc)
+        scope = _Scope(doc, self._parameters(doc, top, {}), {}, (str(path.resolve()),))
+        root = self._node(top["root"], ("root",), scope, path.parent)
+        return Tree(root, top.get("name", path.stem), top.get("description", ""), self.files)
+
+    # -- file level ----------------------------------------------------------------
+
+    def _top(self, doc: YamlDocument) -> dict[str, Any]:
+        self.files.append(doc.source)
+        data = doc.data
+        if not isinstance(data, dict):
+            raise doc.error((), "expected a tree file: a mapping with version and root")
+        allowed = {"version", "name", "description", "parameters", "root"}
+        for key in data:
+            if key not in allowed:
+                raise doc.error((key,), "unknown key (expected one of: "
+                                f"{', '.join(sorted(allowed))})")
+        if data.get("version") != TREE_VERSION or isinstance(data.get("version"), bool):
+            raise doc.error(("version",), f"expected {TREE_VERSION}, got {data.get('version')!r}")
+        if "root" not in data:
+            raise doc.error(("root",), "required key is missing")
+        for key in ("name", "description"):
+            if key in data and not isinstance(data[key], str):
+                raise doc.error((key,), "expected text")
+        return data
+
+    def _parameters(self, doc: YamlDocument, top: dict[str, Any],
+                    overrides: dict[str, Any]) -> dict[str, Any]:
+        declared = top.get("parameters", {}) or {}
+        if not isinstance(declared, dict):
+            raise doc.error(("parameters",), "expected a mapping of name: value")
+        out = dict(declared)
+        for name, value in overrides.items():
+            out[name] = value
+        return out
+
+    # -- nodes -----------------------------------------------------------------------
+
+    def _node(self, value: Any, path: KeyPath, scope: _Scope, here: Path):
+        doc = scope.doc
+        if isinstance(value, str):
+            value = {value: None}
+        if not isinstance(value, dict) or not value:
+            raise doc.error(path, "expected a node: a mapping with one key, its type")
+        if "include" in value:
+            return self._include(value, path, scope, here)
+        self.nodes += 1
+        if self.nodes > self.config.input.tree_nodes:
+            raise doc.error(path, f"more than {int(self.config.input.tree_nodes)} nodes "
+                            "(input.tree_nodes)")
+        if len(value) != 1:
+            raise doc.error(path, f"a node has exactly one key, its type; got {', '.join(value)}")
+        (kind, body), = value.items()
+        spec = lookup(kind)
+        if spec is None:
+            near = closest(kind)
+            hint = f" (closest: {', '.join(near)})" if near else ""
+            raise doc.error((*path, kind), f"unknown node {kind!r}{hint}")
+        body = {} if body is None else body
+        if not isinstance(body, dict):
+            raise doc.error((*path, kind), "expected the node's parameters as a mapping")
+        npath = (*path, kind)
+        name = body.get("name", kind)
+        if not isinstance(name, str):
+            raise doc.error((*npath, "name"), "expected text")
+        params = self._params(spec, body, npath, scope)
+        if spec.kind == "composite":
+            children = body.get("children")
+            if not isinstance(children, list) or not children:
+                raise doc.error((*npath, "children"), "a composite needs a list of children")
+            built = [self._node(c, (*npath, "children", i), scope, here)
+                     for i, c in enumerate(children)]
+            return spec.factory(name, built, **params)
+        if "children" in body:
+            raise doc.error((*npath, "children"),
+                            f"{kind} is not a composite: it takes no children")
+        if spec.kind == "decorator":
+            if "child" not in body:
+                raise doc.error((*npath, "child"), "a decorator needs one child")
+            child = self._node(body["child"], (*npath, "child"), scope, here)
+            if "condition" in params:
+                params["condition"] = self._condition(params["condition"],
+                                                      (*npath, "condition"), scope, here)
+            if isinstance(spec.factory, type):
+                return spec.factory(name=name, child=child, params=params,
+                                    remap=self._remap_for(spec, scope))
+            return spec.factory(name, child, **params)
+        if "child" in body:
+            raise doc.error((*npath, "child"), f"{kind} is a leaf: it takes no child")
+        return spec.factory(name, params=params, remap=self._remap_for(spec, scope))
+
+    def _condition(self, value: Any, path: KeyPath, scope: _Scope, here: Path):
+        node = self._node(value, path, scope, here)
+        if not hasattr(node, "check"):
+            raise scope.doc.error(path, "expected a condition node (GarageSeen, PillarsSeen, ...)")
+        return node
+
+    def _remap_for(self, spec: NodeSpec, scope: _Scope) -> dict[str, str]:
+        return {k: v for k, v in scope.remap.items() if k in (*spec.reads, *spec.writes)}
+
+    def _params(self, spec: NodeSpec, body: dict[str, Any], path: KeyPath,
+                scope: _Scope) -> dict[str, Any]:
+        doc = scope.doc
+        known = {p.name: p for p in spec.params}
+        for key in body:
+            if key in _NODE_KEYS:
+                continue
+            if key not in known:
+                listed = ", ".join(sorted(known)) or "none"
+                raise doc.error((*path, key), f"unknown parameter of {spec.name} "
+                                f"(its parameters: {listed})")
+        out = {}
+        for p in spec.params:
+            if p.name in body:
+                value = self._resolve(body[p.name], (*path, p.name), scope)
+            elif p.required:
+                raise doc.error((*path, p.name), f"required parameter of {spec.name} is missing "
+                                f"({_describe(p)})")
+            else:
+                value = self._default(p)
+            out[p.name] = self._check(p, value, (*path, p.name), doc) if p.type is not dict \
+                else value
+        return out
+
+    def _resolve(self, value: Any, path: KeyPath, scope: _Scope) -> Any:
+        if isinstance(value, str) and (m := _REFERENCE.match(value)):
+            name = m.group(1)
+            if name not in scope.parameters:
+                known = ", ".join(sorted(scope.parameters)) or "none"
+                raise scope.doc.error(path, f"${name} is not a parameter of this file "
+                                      f"(declared: {known})")
+            return scope.parameters[name]
+        if isinstance(value, str) and value.startswith("config:"):
+            try:
+                return config_value(value, self.config)
+            except AttributeError:
+                raise scope.doc.error(path, f"{value[len('config:'):]} is not a config "
+                                      "parameter (franklin config lists them)") from None
+        return value
+
+    def _default(self, p: Param) -> Any:
+        return parameter_default(p, self.config)
+
+    def _check(self, p: Param, value: Any, path: KeyPath, doc: YamlDocument) -> Any:
+        """A parameter whose default is a config parameter has that one's bounds: they are
+        stated once, in the config file."""
+        expected = p.field
+        if isinstance(p.default, str) and p.default.startswith("config:"):
+            bounds = self.config.parameter(p.default[len("config:"):])
+            expected = replace(expected, minimum=bounds.minimum, maximum=bounds.maximum)
+        return check(doc, path, value, expected)
+
+    # -- includes --------------------------------------------------------------------
+
+    def _include(self, value: dict[str, Any], path: KeyPath, scope: _Scope, here: Path):
+        doc = scope.doc
+        allowed = {"include", "with", "remap", "name"}
+        for key in value:
+            if key not in allowed:
+                raise doc.error((*path, key), f"unknown key of an include "
+                                f"(expected: {', '.join(sorted(allowed))})")
+        target = value["include"]
+        if not isinstance(target, str):
+            raise doc.error((*path, "include"), "expected the path of a tree file")
+        if Path(target).is_absolute():
+            raise doc.error((*path, "include"), f"{target!r} is an absolute path: include "
+                            "a tree file by its path relative to this one")
+        file = (here / target).resolve()  # symlinks followed: where the file really is
+        if not any(file.is_relative_to(root) for root in self.roots):
+            raise doc.error((*path, "include"), f"{target!r} lies outside the tree's folder "
+                            f"({self.roots[0]}) and the packaged trees")
+        if not file.is_file():
+            raise doc.error((*path, "include"), f"no such tree file {target!r} "
+                            f"(paths are relative to {here})")
+        if str(file) in scope.stack:
+            raise doc.error((*path, "include"), f"{target!r} includes itself")
+        if len(scope.stack) > self.config.input.include_depth:
+            raise doc.error((*path, "include"), f"includes nest deeper than "
+                            f"{int(self.config.input.include_depth)} (input.include_depth)")
+        sub_doc = load_yaml_file(file, self.limits)
+        top = self._top(sub_doc)
+        overrides = value.get("with", {}) or {}
+        if not isinstance(overrides, dict):
+            raise doc.error((*path, "with"), "expected a mapping of parameter: value")
+        declared = top.get("parameters", {}) or {}
+        for key in overrides:
+            if key not in declared:
+                listed = ", ".join(sorted(declared)) or "none"
+                raise doc.error((*path, "with", key), f"{target} has no parameter {key!r} "
+                                f"(its parameters: {listed})")
+        resolved = {k: self._resolve(v, (*path, "with", k), scope) for k, v in overrides.items()}
+        remap = value.get("remap", {}) or {}
+        if not isinstance(remap, dict):
+            raise doc.error((*path, "remap"), "expected a mapping of key: new_key")
+        for key, new in remap.items():
+            if key not in KEYS:
+                raise doc.error((*path, "remap", key), f"unknown blackboard key {key!r} "
+                                f"(keys: {', '.join(sorted(KEYS))})")
+            if not isinstance(new, str) or not new.isidentifier():
+                raise doc.error((*path, "remap", key), "expected a key name")
+        # An outer remapping applies to what the inner one maps to.
+        merged = {k: scope.remap.get(v, v) for k, v in remap.items()}
+        merged = {**scope.remap, **merged}
+        sub = _Scope(sub_doc, self._parameters(sub_doc, top, resolved), merged,
+                     (*scope.stack, str(file)))
+        node = self._node(top["root"], ("root",), sub, file.parent)
+        if "name" in value:
+            if not isinstance(value["name"], str):
+                raise doc.error((*path, "name"), "expected text")
+            node.name = value["name"]
+        return node
+
+
+def parameter_default(p: Param, config: Config) -> Any:
+    """A parameter's default: its value, or the config parameter it names."""
+    if isinstance(p.default, str) and p.default.startswith("config:"):
+        return config_value(p.default, config)
+    return p.default
+
+
+def config_value(reference: str, config: Config) -> Any:
+    """The value of "config:section.name"; AttributeError when there is none."""
+    node: Any = config
+    for part in reference[len("config:"):].split("."):
+        node = getattr(node, part)
+    if isinstance(node, Config):
+        raise AttributeError(reference)
+    return node
+
+
+def _describe(p: Param) -> str:
+    return "a node" if p.type is dict else p.field.describe()
+
+
+def load_tree(path: str | Path, config: Config) -> Tree:
+    """A built (not yet set-up) tree; raises InputError naming file, line and key."""
+    try:
+        return TreeLoader(config).load(path)
+    except RecursionError:  # within the limits, but nested through includes past the stack
+        raise InputError(str(path), "", "nodes nest too deeply through includes") from None

@@ -1,0 +1,209 @@
+"""`franklin bench` and `franklin bench-table`."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+from pathlib import Path
+
+from franklin_bt.bt.tree_paths import resolve_tree
+from franklin_bt.core.config import Config
+from franklin_bt.core.errors import InputError
+
+
+def add_parsers(sub: argparse._SubParsersAction) -> None:
+    b = sub.add_parser("bench", help="run many missions in parallel and summarise them")
+    b.add_argument("tree")
+    src = b.add_mutually_exclusive_group(required=True)
+    src.add_argument("--worlds", nargs="+", type=Path, help="world files or folders of them")
+    src.add_argument("--variant", type=int, choices=(1, 2, 3))
+    b.add_argument("--count", type=int, default=None, help="with --variant: how many worlds")
+    b.add_argument("--seed", type=int, default=None, help="with --variant: generator seed")
+    b.add_argument("--fault", default=None, help="with --variant: add one fault of this kind "
+                   "to every world (docs/world-faults.md), or `all`: each kind in turn")
+    b.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    b.add_argument("--out", type=Path, default=None, help="JSON of every run and the summary")
+    b.add_argument("--plots", type=Path, default=None, help="folder for the PNG plots "
+                   "(default: beside --out)")
+    b.add_argument("--compare", type=Path, default=None, help="an earlier bench JSON")
+    b.add_argument("--title", default=None)
+    b.add_argument("--no-progress", action="store_true")
+    b.set_defaults(handler=bench)
+    t = sub.add_parser("bench-table", help="a markdown table of bench results, optionally "
+                       "written into a marked section of a README")
+    t.add_argument("results", nargs="+", type=Path)
+    t.add_argument("--readme", type=Path, default=None)
+    t.add_argument("--section", default=None, help="fill <!-- bench-table SECTION --> "
+                   "instead of <!-- bench-table -->")
+    t.set_defaults(handler=bench_table)
+
+
+def _fault_kinds(name: str | None) -> list[str | None]:
+    from franklin_bt.robot.sim.faults import KINDS
+
+    if name is None:
+        return [None]
+    if name == "all":
+        return list(KINDS)
+    if name not in KINDS:
+        raise InputError("franklin bench", "--fault", f"expected all or one of "
+                         f"{', '.join(KINDS)}, got {name!r}")
+    return [name]
+
+
+def _world_files(paths: list[Path]) -> list[str]:
+    files: list[str] = []
+    for p in paths:
+        if p.is_dir():
+            files += sorted(str(f) for f in p.glob("*.yaml"))
+        elif p.is_file():
+            files.append(str(p))
+        else:
+            raise InputError(str(p), "--worlds", "no such file or folder")
+    if not files:
+        raise InputError(" ".join(map(str, paths)), "--worlds", "no world files found")
+    return files
+
+
+def bench(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.host_cpu import cpu_ticks, stolen_share
+    from franklin_bt.bench.runs import (
+        Case,
+        compare,
+        default_jobs,
+        run_cases,
+        summarise,
+        table,
+        write,
+    )
+    from franklin_bt.bt.tree_file import load_tree
+    from franklin_bt.robot.sim.world import load_world
+
+    tree = str(resolve_tree(args.tree))
+    load_tree(tree, config)  # validate before starting any worker
+    if args.variant is not None:
+        if args.count is None or args.seed is None or args.count < 1:
+            raise InputError("franklin bench", "--count/--seed",
+                             "--variant needs --count N (1 or more) and --seed S")
+        faults = _fault_kinds(args.fault)
+        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind)
+                 for kind in faults for i in range(args.count)]
+        title = args.title or f"variant {args.variant}" + (f" + {args.fault}" if args.fault
+                                                             else "")
+    else:
+        if args.fault is not None:
+            raise InputError("franklin bench", "--fault", "only with --variant: a world file "
+                             "says its own faults")
+        files = _world_files(args.worlds)
+        for f in files:
+            load_world(f, config)  # every world checked before anything runs
+        cases = [Case(tree, world_file=f) for f in files]
+        title = args.title or "worlds"
+    old = None
+    if args.compare is not None:
+        try:
+            old = json.loads(args.compare.read_text())
+        except (OSError, ValueError) as exc:
+            raise InputError(str(args.compare), "--compare", f"not a bench JSON ({exc})") \
+                from None
+    jobs = args.jobs or default_jobs()
+    ticks_before = cpu_ticks()
+    runs, wall = run_cases(cases, jobs, str(args.config) if args.config else None,
+                           progress=not args.no_progress)
+    summary = summarise(runs, wall, config)
+    stolen = stolen_share(ticks_before, cpu_ticks())
+    summary["cpu_stolen_share"] = None if stolen is None else round(stolen, 3)
+    summary["title"] = title
+    summary["tree"] = args.tree
+    print(table(summary, f"{title} ({tree}, {jobs} jobs)"))
+    kinds = sorted({r["fault"] for r in runs if r.get("fault")})
+    if len(kinds) > 1:
+        summary["by_fault"] = {}
+        for kind in kinds:
+            part = summarise([r for r in runs if r.get("fault") == kind], 0.0, config)
+            summary["by_fault"][kind] = part
+            print(table(part, f"fault: {kind}"))
+    if args.out:
+        write(args.out, runs, summary)
+        print(f"wrote {args.out}")
+    plots_dir = args.plots or (args.out.with_suffix("") if args.out else None)
+    if plots_dir:
+        from franklin_bt.bench.plots import plot_all
+        for p in plot_all(runs, plots_dir, title):
+            print(f"wrote {p}")
+    if old is not None:
+        print(compare(old, {"runs": runs, "summary": summary}))
+    return 0
+
+
+def _marks(section: str | None) -> re.Pattern:
+    name = f"bench-table {section}" if section else "bench-table"
+    return re.compile(rf"(<!-- {re.escape(name)} -->\n).*?(<!-- /{re.escape(name)} -->)", re.S)
+
+
+def _columns(results: list[dict]) -> list[dict]:
+    """One column per result; a fault suite's result gives one per fault kind."""
+    out = []
+    for r in results:
+        by_fault = r["summary"].get("by_fault")
+        if by_fault:
+            out += [{"summary": {**part, "title": kind}} for kind, part in by_fault.items()]
+        else:
+            out.append(r)
+    return out
+
+
+def markdown_table(results: list[dict]) -> str:
+    def pct(x):
+        return f"{100 * x:.1f} %"
+
+    results = _columns(results)
+    head = "| | " + " | ".join(r["summary"].get("title", "?") for r in results) + " |"
+    rule = "|---|" + "---|" * len(results)
+    rows = [
+        ("runs", lambda s: str(s["count"])),
+        ("parked", lambda s: pct(s["success_rate"])),
+        ("runs touching obstacle, side wall or pillar", lambda s: str(s["forbidden_contact_runs"])),
+        ("median time to park (simulated)", lambda s: f"{s['median_sim_time_s']:.1f} s"
+         if s["median_sim_time_s"] is not None else "-"),
+        ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
+        ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
+         else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),
+        ("wall time (2 cores)", _wall),
+    ]
+    if any(r["summary"].get("faults_fired") for r in results):  # a fault suite
+        rows.insert(1, ("runs in which the fault fired", lambda s: str(s.get("faults_fired", 0))))
+    lines = [head, rule]
+    for name, cell in rows:
+        lines.append(f"| {name} | " + " | ".join(cell(r["summary"]) for r in results) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _wall(summary: dict) -> str:
+    from franklin_bt.bench.runs import stolen_note
+
+    return f"{summary['wall_time_s']:.0f} s" + stolen_note(summary) if summary["wall_time_s"] \
+        else "-"
+
+
+def bench_table(args: argparse.Namespace, config: Config) -> int:
+    results = []
+    for path in args.results:
+        try:
+            results.append(json.loads(path.read_text()))
+        except (OSError, ValueError) as exc:
+            raise InputError(str(path), "RESULTS", f"not a bench JSON ({exc})") from None
+    text = markdown_table(results)
+    if args.readme is None:
+        print(text, end="")
+        return 0
+    readme = args.readme.read_text()
+    marks = _marks(args.section)
+    if not marks.search(readme):
+        name = f"bench-table {args.section}" if args.section else "bench-table"
+        raise InputError(str(args.readme), "--readme", f"no <!-- {name} --> ... "
+                         f"<!-- /{name} --> section to fill")
+    args.readme.write_text(marks.sub(lambda m: m.group(1) + text + m.group(2), readme))
+    print(f"updated {args.readme}")
+    return 0

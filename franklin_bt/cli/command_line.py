@@ -1,0 +1,65 @@
+"""The `franklin` command.
+
+Exit codes: 0 success, 1 the mission ran and failed (robot stopped), 2 bad input,
+3 internal error. Every error is one line on stderr naming the file and key or line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from franklin_bt.core.config import describe, load_config
+from franklin_bt.core.errors import InputError
+
+EXIT_OK, EXIT_MISSION_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line and exit code 2."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from franklin_bt.cli import bench, detect, perf, replay, run, trees, worlds
+
+    parser = _Parser(prog="franklin", description="TurtleBot garage-parking missions as "
+                     "behaviour trees, on the simulated or the lab robot.")
+    parser.add_argument("--config", type=Path, default=None,
+                        help="YAML file of parameter values laid over the defaults")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    worlds.add_parser(sub)
+    run.add_parser(sub)
+    replay.add_parser(sub)
+    trees.add_parsers(sub)
+    bench.add_parsers(sub)
+    detect.add_parser(sub)
+    perf.add_parser(sub)
+    config = sub.add_parser("config", help="print every parameter with its unit and reason")
+    config.set_defaults(handler=lambda args, cfg: print(describe(cfg)) or EXIT_OK)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        config = load_config(args.config)
+        return int(args.handler(args, config))
+    except InputError as exc:
+        print(f"franklin: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("franklin: interrupted", file=sys.stderr)
+        return EXIT_MISSION_FAILED
+    except Exception as exc:  # a bug of ours: say so in one line, exit 3
+        print(f"franklin: internal error: {exc.__class__.__name__}: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,193 @@
+"""`franklin perf sim|skills|lab|latency`: speed and accuracy figures, printed."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import time
+
+import cv2
+
+from franklin_bt.bench.runs import percentile
+from franklin_bt.core.config import Config
+from franklin_bt.robot.sim.generator import WorldGenerator
+from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    perf = sub.add_parser("perf", help="speed benchmarks, printed as figures")
+    psub = perf.add_subparsers(dest="perf_command", required=True)
+    sim = psub.add_parser("sim", help="frame render time and simulated-to-wall time ratio")
+    sim.add_argument("--worlds", type=int, default=10, help="variant-3 worlds to measure on")
+    sim.add_argument("--seconds", type=float, default=30.0,
+                     help="simulated seconds of driving per world")
+    sim.add_argument("--seed", type=int, default=2024)
+    sim.set_defaults(handler=bench_sim)
+    skills = psub.add_parser("skills", help="perception time and accuracy, A* time and ratio")
+    skills.add_argument("--views", type=int, default=300, help="simulated views to measure on")
+    skills.add_argument("--alignment-views", type=int, default=60,
+                        help="views in front of the entrance for the garage alignment")
+    skills.add_argument("--maps", type=int, default=30, help="planning maps")
+    skills.add_argument("--reference-maps", type=int, default=5,
+                        help="maps also planned by the plain-Python A* (slow)")
+    skills.add_argument("--seed", type=int, default=77)
+    skills.set_defaults(handler=bench_skills)
+    lab = psub.add_parser("lab", help="missions through the lab adapter and a robolab that "
+                          "behaves like the real one: tick time, cloud conversion, watchdog")
+    lab.add_argument("--tree", default="park_with_obstacles")
+    lab.add_argument("--minutes", type=float, default=5.0,
+                     help="simulated minutes of missions, one after another")
+    lab.add_argument("--seed", type=int, default=21, help="variant-3 worlds of this seed")
+    lab.add_argument("--json", action="store_true", help="the figures as one JSON object")
+    lab.set_defaults(handler=bench_lab)
+    latency = psub.add_parser("latency", help="map error of an obstacle seen while turning, "
+                              "with and without latency compensation")
+    latency.add_argument("--distance", type=float, default=2.0, help="m to the obstacle")
+    latency.add_argument("--turn-rate", type=float, default=1.0, help="rad/s")
+    latency.add_argument("--cloud-latency", type=float, default=0.12, help="s")
+    latency.add_argument("--seconds", type=float, default=14.0,
+                         help="simulated seconds of turning (two turns at 1 rad/s)")
+    latency.add_argument("--start", type=float, default=-40.0,
+                         help="deg from facing the obstacle at the start")
+    latency.add_argument("--json", action="store_true")
+    latency.set_defaults(handler=bench_latency)
+
+
+def one_core() -> None:
+    """Measure on one core, as the targets are stated."""
+    if hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    cv2.setNumThreads(1)
+
+
+def bench_sim(args: argparse.Namespace, config: Config) -> int:
+    one_core()
+    generator = WorldGenerator(3, args.seed, config)
+    render_ms: list[float] = []
+    sim_s = wall_s = 0.0
+    for i in range(args.worlds):
+        sim = SimulatedTurtlebot(generator.generate(i), config)
+        for k in range(20):  # frames from poses around the start
+            pose = sim.pose.compose(type(sim.pose)(0.0, 0.0, k * 0.314))
+            t0 = time.perf_counter()
+            sim.renderer.render(pose, k + 1).cloud()
+            render_ms.append(1000.0 * (time.perf_counter() - t0))
+        # Drive in a wide arc, reading colour and cloud every 0.1 s, as a mission does.
+        t0 = time.perf_counter()
+        while sim.time < args.seconds:
+            sim.cmd_velocity(0.2, 0.25)
+            sim.get_rgb_image()
+            sim.get_point_cloud()
+            sim.get_odometry()
+            sim.clock.sleep(0.1)
+        wall_s += time.perf_counter() - t0
+        sim_s += sim.time
+    print(f"frames rendered:            {len(render_ms)} (colour + cloud, 640x480, one core)")
+    print(f"render time median:         {statistics.median(render_ms):.2f} ms  (target <= 10)")
+    print(f"render time 90th pct:       {percentile(render_ms, 0.9):.2f} ms")
+    print(f"simulated / wall time:      {sim_s / wall_s:.1f}x  (target >= 20x; "
+          f"{sim_s:.0f} s simulated in {wall_s:.1f} s, frame every 0.1 s)")
+    return 0
+
+
+def bench_skills(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.skills import (
+        alignment_figures,
+        perception_accuracy,
+        planning_figures,
+    )
+
+    one_core()
+    acc = perception_accuracy(config, args.views, args.seed)
+    print(f"perception views:           {acc.views} (generated variant-3 worlds)")
+    print(f"perception time median:     {statistics.median(acc.times_ms):.2f} ms per frame "
+          "with its cloud  (target <= 10)")
+    stop = acc.stop_check_ms
+    print(f"emergency stop check:       median {statistics.median(stop):.2f} ms, 90th pct "
+          f"{percentile(stop, 0.9):.2f} ms per frame at top speed  (target <= 2)")
+    print(f"viewed area:                {statistics.median(acc.view_mark_ms):.2f} ms per frame "
+          f"to mark, {statistics.median(acc.view_check_ms):.2f} ms per tick to check 1.5 m "
+          "of path")
+    for band, target in (("<= 2 m", 0.03), ("2-3.5 m", 0.06)):
+        errs = acc.errors[band]
+        med = statistics.median(errs) * 100 if errs else float("nan")
+        print(f"floor position error {band:8s} median {med:.1f} cm over {len(errs)} objects  "
+              f"(target <= {target * 100:.0f} cm)")
+    al = alignment_figures(config, args.alignment_views, args.seed)
+    print(f"garage alignment:           {al.views} of {len(al.times_ms)} views in front of the "
+          "entrance aligned; error from "
+          f"{statistics.median(al.before_cm):.1f} cm to {statistics.median(al.after_cm):.1f} cm "
+          f"(median), 90th pct {percentile(al.after_cm, 0.9):.1f} cm / "
+          f"{percentile(al.after_deg, 0.9):.1f} "
+          f"deg; {statistics.median(al.times_ms):.2f} ms per frame")
+    fast, slow, penalties, found, ratio, shape = planning_figures(
+        config, args.maps, args.reference_maps, args.seed)
+    print(f"planning maps:              {len(fast)} of {shape[1]}x{shape[0]} cells (1 cm), "
+          f"{found} with a path")
+    print(f"A* time median:             {statistics.median(fast):.2f} ms, and "
+          f"{statistics.median(penalties):.2f} ms for its proximity penalty  (target <= 20)")
+    print(f"plain-Python A* median:     {statistics.median(slow):.0f} ms on "
+          f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
+    return 0
+
+
+
+def bench_lab(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.lab import LabFigures, conversion_times, lab_missions
+
+    figures = LabFigures()
+    conversion_times(config, figures, repeats=30, robolab_repeats=3)
+    lab_missions(config, args.tree, 60.0 * args.minutes, args.seed, figures)
+    out = figures.as_json()
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    ratio = out["robolab_cloud_convert_ms"] / out["cloud_convert_ms"]
+    print(f"cloud conversion, 480x640:  {out['cloud_convert_ms']:.2f} ms in the adapter "
+          f"(target <= 10); robolab's own {out['robolab_cloud_convert_ms']:.0f} ms "
+          f"({ratio:.0f}x)")
+    print(f"missions:                   {sum(figures.outcomes.values())} in "
+          f"{out['sim_time_s']:.0f} s of ROS time ({_outcomes(figures.outcomes)})")
+    print(f"tick time:                  median {1000 * out['tick_median_s']:.1f} ms, 99th pct "
+          f"{1000 * out['tick_p99_s']:.1f} ms over {out['ticks']} ticks (target <= 60)")
+    slowest = ", ".join(f"{1000 * s:.0f} ms ({leaf.rsplit('/', 1)[-1]})"
+                        for s, leaf in out["slowest_ticks"][:3])
+    print(f"slowest ticks:              {slowest}")
+    print(f"watchdog trips:             {out['watchdog_trips']}  (target 0)")
+    print(f"frames processed twice:     {out['frames_processed_twice']} of "
+          f"{out['frames_processed']}  (target 0)")
+    return 0
+
+
+def _outcomes(outcomes) -> str:
+    return ", ".join(f"{reason} {count}" for reason, count in sorted(outcomes.items()))
+
+
+def bench_latency(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.lab import map_error_turning
+
+    cases = {"compensated": (True, False), "uncompensated": (False, False),
+             "uncompensated_paired": (False, True)}
+    results = {name: map_error_turning(config, compensated, distance=args.distance,
+                                       turn_rate=args.turn_rate,
+                                       cloud_latency=args.cloud_latency, seconds=args.seconds,
+                                       start_deg=args.start, paired=paired)
+               for name, (compensated, paired) in cases.items()}
+    if args.json:
+        print(json.dumps({name: {"views": r.views, "placed": r.placed,
+                                 "landmarks": r.landmarks,
+                                 "error_m": None if r.error_m is None else round(r.error_m, 4)}
+                          for name, r in results.items()}))
+        return 0
+    print(f"obstacle {args.distance:g} m away, turning at {args.turn_rate:g} rad/s, cloud "
+          f"{args.cloud_latency:g} s late (target <= 3 cm with compensation):")
+    labels = {"compensated": "with compensation",
+              "uncompensated": "without",
+              "uncompensated_paired": "without, colour as late as the cloud"}
+    for name, r in results.items():
+        error = "not in the map" if r.error_m is None else f"{100 * r.error_m:.1f} cm"
+        print(f"  {labels[name]:38s} map error {error}; placed in {r.placed} of {r.views} "
+              f"views, {r.landmarks} red landmark(s)")
+    return 0

@@ -1,0 +1,78 @@
+"""`franklin worlds generate|show`."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import cv2
+
+from franklin_bt.core.config import Config
+from franklin_bt.core.errors import InputError
+from franklin_bt.core.geometry import half_view_angle
+from franklin_bt.robot.sim.generator import WorldGenerator
+from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+from franklin_bt.robot.sim.world import load_world, write_world
+from franklin_bt.viz.arena_drawing import TopDownCanvas, side_by_side
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    worlds = sub.add_parser("worlds", help="generate and look at world files")
+    wsub = worlds.add_subparsers(dest="worlds_command", required=True)
+    gen = wsub.add_parser("generate", help="write N solvable worlds of a task variant")
+    gen.add_argument("--variant", type=int, choices=(1, 2, 3), required=True)
+    gen.add_argument("--count", type=_positive_int, required=True)
+    gen.add_argument("--seed", type=int, required=True)
+    gen.add_argument("--out", type=Path, required=True)
+    gen.set_defaults(handler=generate)
+    show = wsub.add_parser("show", help="the arena from above beside the first camera view")
+    show.add_argument("world", type=Path)
+    show.add_argument("-o", "--output", type=Path, default=None,
+                      help="PNG to write (default: WORLD with .png)")
+    show.set_defaults(handler=show_world)
+
+
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected 1 or more, got {value}")
+    return value
+
+
+def generate(args: argparse.Namespace, config: Config) -> int:
+    args.out.mkdir(parents=True, exist_ok=True)
+    generator = WorldGenerator(args.variant, args.seed, config)
+    rejected = 0
+    for i in range(args.count):
+        world, unsolvable = generator.draw_solvable(i)
+        rejected += unsolvable
+        path = args.out / f"{world.name}.yaml"
+        write_world(world, path)
+        print(path)
+    share = 100.0 * rejected / (rejected + args.count)
+    print(f"{args.count} worlds; {rejected} unsolvable draws rejected ({share:.1f} % of the "
+          "legal arenas drawn)")
+    return 0
+
+
+def arena_picture(world_path: Path, config: Config):
+    world = load_world(world_path, config)
+    sim = SimulatedTurtlebot(world, config)
+    view = sim.wait_for_rgb_image()
+    canvas = TopDownCanvas(world)
+    canvas.draw_world()
+    fov = 2 * half_view_angle(config.camera)
+    canvas.draw_robot(world.robot_pose, config.robot.radius, fov=fov)
+    canvas.label(world.name or world_path.name)
+    return side_by_side(canvas.image, view)
+
+
+def show_world(args: argparse.Namespace, config: Config) -> int:
+    out = args.output or args.world.with_suffix(".png")
+    if out.suffix.lower() != ".png":
+        raise InputError(str(out), "-o", "expected a .png file name")
+    picture = arena_picture(args.world, config)
+    if not cv2.imwrite(str(out), picture):
+        raise InputError(str(out), "-o", "could not write the picture there")
+    print(out)
+    return 0

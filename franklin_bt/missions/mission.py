@@ -1,0 +1,196 @@
+"""One simulated mission end to end: world, robot, tree, runner, and the scored result
+(result.json, with the course's keys). Used by `franklin run` and by the benchmark."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import IO, Any
+
+import cv2
+import numpy as np
+
+from franklin_bt.bt.runner import MissionRunner, RunOutcome
+from franklin_bt.bt.tree_file import load_tree
+from franklin_bt.core.config import Config, robot_only
+from franklin_bt.robot.interface import Turtlebot
+from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
+from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+from franklin_bt.robot.sim.world import World, load_world
+from franklin_bt.viz.arena_drawing import BGR, TopDownCanvas
+
+
+@dataclass
+class MissionResult:
+    data: dict[str, Any]
+    sim: SimulatedTurtlebot
+    outcome: RunOutcome
+
+    @property
+    def parked(self) -> bool:
+        return self.data["outcome"] == "parked"
+
+
+def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config, *,
+                  seed: int | None = None, time_limit: float | None = None,
+                  realtime: bool = False, out_dir: Path | None = None,
+                  record_dir: Path | None = None,
+                  show_tree: bool = False, stream: IO[str] | None = None,
+                  world: World | None = None) -> MissionResult:
+    """Load (and so validate) tree and world first; only then start the robot."""
+    tree = load_tree(tree_path, config)
+    world = world or load_world(world_path, config)
+    sim = SimulatedTurtlebot(world, config, seed=seed)
+    press_at = config.simulator.button_delay
+    pressed = []
+
+    def press_button(now: float) -> None:
+        if not pressed and now >= press_at:
+            pressed.append(now)
+            sim.press_button(0)
+
+    if out_dir:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    with Recorder(sim, record_dir, config, tree_path, "sim", world=str(world_path),
+                  seed=sim.seed) as recorder:
+        runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
+                               realtime=realtime, log_paths=_logs(out_dir, record_dir),
+                               show_tree=show_tree, out=stream, before_tick=press_button)
+        outcome = recorder.outcome = runner.run()
+    sim.advance(0.5)  # let the base come to rest before judging "stopped"
+    data = result_json(sim, outcome, str(tree_path), str(world_path))
+    result = MissionResult(data, sim, outcome)
+    if out_dir:
+        import json
+        (out_dir / "result.json").write_text(json.dumps(data, indent=2) + "\n")
+        cv2.imwrite(str(out_dir / "trajectory.png"), trajectory_picture(result, config))
+        picture = map_picture(result)
+        if picture is not None:
+            cv2.imwrite(str(out_dir / "map.png"), picture)
+    return result
+
+
+def _logs(*folders: Path | None) -> tuple[Path, ...]:
+    return tuple(folder / "ticks.jsonl" for folder in folders if folder)
+
+
+class Recorder:
+    """The robot a mission drives (`.robot`): the robot itself, or, with a record folder,
+    the robot wrapped so that everything it reads and does is written there. Set
+    `.outcome` before leaving; the manifest gets it."""
+
+    def __init__(self, robot: Turtlebot, record_dir: Path | None, config: Config,
+                 tree_path: str | Path, kind: str, **meta: Any) -> None:
+        self.robot = robot
+        self.outcome: RunOutcome | None = None
+        self.writer = None
+        if record_dir is not None:
+            self.writer = RecordingWriter(record_dir, config, {
+                "robot": kind, "tree": str(tree_path), "start_time": robot.clock.now(),
+                "tick_rate": config.runner.tick_rate, **intrinsics(robot), **meta},
+                drop_when_behind=kind != "sim")
+            self.robot = RecordingTurtlebot(robot, self.writer)
+
+    def __enter__(self) -> Recorder:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.writer is not None:
+            o = self.outcome
+            self.writer.close(outcome=o.status if o else "interrupted",
+                              reason=o.reason if o else "", ticks=o.ticks if o else 0)
+
+
+def run_on_lab_robot(tree_path: str | Path, config: Config, *,
+                     time_limit: float | None = None, out_dir: Path | None = None,
+                     record_dir: Path | None = None, show_tree: bool = False,
+                     stream: IO[str] | None = None) -> RunOutcome:
+    """The tree on the real TurtleBot: the adapter is built only after the tree loaded,
+    and closed (watchdog off, base stopped) whatever happens."""
+    from franklin_bt.robot.lab import LabTurtlebot
+
+    config = robot_only(config)  # nothing of the simulator on the robot
+    tree = load_tree(tree_path, config)
+    lab = LabTurtlebot(config)
+    try:
+        if out_dir:
+            out_dir.mkdir(parents=True, exist_ok=True)
+        with Recorder(lab, record_dir, config, tree_path, "turtlebot") as recorder:
+            runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
+                                   log_paths=_logs(out_dir, record_dir),
+                                   show_tree=show_tree, out=stream)
+            outcome = recorder.outcome = runner.run()
+            robot_summary = {"outcome": "parked" if outcome.status == "success" else "failed",
+                             "reason": outcome.reason, "ticks": outcome.ticks,
+                             "time_s": round(outcome.sim_time_s, 3),
+                             "wall_time_s": round(outcome.wall_time_s, 3),
+                             "watchdog_stops": lab.watchdog.trips,
+                             "tree": str(tree_path), "robot": "turtlebot"}
+            if out_dir:
+                import json
+                (out_dir / "result.json").write_text(json.dumps(robot_summary, indent=2)
+                                                     + "\n")
+    finally:
+        lab.close()
+    return outcome
+
+
+def map_picture(result: MissionResult) -> np.ndarray | None:
+    """The robot's own map at the end (odometry frame): what it believed, not the truth."""
+    from franklin_bt.viz.map_drawing import draw_map
+
+    board = result.outcome.board
+    world_map, pose = board.get("map"), board.get("pose")
+    if world_map is None or pose is None:
+        return None
+    garage, goal = board.get("garage"), board.get("goal")
+    grid = world_map.grid(pose, garage.pose if garage else None,
+                          extra_points=(goal,) if goal else ())
+    return draw_map(world_map, grid, pose, garage, goal, board.get("path"), scale=1)
+
+
+def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:
+    parked = sim.is_parked()
+    offset = sim.garage_offset()
+    if outcome.status == "success" and parked:
+        verdict, reason = "parked", "parked"
+    elif outcome.status == "success":
+        verdict, reason = "failed", "stopped but not parked"
+    else:
+        verdict, reason = "failed", outcome.reason
+    p = sim.pose
+    return {
+        "outcome": verdict, "reason": reason, "parked": parked,
+        "contacts": [{"t": round(c.t, 3), "object": c.object} for c in sim.contacts],
+        "faults": [{"t": round(t, 3), "fault": what} for t, what in sim.faults.log],
+        "sim_time_s": round(outcome.sim_time_s, 3), "wall_time_s": round(outcome.wall_time_s, 3),
+        "distance_m": round(sim.distance, 3), "ticks": outcome.ticks,
+        "final_pose": [round(p.x, 4), round(p.y, 4), round(math.degrees(p.yaw), 2)],
+        "garage_offset": [round(offset.lateral, 4), round(offset.depth, 4),
+                          round(math.degrees(offset.yaw), 2)],
+        "world": world, "tree": tree, "seed": sim.seed,
+    }
+
+
+def trajectory_picture(result: MissionResult, config: Config) -> np.ndarray:
+    """The arena from above with the planned paths, the driven trajectory and the end pose.
+    Planned paths are in the odometry frame; they are drawn from the start pose."""
+    sim = result.sim
+    world = sim.world
+    canvas = TopDownCanvas(world, extra_points=[(x, y) for _, x, y, _ in sim.trajectory])
+    canvas.draw_world()
+    start = world.robot_pose
+    for path in result.outcome.paths:
+        canvas.polyline([start.transform(x, y) for x, y in path], BGR["path"], 1)
+    canvas.polyline([(x, y) for _, x, y, _ in sim.trajectory], BGR["trajectory"], 2)
+    canvas.draw_robot(start, config.robot.radius, colour=(170, 170, 170))
+    verdict = result.data["outcome"]
+    canvas.draw_robot(sim.pose, config.robot.radius,
+                      colour=(40, 160, 40) if verdict == "parked" else (40, 40, 200))
+    canvas.label(f"{world.name or Path(result.data['world']).stem}: {verdict} "
+                 f"({result.data['reason']})", 0)
+    lat, _, yaw = result.data["garage_offset"]
+    canvas.label(f"{result.data['sim_time_s']:.1f} s simulated, {result.data['distance_m']:.2f} m,"
+                 f" offset {lat * 100:+.1f} cm, {yaw:+.1f} deg", 1)
+    return canvas.image

@@ -1,0 +1,144 @@
+# The simulated TurtleBot's, the world generator's and the benchmarks' parameters, in the
+# form of robot.yaml. Loaded beside it everywhere but on the lab robot, which has no use
+# for them: a robot program that reaches for one fails at once.
+simulator:
+  physics_rate: {value: 100.0, unit: Hz,
+      why: "twice the required 50 Hz, so a 0.7 m/s robot moves 7 mm a step and contacts are resolved
+      finely"}
+  contact_tolerance: {value: 0.001, unit: m,
+      why: "a gap this small counts as touching, so a robot stopped against a wall stays in
+      contact"}
+  contact_bisections: {value: 8, unit: count,
+      why: "halvings of a blocked step: places the robot within 7 mm / 256 of the contact"}
+  room_wall_height: {value: 0.6, unit: m,
+      why: "grey arena walls are taller than the camera, so the robot cannot see over them up
+      close"}
+  parked_speed: {value: 0.01, unit: m/s,
+      why: "below this the robot counts as stopped for the parked rule"}
+  back_wall_tolerance: {value: 0.01, unit: m,
+      why: "the task tolerates a light touch of the back wall: the footprint may reach this far into
+      it"}
+  noise_bank_size: {value: 8, unit: frames,
+      why: "pre-drawn depth-noise frames, cycled at random offsets: per-frame noise at the cost of a
+      lookup"}
+  colour_noise: {value: 1.0, unit: levels,
+      why: "per-frame sensor noise of the colour image (std, each pixel): no two real frames are
+      equal, which is how a frozen camera is told apart"}
+  light_azimuth: {value: 40.0, unit: deg,
+      why: "direction the room light comes from; faces toward it are brightest"}
+  ambient: {value: 0.72, unit: ratio,
+      why: "share of brightness a face gets with its back to the light; real walls differ by about
+      25 %"}
+  odometry_latency: {min: 0.0, max: 1.0, value: 0.01, unit: s,
+      why: "a Kobuki odometry message reaches the program about 10 ms after its stamp
+      (serial link and the driver's loop)"}
+  odometry_latency_jitter: {min: 0.0, max: 1.0, value: 0.004, unit: s,
+      why: "the delay above varies by up to this much, message to message"}
+  colour_latency: {min: 0.0, max: 1.0, value: 0.035, unit: s,
+      why: "a D435 colour frame over USB 3 and ROS reaches the program tens of
+      milliseconds after its capture"}
+  colour_latency_jitter: {min: 0.0, max: 1.0, value: 0.01, unit: s,
+      why: "the colour delay varies by up to this much, frame to frame"}
+  cloud_latency: {min: 0.0, max: 1.0, value: 0.1, unit: s,
+      why: "registering depth to colour and serialising the cloud puts it about 0.1 s
+      behind its capture"}
+  cloud_latency_jitter: {min: 0.0, max: 1.0, value: 0.02, unit: s,
+      why: "the cloud delay varies by up to this much, cloud to cloud"}
+  button_delay: {min: 0.0, max: 60.0, value: 0.5, unit: s,
+      why: "in the simulator the start button is pressed this long after launch, once the tree is
+      waiting for it"}
+
+# Paint colours in OpenCV HSV (H 0-179), mean and per-pixel texture standard deviation,
+# measured on real lab frames (third-party data, not in this repository).
+colours:
+  yellow: {value: [29, 168, 206], unit: hsv,
+      why: "garage paint, real mean H29 S168 V159; V before shading, which darkens it by about 23 %
+      on average"}
+  yellow_std: {value: [1.7, 15, 17], unit: hsv, why: "real texture of the garage paint"}
+  violet: {value: [124, 128, 118], unit: hsv,
+      why: "pillar paint, real mean H124 S128 V92, dark and close to the threshold V bound; V before
+      shading"}
+  violet_std: {value: [3.7, 14, 8.0], unit: hsv, why: "real texture of the pillar paint"}
+  red: {value: [4, 220, 170], unit: hsv, why: "red cylinder, real mean H5 S220 V139, brighter core"}
+  red_std: {value: [1.5, 20, 20], unit: hsv, why: "real texture of the red cylinder"}
+  green: {value: [60, 150, 165], unit: hsv, why: "green cylinder, real mean H57 S118 V135"}
+  green_std: {value: [3.0, 11, 10], unit: hsv, why: "real texture of the green cylinder"}
+  blue: {value: [97, 190, 165], unit: hsv,
+      why: "blue cylinder, centre of the task's blue threshold (no real frame)"}
+  blue_std: {value: [1.5, 15, 12], unit: hsv, why: "as the other cylinders"}
+  floor: {value: [109, 22, 123], unit: hsv, why: "grey lab floor, real mean"}
+  floor_std: {value: [10, 8, 12], unit: hsv,
+      why: "speckled floor; the real std (H30 S19 V27) includes lighting gradients across the
+      frame"}
+  room_wall: {value: [100, 12, 185], unit: hsv, why: "light grey arena walls"}
+  room_wall_std: {value: [10, 5, 8], unit: hsv,
+      why: "the grey room walls are plain paint: a faint texture, like the real ones"}
+  background: {value: [20, 30, 140], unit: hsv, why: "the lab beyond the arena: dull, unsaturated"}
+  background_std: {value: [20, 15, 30], unit: hsv,
+      why: "the lab beyond the arena is clutter: a strong texture of no colour band"}
+  texture_reference_jitter: {value: 4.0, unit: hsv,
+      why: "the world format's default colour_jitter; the std values above are for this amplitude
+      and scale with it"}
+
+# World generator (franklin worlds generate) and its solvability check (robot/sim/solvability.py).
+# The generator follows the task's rules only; it knows nothing of the mission's strategy.
+generator:
+  grid_resolution: {value: 0.01, unit: m,
+      why: "cell size of the solvability check: a parked robot has 6 cm each side, so 1 cm cells
+      resolve the way in between the pillars"}
+  clearance_margin: {value: 0.005, unit: m,
+      why: "the robot's disc is this much larger in the check: a way that passes with less than this
+      gap is a touch, not a pass"}
+  room_margin: {value: 1.2, unit: m,
+      why: "room walls stand this far beyond the outermost object: the task sets no walls, so they
+      are kept out of the way"}
+  v1_distance: {value: [0.8, 2.5], unit: m,
+      why: "variant 1: entrance distance from the robot, near enough that the pillars are big in the
+      image"}
+  v1_facing: {value: 45.0, unit: deg,
+      why: "variant 1: the entrance faces the robot within this angle, so both pillars show"}
+  v1_image_margin: {value: 20.0, unit: px,
+      why: "variant 1: both pillars at least this far inside the image, so neither is cut by its
+      edge"}
+  v2_distance: {value: [0.8, 3.0], unit: m,
+      why: "variants 2 and 3: garage centre distance from the robot: an arena a few metres across"}
+  v3_obstacles: {value: [2, 6], unit: count,
+      why: "variant 3: number of obstacles; the task sets none, six fill a 3 m arena"}
+  obstacle_garage_gap: {value: 0.5, unit: m,
+      why: "task rule: obstacles stand at least this far from the garage's outer footprint"}
+  obstacle_robot_gap: {value: 0.45, unit: m,
+      why: "obstacle centre to robot centre at the start: the robot is set down in a clear spot, and
+      the D435 sees nothing nearer than 0.2 m"}
+  obstacles_between: {min: 0.0, max: 1.0, value: 0.4, unit: ratio,
+      why: "variant 3 puts obstacles between the robot and the garage: this share is drawn near the
+      straight line from one to the other"}
+  between_band: {min: 0.0, max: 2.0, value: 0.4, unit: m,
+      why: "half-width of the band round that line: wider than the robot, so some stand beside the
+      straight way, some on it"}
+  obstacles_near_garage: {min: 0.0, max: 1.0, value: 0.3, unit: ratio,
+      why: "this share is drawn close round the garage, at the rule's limit: in front of the
+      entrance and on its axis too"}
+  near_garage_band: {min: 0.0, max: 2.0, value: 0.4, unit: m,
+      why: "those stand from 0.5 m to 0.5 m plus this from the garage"}
+  obstacle_spread: {min: 0.0, max: 5.0, value: 1.0, unit: m,
+      why: "the rest anywhere in the box round the robot and the garage, this much beyond both"}
+  attempts: {value: 2000, unit: count,
+      why: "draws per world before the generator gives up and says so"}
+
+# The benchmark (franklin bench).
+bench:
+  lateral_tolerance: {value: 0.03, unit: m,
+      why: "a parked run counts as well placed within this of the garage axis: a third of the room
+      left on each side"}
+  yaw_tolerance: {value: 5.0, unit: deg, why: "and within this of the garage heading"}
+  fault_window: {value: [3.0, 25.0], unit: s,
+      why: "fault suite: a timed fault starts at a time drawn from this window, from the first
+      search to the approach of the entrance (missions park after 20-60 s)"}
+  fault_obstacle_fraction: {value: [0.35, 0.65], unit: ratio,
+      why: "fault suite: an appearing obstacle stands this far along the straight line from the
+      start to the staging point"}
+  fault_obstacle_trigger: {value: 0.9, unit: m,
+      why: "fault suite: it appears when the robot comes this close, inside the 1.2 m the camera
+      sees it from"}
+  trajectory_step: {value: 0.2, unit: s,
+      why: "failed runs keep their trajectory at this spacing for the failure plot"}

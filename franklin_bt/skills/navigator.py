@@ -1,0 +1,182 @@
+"""Driving to a point over the mission map: A* plans, the PI follower drives, and the
+navigator replans when the map or the garage estimate changes, looks before driving
+over ground the camera has not seen, and drives out of a keep-out disc first."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from franklin_bt.core.config import Config
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.control import Command, PathFollower, StraightTo, TurnInPlace
+from franklin_bt.skills.garage_estimation import GarageEstimate
+from franklin_bt.skills.goals import free_goal
+from franklin_bt.skills.mapping import WorldMap
+from franklin_bt.skills.planning import plan
+
+
+def garage_clearance(config: Config, garage: GarageEstimate | None,
+                     base: float | None = None) -> float:
+    """The margin kept from the garage grows with how uncertain it is: a walls-only
+    estimate can be 10 cm off, and beside the robot the camera cannot see a pillar."""
+    m = config.mapping
+    base = m.garage_margin if base is None else base
+    return base + (m.garage_sigma_margin * garage.sigma_xy if garage is not None else 0.0)
+
+
+@dataclass
+class NavStatus:
+    command: Command
+    arrived: bool = False
+    failure: str = ""
+    looked_from: Pose2D | None = None  # a look ended here, at rest: for the viewed area
+
+
+@dataclass
+class Look:
+    """A turn toward ground the path crosses but the camera has not seen."""
+
+    turn: TurnInPlace
+    turned_at: float | None = None  # when the turn ended
+    views_then: int = 0  # views marked by then: the look is done after a new one
+
+
+class Navigator:
+    """Plans with A* on the mission map and follows with the PI controller; replans when
+    the map or the garage estimate changes, periodically, or when the path is blocked.
+    Before driving over ground the camera has not looked at (beside the robot at a start,
+    round a sharp bend) it turns to look, so the map knows what stands there. A robot found
+    deep inside a keep-out disc drives straight out of it before following the path."""
+
+    def __init__(self, config: Config, tolerance: float, replan_period: float,
+                 garage_margin: float | None = None, look: bool = True) -> None:
+        self.config = config
+        self.look_first = look
+        self.tolerance = tolerance
+        self.replan_period = replan_period
+        self.garage_margin = garage_margin
+        self.goal: tuple[float, float] | None = None
+        self.reachable: tuple[float, float] | None = None  # the goal, or the free cell nearest it
+        self.path: np.ndarray | None = None
+        self._fruitless = 0
+        self.follower: PathFollower | None = None
+        self._planned_at = -math.inf
+        self._map_version = -1
+        self._garage_pose: Pose2D | None = None
+        self.look: Look | None = None
+        self.looks = 0
+        self.escape: StraightTo | None = None
+
+    def set_goal(self, goal: tuple[float, float]) -> None:
+        self.goal = (float(goal[0]), float(goal[1]))
+        self.reachable = self.goal
+        self.path = None
+        self._fruitless = 0
+
+    def step(self, pose: Pose2D, now: float, world_map: WorldMap,
+             garage: GarageEstimate | None) -> NavStatus:
+        if self.goal is None:
+            return NavStatus(Command(0.0, 0.0, False), failure="no goal")
+        if self._distance(pose, self.reachable) <= self.tolerance:
+            return NavStatus(Command(0.0, 0.0, True), arrived=True)
+        if self._replan_due(now, world_map, garage):
+            failure = self._replan(pose, now, world_map, garage)
+            if failure:
+                return NavStatus(Command(0.0, 0.0, False), failure=failure)
+            if self._distance(pose, self.reachable) <= self.tolerance:
+                return NavStatus(Command(0.0, 0.0, True), arrived=True)
+        if self.escape is not None:
+            cmd = self.escape.step(pose, now)
+            if not cmd.done:
+                return NavStatus(cmd)
+            self.escape = None
+            self.path = None  # plan again from outside the disc
+            return NavStatus(Command(0.0, 0.0, False))
+        look = self._look(pose, now, world_map)
+        if look is not None:
+            return NavStatus(look, looked_from=pose if self.look is None else None)
+        cmd = self.follower.step(pose, now)
+        if not cmd.done:
+            return NavStatus(cmd)
+        if self._distance(pose, self.reachable) <= \
+                max(self.tolerance, 2 * self.config.control.switch_radius):
+            return NavStatus(cmd, arrived=True)
+        # The follower ended short of the goal: plan again, but not for ever.
+        self._fruitless += 1
+        if self._fruitless > self.config.behaviours.max_fruitless_plans:
+            return NavStatus(Command(0.0, 0.0, False), failure="no progress toward the goal")
+        self.path = None
+        return NavStatus(Command(0.0, 0.0, False))
+
+    def _look(self, pose: Pose2D, now: float, world_map: WorldMap) -> Command | None:
+        """The command of a look under way or due, or None to drive on. A look ends with a
+        view taken at rest after the turn; the caller hands its pose to the map's viewed
+        area (`WorldMap.take_reports`)."""
+        viewed = world_map.viewed
+        if self.look is None:
+            if not self.look_first or self.looks >= self.config.behaviours.look_limit:
+                return None
+            target = viewed.first_unviewed(self.path, pose)
+            if target is None:
+                return None
+            self.looks += 1
+            heading = math.atan2(target[1] - pose.y, target[0] - pose.x)
+            self.look = Look(TurnInPlace(heading, self.config))
+        look = self.look
+        if look.turned_at is None:
+            cmd = look.turn.step(pose, now)
+            if not cmd.done:
+                return cmd
+            look.turned_at, look.views_then = now, viewed.views
+        if viewed.views > look.views_then and \
+                now - look.turned_at >= self.config.behaviours.settle_time:
+            self.look = None
+        return Command(0.0, 0.0, False)
+
+    @staticmethod
+    def _distance(pose: Pose2D, point: tuple[float, float]) -> float:
+        return math.hypot(point[0] - pose.x, point[1] - pose.y)
+
+    def _replan_due(self, now: float, world_map: WorldMap, garage: GarageEstimate | None) -> bool:
+        if self.path is None or now - self._planned_at >= self.replan_period:
+            return True
+        if world_map.version != self._map_version:
+            return True
+        if garage is None:
+            return False
+        return self._garage_pose is None or math.hypot(
+            garage.pose.x - self._garage_pose.x, garage.pose.y - self._garage_pose.y) > \
+            self.config.behaviours.replan_garage_moved
+
+    def _replan(self, pose: Pose2D, now: float, world_map: WorldMap,
+                garage: GarageEstimate | None) -> str:
+        self._planned_at = now
+        self._map_version = world_map.version
+        self._garage_pose = garage.pose if garage is not None else None
+        grid = world_map.grid(pose, self._garage_pose, extra_points=(self.goal,),
+                              garage_margin=garage_clearance(self.config, garage,
+                                                             self.garage_margin))
+        goal = free_goal(self.goal, grid, self.config)
+        if goal is None:
+            return "goal unreachable"
+        self.reachable = goal
+        start = free_goal((pose.x, pose.y), grid, self.config)
+        if start is None:
+            return "robot boxed in"
+        p = self.config.planning
+        result = plan(grid, start, goal, p.heuristic, comfort=p.comfort_distance,
+                      proximity_cost=p.proximity_cost)
+        if not result.found:
+            return "no path"
+        path = result.path
+        if start != (pose.x, pose.y):
+            path = np.vstack(([pose.x, pose.y], path))
+            b = self.config.behaviours
+            if self._distance(pose, start) > b.escape_depth:
+                self.escape = StraightTo(pose, start, b.escape_speed, self.config)
+        self.path = path
+        self.follower = PathFollower(path, self.config)
+        return ""

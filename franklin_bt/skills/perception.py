@@ -1,0 +1,322 @@
+"""From one colour frame and its cloud to obstacles, pillars and garage points.
+
+The write-up's pipeline (task.md): HSV bands, contours above a minimum area, the min-area
+rectangle shrunk to sample the cloud, the median point on the floor. Positions are in
+the robot frame on the floor (x forward, y left, metres). Fixed here: red uses both ends
+of the hue circle; a cylinder's or pillar's centre is found behind its visible surface,
+not on it; NaN, missing or misregistered clouds degrade to "seen, not placed".
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numba
+import numpy as np
+
+from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.core.config import Config
+from franklin_bt.core.errors import InputError
+from franklin_bt.core.geometry import Pose2D
+
+OBSTACLE_COLOURS = ("red", "green", "blue")
+
+
+@dataclass(frozen=True)
+class Blob:
+    """A colour region: centroid pixel, area and bounding box (u0, v0, u1, v1)."""
+
+    u: float
+    v: float
+    area: float
+    box: tuple[int, int, int, int]
+
+
+@dataclass(frozen=True)
+class Placed:
+    """A detected object: where it is in the image and, with a cloud, on the floor."""
+
+    blob: Blob
+    x: float | None = None
+    y: float | None = None
+    colour: str = ""
+
+    @property
+    def placed(self) -> bool:
+        return self.x is not None
+
+
+@dataclass
+class Detections:
+    garage_seen: bool = False
+    yellow_area: float = 0.0
+    yellow_u: float | None = None  # area-weighted centroid column of the yellow blobs
+    pillars: list[Placed] = field(default_factory=list)
+    obstacles: list[Placed] = field(default_factory=list)
+    garage_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
+
+    def placed_in(self, pose: Pose2D) -> tuple[list[tuple[float, float]], np.ndarray]:
+        """Placed pillars and garage points in the frame `pose` is given in."""
+        pillars = [pose.transform(p.x, p.y) for p in self.pillars if p.placed]
+        return pillars, pose.transform_points(self.garage_points)
+
+    def to_json(self) -> dict:
+        def obj(p: Placed, with_colour: bool) -> dict:
+            out = {"u": round(p.blob.u, 1), "v": round(p.blob.v, 1), "area": p.blob.area}
+            if with_colour:
+                out = {"colour": p.colour, **out}
+            if p.placed:
+                out.update(x=round(p.x, 4), y=round(p.y, 4))
+            return out
+
+        return {"garage": self.garage_seen,
+                "pillars": [obj(p, False) for p in self.pillars],
+                "obstacles": [obj(p, True) for p in self.obstacles],
+                "garage_points": len(self.garage_points)}
+
+
+class Perception:
+    """Stateless per frame; built once from the config and the camera model."""
+
+    def __init__(self, config: Config, camera: CameraModel | None = None) -> None:
+        p = config.perception
+        self.p = p
+        self.camera = camera or CameraModel.from_config(config)
+        edge = 2 * int(p.registration_margin) + 1
+        self._edge_kernel = np.ones((edge, edge), np.uint8)
+        self._band_lut, self._colour_bits = _band_tables(
+            {name: getattr(p, name) for name in ("yellow", "violet", *OBSTACLE_COLOURS)})
+
+    def band_bits(self, hsv: np.ndarray) -> np.ndarray:
+        """Every pixel's colour bands in one pass: an HSV band is a box, so a pixel is in it
+        when each channel is in the band's range; a lookup per channel gives the bands
+        holding that channel's value (one bit each), and the AND of the three the bands
+        holding the pixel."""
+        return _band_bits(hsv, self._band_lut)
+
+    def mask(self, bits: np.ndarray, colour: str) -> np.ndarray:
+        """Non-zero where the pixel is in one of the colour's bands."""
+        return cv2.bitwise_and(bits, self._colour_bits[colour])
+
+    def blobs(self, mask: np.ndarray) -> list[tuple[Blob, np.ndarray]]:
+        """Contours of at least the minimum area, largest first, with their contour."""
+        contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+        out = []
+        for contour in contours:
+            area = cv2.contourArea(contour)
+            if area < self.p.min_area:
+                continue
+            m = cv2.moments(contour)
+            x, y, w, h = cv2.boundingRect(contour)
+            out.append((Blob(m["m10"] / m["m00"], m["m01"] / m["m00"], float(area),
+                             (x, y, x + w, y + h)), contour))
+        out.sort(key=lambda item: -item[0].area)
+        return out
+
+    def detect(self, bgr: np.ndarray, cloud: np.ndarray | None = None) -> Detections:
+        hsv = cv2.cvtColor(np.ascontiguousarray(bgr), cv2.COLOR_BGR2HSV)
+        bits = self.band_bits(hsv)
+        robot_cloud = self._robot_cloud(cloud)
+        result = Detections()
+        yellow = self.mask(bits, "yellow")
+        yellow_blobs = self.blobs(yellow)
+        result.garage_seen = bool(yellow_blobs)
+        result.yellow_area = float(sum(b.area for b, _ in yellow_blobs))
+        if yellow_blobs:
+            result.yellow_u = sum(b.u * b.area for b, _ in yellow_blobs) / result.yellow_area
+        result.pillars = self._pillars(bits, robot_cloud)
+        for colour in OBSTACLE_COLOURS:
+            mask = self.mask(bits, colour)
+            blobs = self.blobs(mask)
+            core = self._core(mask) if blobs and robot_cloud is not None else mask
+            for blob, contour in blobs:
+                result.obstacles.extend(self._place_each(blob, contour, core, robot_cloud,
+                                                         colour))
+        if robot_cloud is not None and yellow_blobs:
+            result.garage_points = self._garage_points(yellow, robot_cloud)
+        return result
+
+    # -- helpers -------------------------------------------------------------------
+
+    def _pillars(self, bits: np.ndarray, cloud: np.ndarray | None) -> list[Placed]:
+        """The two largest violet blobs that are two pillars: seams between a pillar's
+        differently lit faces are closed first, and a blob placed within `pillar_merge` of
+        an accepted one is the same pillar again."""
+        size = int(self.p.violet_close)
+        violet = cv2.morphologyEx(self.mask(bits, "violet"), cv2.MORPH_CLOSE,
+                                  np.ones((size, size), np.uint8))
+        accepted: list[Placed] = []
+        blobs = self.blobs(violet)
+        core = self._core(violet) if blobs and cloud is not None else violet
+        for blob, contour in blobs:
+            # A pillar cut by the image's side is seen but not placed: its median is not its
+            # centre, and a wrong gate is worse than none. An obstacle is always placed: a
+            # part of one is still in the way.
+            pillar = Placed(blob, colour="violet") if self._cut_by_border(blob) else \
+                self._place(blob, contour, core, cloud, "violet", self.p.pillar_half_depth)
+            if pillar.placed and any(p.placed and math.hypot(p.x - pillar.x, p.y - pillar.y)
+                                     < self.p.pillar_merge for p in accepted):
+                continue
+            accepted.append(pillar)
+            if len(accepted) == 2:
+                break
+        return accepted
+
+    def _robot_cloud(self, cloud: np.ndarray | None) -> np.ndarray | None:
+        if cloud is None:
+            return None
+        cloud = np.asarray(cloud)
+        if cloud.ndim != 3 or cloud.shape[2] != 3 or cloud.shape[:2] != (self.camera.height,
+                                                                         self.camera.width):
+            return None
+        return cloud
+
+    def _core(self, mask: np.ndarray) -> np.ndarray:
+        """The mask without its edges, as far in as the cloud may be misregistered: there a
+        pixel of this colour may carry the depth of what stands beside or in front of it."""
+        return cv2.erode(mask, self._edge_kernel)
+
+    def _place(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
+               cloud: np.ndarray | None, colour: str, behind_surface: float) -> Placed:
+        """The floor position from the median of the blob's cloud points."""
+        points = self._floor_points(contour, core, cloud)
+        if points is None:
+            return Placed(blob, colour=colour)
+        return self._placed_at(blob, points, colour, behind_surface)
+
+    def _place_each(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
+                    cloud: np.ndarray | None, colour: str) -> list[Placed]:
+        """An obstacle blob may be two cylinders of one colour, one behind the other: their
+        points fall into groups of range with a gap between (`perception.depth_gap`), and
+        each group large enough is placed on its own. One group: the blob's median."""
+        points = self._floor_points(contour, core, cloud)
+        if points is None:
+            return [Placed(blob, colour=colour)]
+        cam = (self.camera.mount_x, self.camera.mount_y)
+        ranges = np.hypot(points[:, 0] - cam[0], points[:, 1] - cam[1])
+        order = np.argsort(ranges)
+        cuts = np.nonzero(np.diff(ranges[order]) > self.p.depth_gap)[0] + 1
+        groups = [g for g in np.split(order, cuts) if len(g) >= self._enough * 0.8]
+        if len(groups) <= 1:
+            groups = [order]
+        return [self._placed_at(blob, points[g], colour, self.p.obstacle_radius)
+                if self._one_cylinder(points[g]) else Placed(blob, colour=colour)
+                for g in groups]
+
+    def _one_cylinder(self, points: np.ndarray) -> bool:
+        """Whether the points can be one cylinder's face: across the line of sight it spans
+        no more than the cylinder is wide. Wider, they lie on what stands behind the blob
+        (the cloud and the colour frame disagree: the robot moved between their captures
+        in a way odometry did not see), and the blob is seen, not placed."""
+        rel = points[:, :2] - np.array([self.camera.mount_x, self.camera.mount_y])
+        centre = np.median(rel, axis=0)
+        distance = float(np.hypot(*centre))
+        if distance == 0.0:
+            return False
+        across = (rel[:, 0] * centre[1] - rel[:, 1] * centre[0]) / distance
+        low, high = np.percentile(across, (5.0, 95.0))
+        return high - low <= self.p.max_surface_spread
+
+    @property
+    def _enough(self) -> int:
+        return int(min(self.p.min_points, self.p.max_points))
+
+    def _floor_points(self, contour: np.ndarray, core: np.ndarray,
+                      cloud: np.ndarray | None) -> np.ndarray | None:
+        """Robot-frame cloud points of the blob above the floor: those inside the shrunk
+        rectangle that lie in the blob's `core` (a nearer object in front of part of the
+        blob fills some of the rectangle, and its depth must not count); None when too few."""
+        if cloud is None:
+            return None
+        (cx, cy), (w, h), angle = cv2.minAreaRect(contour)
+        box = cv2.boxPoints(((cx, cy), (w * self.p.shrink_width, h * self.p.shrink_height),
+                             angle)).astype(np.int32)
+        u0, v0 = np.maximum(box.min(axis=0), 0)
+        u1, v1 = np.minimum(box.max(axis=0) + 1, (self.camera.width, self.camera.height))
+        if u1 <= u0 or v1 <= v0:
+            return None
+        inside = np.zeros((v1 - v0, u1 - u0), dtype=np.uint8)
+        cv2.fillConvexPoly(inside, box - np.array([u0, v0], dtype=np.int32), 1)
+        pts = cloud[v0:v1, u0:u1][inside.astype(bool) & (core[v0:v1, u0:u1] > 0)]
+        pts = pts[np.isfinite(pts[:, 2])]
+        if len(pts) > self.p.max_points:  # an even subsample keeps the median's precision
+            pts = pts[:: len(pts) // int(self.p.max_points) + 1]
+        if len(pts) < self._enough:
+            return None
+        robot = self.camera.optical_to_robot(pts.astype(np.float64))
+        low, high = self.p.floor_band
+        robot = robot[(robot[:, 2] > low) & (robot[:, 2] < high)]
+        return robot if len(robot) >= self._enough * 0.8 else None
+
+    def _placed_at(self, blob: Blob, robot: np.ndarray, colour: str,
+                   behind_surface: float) -> Placed:
+        x, y = float(np.median(robot[:, 0])), float(np.median(robot[:, 1]))
+        # The surface faces the camera: the object's centre lies further along the ray.
+        cam_x, cam_y = self.camera.mount_x, self.camera.mount_y
+        rng = math.hypot(x - cam_x, y - cam_y)
+        if rng > self.p.max_range or rng == 0.0:
+            return Placed(blob, colour=colour)
+        k = (rng + behind_surface) / rng
+        return Placed(blob, cam_x + (x - cam_x) * k, cam_y + (y - cam_y) * k, colour)
+
+    def _cut_by_border(self, blob: Blob) -> bool:
+        """A blob touching the image's left or right edge shows only part of its object."""
+        margin = self.p.border_margin
+        u0, _, u1, _ = blob.box
+        return u0 <= margin or u1 >= self.camera.width - margin
+
+    def _garage_points(self, yellow: np.ndarray, cloud: np.ndarray) -> np.ndarray:
+        s = int(self.p.garage_stride)
+        # Close up the garage fills the view: thin the grid so at most max_garage_pixels
+        # are projected (a 1 cm map needs no more).
+        while np.count_nonzero(yellow[::s, ::s]) > self.p.max_garage_pixels:
+            s += 1
+        picked = yellow[::s, ::s] > 0
+        pts = cloud[::s, ::s][picked]
+        pts = pts[np.isfinite(pts[:, 2])]
+        if len(pts) == 0:
+            return np.empty((0, 2))
+        robot = self.camera.optical_to_robot(pts.astype(np.float64))
+        low, high = self.p.floor_band
+        robot = robot[(robot[:, 2] > low) & (robot[:, 2] < high)]
+        robot = robot[np.hypot(robot[:, 0], robot[:, 1]) < self.p.max_range]
+        if len(robot) == 0:
+            return np.empty((0, 2))
+        cells = np.round(robot[:, :2] / self.p.garage_cell).astype(np.int64)
+        span = 1 << 20  # unique on one integer key per cell: far cheaper than rows
+        keys = np.unique((cells[:, 0] + span // 2) * span + (cells[:, 1] + span // 2))
+        cells = np.stack((keys // span - span // 2, keys % span - span // 2), axis=1)
+        points = cells * self.p.garage_cell
+        centroid = points.mean(axis=0)
+        return points[np.hypot(*(points - centroid).T) <= self.p.garage_outlier]
+
+
+def _band_tables(bands_by_colour: dict[str, list]) -> tuple[np.ndarray, dict[str, int]]:
+    """The per-channel lookup (256, 3) of band bits, and each colour's bits."""
+    lut = np.zeros((256, 3), dtype=np.uint8)
+    colour_bits: dict[str, int] = {}
+    bit = 0
+    for colour, bands in bands_by_colour.items():
+        colour_bits[colour] = 0
+        for band in bands:
+            if bit == 8:
+                raise InputError("config", f"perception.{colour}",
+                                 "at most 8 HSV bands in all colours together (one bit each)")
+            lower, upper = np.array(band, dtype=int).reshape(2, 3)
+            for channel in range(3):
+                lut[lower[channel]:upper[channel] + 1, channel] |= 1 << bit
+            colour_bits[colour] |= 1 << bit
+            bit += 1
+    return lut, colour_bits
+
+
+@numba.njit(cache=True, nogil=True)
+def _band_bits(hsv: np.ndarray, lut: np.ndarray) -> np.ndarray:  # pragma: no cover
+    h, w = hsv.shape[:2]
+    out = np.empty((h, w), dtype=np.uint8)
+    for v in range(h):
+        for u in range(w):
+            out[v, u] = lut[hsv[v, u, 0], 0] & lut[hsv[v, u, 1], 1] & lut[hsv[v, u, 2], 2]
+    return out

@@ -1,0 +1,1 @@
+"""Pictures: the arena from above and the robot's own map."""

@@ -1,0 +1,491 @@
+"""Ray-cast colour and depth for the simulated D435, fast enough for hundreds of missions.
+
+Everything in the arena is a vertical prism on a flat floor, and the camera has no roll,
+so a pixel's ray splits into a per-row part (forward and vertical) and a per-column part
+(sideways). The floor's depth is then one value per row; each object is intersected only
+inside the pixel box its bounding prism projects to. Paint texture is a per-material
+pattern fixed to the sensor grid (one copy per object instead of a texture lookup per
+pixel): it gives the real paint's colour statistics without costing a frame's budget.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from statistics import NormalDist
+
+import cv2
+import numba
+import numpy as np
+
+from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.core.config import Config
+from franklin_bt.core.geometry import Pose2D
+from franklin_bt.robot.sim.world import World
+
+MATERIALS = ("floor", "room_wall", "background", "yellow", "violet", "red", "green", "blue")
+_FLOAT = np.float32
+# Edges of a prism's bounding box whose 8 corners are listed x-major, then y, then z:
+# corners joined by an edge differ in one bit of their index.
+_PRISM_EDGES = tuple((i, i | bit) for i in range(8) for bit in (1, 2, 4) if not i & bit)
+
+
+@dataclass
+class Frame:
+    """One camera frame: colour, and the depth it came with (before registration shift)."""
+
+    index: int
+    time: float
+    bgr: np.ndarray
+    depth: np.ndarray  # float32 metres, NaN where the sensor gives none
+    camera: CameraModel
+    shift: tuple[int, int]
+    _cloud: np.ndarray | None = field(default=None, repr=False)
+
+    def cloud(self) -> np.ndarray:
+        """Organised cloud in the optical frame, offset from colour by the registration shift:
+        `cloud[v, u]` is the point seen at colour pixel `(u - du, v - dv)`.
+
+        Stored channel-planar (each of x, y, z contiguous) and viewed as (h, w, 3): three
+        contiguous writes instead of interleaved ones. Read-only, like every frame array.
+        """
+        if self._cloud is None:
+            h, w = self.depth.shape
+            du, dv = self.shift
+            src_v, dst_v = _overlap(h, dv)
+            src_u, dst_u = _overlap(w, du)
+            planes = np.empty((3, h, w), dtype=_FLOAT)
+            for plane in planes:
+                _fill_border(plane, dst_v, dst_u)
+            z = self.depth[src_v, src_u]
+            cam = self.camera
+            np.multiply(z, cam.normalised_columns()[None, src_u], out=planes[0, dst_v, dst_u])
+            np.multiply(z, cam.normalised_rows()[src_v, None], out=planes[1, dst_v, dst_u])
+            planes[2, dst_v, dst_u] = z
+            cloud = np.moveaxis(planes, 0, -1)
+            cloud.flags.writeable = False
+            self._cloud = cloud
+        return self._cloud
+
+    def repeated(self, index: int, time: float) -> Frame:
+        """A later frame carrying this one's picture and depth (a frozen camera): new array
+        objects over the same data, as a driver republishing a stale image would give."""
+        return Frame(index, time, self.bgr.view(), self.depth.view(), self.camera, self.shift,
+                     None if self._cloud is None else self._cloud.view())
+
+    def with_brightness(self, factor: float) -> Frame:
+        bgr = cv2.convertScaleAbs(self.bgr, alpha=factor)
+        bgr.flags.writeable = False
+        return Frame(self.index, self.time, bgr, self.depth, self.camera, self.shift)
+
+    def with_holes(self, holes: np.ndarray) -> Frame:
+        depth = np.where(holes, np.float32(np.nan), self.depth)
+        depth.flags.writeable = False
+        return Frame(self.index, self.time, self.bgr, depth, self.camera, self.shift)
+
+    def depth_image(self) -> np.ndarray:
+        mm = np.nan_to_num(self.depth * 1000.0, nan=0.0, posinf=0.0)
+        return np.clip(mm, 0, 65535).astype(np.uint16)
+
+
+def _add_grain(bgr: np.ndarray, brighter: np.ndarray, darker: np.ndarray, row: int) -> None:
+    """bgr + brighter - darker, both grains read circularly from `row` on."""
+    h = bgr.shape[0]
+    for dst, src in ((slice(0, h - row), slice(row, h)), (slice(h - row, h), slice(0, row))):
+        if dst.start != dst.stop:
+            cv2.add(bgr[dst], brighter[src], dst=bgr[dst])
+            cv2.subtract(bgr[dst], darker[src], dst=bgr[dst])
+
+
+def _overlap(n: int, shift: int) -> tuple[slice, slice]:
+    """Source and destination ranges of a 1-D shift by `shift` cells."""
+    return slice(max(0, -shift), min(n, n - shift)), slice(max(0, shift), min(n, n + shift))
+
+
+def _fill_border(image: np.ndarray, rows: slice, cols: slice) -> None:
+    """NaN everywhere outside image[rows, cols]."""
+    image[:rows.start] = np.nan
+    image[rows.stop:] = np.nan
+    image[:, :cols.start] = np.nan
+    image[:, cols.stop:] = np.nan
+
+
+def _texture(config: Config, material: str, shape: tuple[int, int], scale: float,
+             brightness: float, rng: np.random.Generator) -> np.ndarray:
+    """A BGR paint pattern with the material's HSV mean and texture std."""
+    colours = config.colours
+    mean = np.array(getattr(colours, material), dtype=np.float32)
+    std = np.array(getattr(colours, material + "_std"), dtype=np.float32) * scale
+    channels = []
+    for k in range(3):
+        white = rng.standard_normal(shape, dtype=np.float32)
+        blotch = cv2.GaussianBlur(white, (0, 0), 3.0)
+        blotch /= blotch.std() + 1e-6
+        noise = 0.7 * blotch + 0.7 * white  # paint blotches plus grain, unit variance
+        channels.append(mean[k] + std[k] * noise)
+    hue = np.mod(channels[0], 180.0)
+    sat = np.clip(channels[1], 0, 255)
+    val = np.clip(channels[2] * brightness, 0, 255)
+    hsv = np.stack((hue, sat, val), axis=-1).astype(np.uint8)
+    return cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR)
+
+
+def _grain_bank(n: int, shape: tuple[int, ...], std: float, rng) -> list:
+    """Rounded Gaussian grain, as its parts above and below zero (uint8 each, added with
+    saturation by OpenCV). Drawn as random bytes through the normal's inverse CDF: a
+    tenth of the cost of drawing seven million normals."""
+    quantiles = (np.arange(256) + 0.5) / 256
+    table = np.rint(np.array([NormalDist(0.0, std).inv_cdf(q) for q in quantiles]))
+    plus = np.clip(table, 0, 255).astype(np.uint8)
+    minus = np.clip(-table, 0, 255).astype(np.uint8)
+    out = []
+    for _ in range(n):
+        codes = rng.integers(0, 256, size=shape, dtype=np.uint8)
+        out.append((plus[codes], minus[codes]))
+    return out
+
+
+class Renderer:
+    """Renders the frames of one world; textures and noise are drawn once, from the seed."""
+
+    def __init__(self, world: World, config: Config, seed: int) -> None:
+        self.world = world
+        self.camera = CameraModel.from_config(config)
+        self.seed = seed
+        cam = self.camera
+        xn, yn = cam.normalised_columns(), cam.normalised_rows()
+        self.xn, self.yn = xn, yn
+        s, c = math.sin(cam.pitch), math.cos(cam.pitch)
+        # Ray components in the camera's level frame: forward(v), left(u), up(v).
+        self.ray_fwd = (c - s * yn).astype(_FLOAT)
+        self.ray_left = (-xn).astype(_FLOAT)
+        self.ray_up = (-s - c * yn).astype(_FLOAT)
+        with np.errstate(divide="ignore"):
+            t_floor = np.where(self.ray_up < 0, cam.mount_z / -self.ray_up, np.inf)
+        self.t_floor = t_floor.astype(_FLOAT)
+        self.first_floor_row = int(np.argmax(self.ray_up < 0)) if np.any(self.ray_up < 0) \
+            else cam.height
+        with np.errstate(divide="ignore"):
+            t_top = (config.simulator.room_wall_height - cam.mount_z) / self.ray_up
+        self.inv_room_top = np.where(self.ray_up > 0, 1.0 / t_top, 0.0).astype(_FLOAT)
+        self.inv_floor = (1.0 / self.t_floor).astype(_FLOAT)
+        shape = (cam.height, cam.width)
+        rng = np.random.default_rng([seed, 1])
+        sensors = world.sensors
+        self._config = config
+        self._texture_scale = sensors.colour_jitter / config.colours.texture_reference_jitter
+        # Painted on first use (a world has few of the materials): each from its own random
+        # stream, so which are used does not change the others.
+        self.textures = np.zeros((len(MATERIALS), *shape, 3), dtype=np.uint8)
+        self._painted: set[str] = set()
+        sim = config.simulator
+        azimuth = math.radians(sim.light_azimuth)
+        self.light = (math.cos(azimuth), math.sin(azimuth))
+        self.ambient = sim.ambient
+        self.noise_bank = self._noise_bank(int(sim.noise_bank_size), shape, sensors, rng)
+        # Sensor noise of the colour image: no two real frames are the same pixel for pixel.
+        self.colour_noise_bank = _grain_bank(int(sim.noise_bank_size), (*shape, 3),
+                                             sim.colour_noise, rng)
+        self.set_world(world)
+
+    def set_world(self, world: World) -> None:
+        """The objects to draw (a fault may add one mid-run); textures and noise stay."""
+        self.world = world
+        used = {"floor", "background", "yellow", "violet", *(o.colour for o in world.obstacles)}
+        if world.room is not None:
+            used.add("room_wall")
+        for material in used - self._painted:
+            k = MATERIALS.index(material)
+            self.textures[k] = _texture(self._config, material, self.textures.shape[1:3],
+                                        self._texture_scale, world.sensors.brightness,
+                                        np.random.default_rng([self.seed, 1, k]))
+            self._painted.add(material)
+        self._prisms = self._build_prisms()
+        self._face_gains = {id(p): self._box_face_gains(p[1]) for p in self._prisms
+                            if p[0] == "box"}
+
+    # -- setup ---------------------------------------------------------------------
+
+    @staticmethod
+    def _noise_bank(n: int, shape: tuple[int, int], sensors, rng) -> np.ndarray:
+        """Unit depth noise already scaled by the sensor's std at 1 m, NaN at dropouts."""
+        bank = rng.standard_normal((n, *shape), dtype=_FLOAT) * _FLOAT(sensors.depth_noise)
+        bank[rng.random((n, *shape)) < sensors.depth_dropout] = np.nan
+        return bank
+
+    def _build_prisms(self) -> list[tuple]:
+        w = self.world
+        g, pose = w.garage, w.garage_pose
+        d2, w2, t = g.outer_depth / 2, g.outer_width / 2, g.wall_thickness
+        pillar_from = d2 - g.pillar_depth
+        boxes = [
+            ("box", pose, (-d2, -d2 + t, -w2, w2), g.height, None),
+            ("box", pose, (-d2 + t, d2, w2 - t, w2), g.height, pillar_from),
+            ("box", pose, (-d2 + t, d2, -w2, -w2 + t), g.height, pillar_from),
+        ]
+        cylinders = [("cylinder", ob.x, ob.y, ob.radius, ob.height, ob.colour)
+                     for ob in w.obstacles]
+        return boxes + cylinders
+
+    def shade(self, nx, ny):
+        """Gain (0-255) of a vertical surface with world normal (nx, ny)."""
+        lam = nx * self.light[0] + ny * self.light[1]
+        return 255.0 * (self.ambient + (1.0 - self.ambient) * (0.5 + 0.5 * lam))
+
+    def _box_face_gains(self, frame: Pose2D) -> tuple[float, float, float, float]:
+        c, s = math.cos(frame.yaw), math.sin(frame.yaw)
+        return (self.shade(-c, -s), self.shade(c, s), self.shade(s, -c), self.shade(-s, c))
+
+    # -- frame ---------------------------------------------------------------------
+
+    def render(self, pose: Pose2D, index: int = 0, time: float = 0.0) -> Frame:
+        cam = self.camera
+        ox, oy = pose.transform(cam.mount_x, cam.mount_y)
+        boxes, cylinders = self._scene_rows(ox, oy, cam.mount_z, pose.yaw)
+        bgr = np.empty((cam.height, cam.width, 3), dtype=np.uint8)
+        depth = np.empty((cam.height, cam.width), dtype=_FLOAT)
+        shift = self.world.sensors.registration_shift
+        planes = np.empty((3, cam.height, cam.width), dtype=_FLOAT)  # the cloud, x y z
+        for plane in planes:
+            _fill_border(plane, _overlap(cam.height, shift[1])[1], _overlap(cam.width, shift[0])[1])
+        rng = np.random.default_rng([self.seed, 2, index])
+        pick = rng.integers(len(self.noise_bank), size=2)
+        noise, (brighter, darker) = self.noise_bank[pick[0]], self.colour_noise_bank[pick[1]]
+        grain_row = int(rng.integers(cam.height))
+        _raycast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
+                 self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
+                 boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
+                 self.textures, noise, float(self.world.sensors.depth_max), bgr, depth)
+        _cloud_planes(depth, self.xn, self.yn, shift[0], shift[1], planes)
+        # The sensor's grain, saturating as its counts do, from a random row of the bank's
+        # entry on: two frames of a robot standing still never get the same grain.
+        _add_grain(bgr, brighter, darker, grain_row)
+        cloud = np.moveaxis(planes, 0, -1)
+        for array in (bgr, depth, cloud):
+            array.flags.writeable = False
+        return Frame(index, time, bgr, depth, cam, shift, cloud)
+
+    def _room_planes(self, ox: float, oy: float, yaw: float) -> np.ndarray:
+        """Each room wall as (a, b): its inverse depth along a ray is a*fwd + b*left, since
+        a plane's inverse distance is affine in the ray's components."""
+        room = self.world.room
+        if room is None:
+            return np.empty((0, 2))
+        x0, x1 = room.centre_x - room.size_x / 2, room.centre_x + room.size_x / 2
+        y0, y1 = room.centre_y - room.size_y / 2, room.centre_y + room.size_y / 2
+        walls = ((1.0, 0.0, x1 - ox), (-1.0, 0.0, ox - x0), (0.0, 1.0, y1 - oy),
+                 (0.0, -1.0, oy - y0))
+        c, s = math.cos(yaw), math.sin(yaw)
+        return np.array([((nx * c + ny * s) / d, (-nx * s + ny * c) / d)
+                         for nx, ny, d in walls])
+
+    def _scene_rows(self, ox, oy, oz, yaw) -> tuple[np.ndarray, np.ndarray]:
+        """The objects in view as kernel rows: pixel box, then the object in its own frame."""
+        boxes, cylinders = [], []
+        for prism in self._prisms:
+            if prism[0] == "box":
+                _, frame, (x0, x1, y0, y1), height, pillar_from = prism
+                corners = np.array([(*frame.transform(x, y), z) for x in (x0, x1)
+                                    for y in (y0, y1) for z in (0.0, height)])
+                box = self._pixel_box(corners, ox, oy, oz, yaw)
+                if box is None:
+                    continue
+                lx, ly = frame.inverse_transform(ox, oy)
+                rel = yaw - frame.yaw
+                boxes.append((box[0].start, box[0].stop, box[1].start, box[1].stop, lx, ly,
+                              math.cos(rel), math.sin(rel), x0, x1, y0, y1, height,
+                              math.inf if pillar_from is None else pillar_from - 1e-6,
+                              *self._face_gains[id(prism)]))
+            else:
+                _, cx, cy, radius, height, colour = prism
+                corners = np.array([(cx + sx * radius, cy + sy * radius, z) for sx in (-1, 1)
+                                    for sy in (-1, 1) for z in (0.0, height)])
+                box = self._pixel_box(corners, ox, oy, oz, yaw)
+                if box is None:
+                    continue
+                cylinders.append((box[0].start, box[0].stop, box[1].start, box[1].stop,
+                                  ox - cx, oy - cy, math.cos(yaw), math.sin(yaw), radius,
+                                  height, MATERIALS.index(colour)))
+        return (np.array(boxes, dtype=np.float64).reshape(-1, 18),
+                np.array(cylinders, dtype=np.float64).reshape(-1, 11))
+
+    def _pixel_box(self, corners_world: np.ndarray, ox, oy, oz, yaw) -> tuple[slice, slice] | None:
+        cam = self.camera
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy = corners_world[:, 0] - ox, corners_world[:, 1] - oy
+        level = np.stack((c * dx + s * dy, -s * dx + c * dy, corners_world[:, 2] - oz), axis=1)
+        sp, cp = math.sin(cam.pitch), math.cos(cam.pitch)
+        xo = -level[:, 1]
+        yo = -(sp * level[:, 0] + cp * level[:, 2])
+        zo = cp * level[:, 0] - sp * level[:, 2]
+        near = 1e-3
+        behind = zo <= near
+        if np.all(behind):
+            return None
+        if np.any(behind):  # clip the prism's edges at the near plane, as a GPU would
+            xo, yo, zo = (np.concatenate((q[~behind], q[i] + (q[j] - q[i]) * (near - zo[i])
+                                          / (zo[j] - zo[i])))
+                          for q in (xo, yo, zo)
+                          for i, j in [np.array([(i, j) for i, j in _PRISM_EDGES
+                                                 if behind[i] != behind[j]]).T])
+        u = cam.cx + cam.fx * xo / zo
+        v = cam.cy + cam.fy * yo / zo
+        u0, u1 = max(0, math.floor(u.min()) - 1), min(cam.width, math.ceil(u.max()) + 2)
+        v0, v1 = max(0, math.floor(v.min()) - 1), min(cam.height, math.ceil(v.max()) + 2)
+        if u0 >= u1 or v0 >= v1:
+            return None
+        return slice(v0, v1), slice(u0, u1)
+
+
+# -- the kernel ----------------------------------------------------------------------
+# Compiled passes over the pixels: floor and room walls everywhere, then each object inside
+# its pixel box (nearest hit wins, as in a z-buffer), then paint, shade and sensor noise.
+# Rows of `boxes`: v0 v1 u0 u1, camera (lx, ly) and ray rotation (cos, sin) in the box's
+# frame, x0 x1 y0 y1, height, x where the pillar's paint starts, the gains of its -x +x -y
+# +y faces. Rows of `cylinders`: v0 v1 u0 u1, camera minus centre (px, py), yaw (cos, sin),
+# radius, height, material.
+
+_FLOOR, _ROOM_WALL, _BACKGROUND, _YELLOW, _VIOLET = range(5)
+_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+
+
+@numba.njit(**_JIT)
+def _raycast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_floor_row,
+             walls, boxes, cylinders, oz, light_x, light_y, ambient, textures, noise,
+             depth_max, bgr, depth):  # pragma: no cover - compiled; covered by its callers
+    h, w = depth.shape
+    material = np.empty((h, w), dtype=np.uint8)
+    gain = np.empty((h, w), dtype=np.uint8)
+    _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_floor_row,
+                    walls, depth, material, gain)
+    for k in range(boxes.shape[0]):
+        _box(boxes[k], ray_fwd, ray_left, ray_up, oz, depth, material, gain)
+    for k in range(cylinders.shape[0]):
+        _cylinder(cylinders[k], ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient,
+                  depth, material, gain)
+    for v in range(h):
+        for u in range(w):
+            m, g = material[v, u], gain[v, u]
+            if g == 255:  # most pixels: floor, walls and background are not shaded
+                for ch in range(3):
+                    bgr[v, u, ch] = textures[m, v, u, ch]
+            else:
+                for ch in range(3):
+                    bgr[v, u, ch] = (np.uint32(textures[m, v, u, ch]) * np.uint32(g) + 127) // 255
+        for u in range(w):
+            d = depth[v, u]
+            depth[v, u] = d + d * d * noise[v, u] if d <= depth_max else np.nan
+
+
+@numba.njit(**_JIT)
+def _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_floor_row,
+                    walls, depth, material, gain):  # pragma: no cover - compiled
+    """A room wall's inverse depth is affine in the ray's components; the wall a ray leaves
+    the room by is the one with the largest."""
+    h, w = depth.shape
+    for v in range(h):
+        fwd = ray_fwd[v]
+        below = _FLOOR if v >= first_floor_row else _BACKGROUND
+        a0, a1 = walls[0, 0] * fwd, walls[1, 0] * fwd
+        a2, a3 = walls[2, 0] * fwd, walls[3, 0] * fwd
+        for u in range(w):
+            left = ray_left[u]
+            d, m = t_floor[v], below
+            if walls.shape[0] > 0:
+                inverse = max(max(a0 + walls[0, 1] * left, a1 + walls[1, 1] * left),
+                              max(a2 + walls[2, 1] * left, a3 + walls[3, 1] * left))
+                if inverse > inv_floor[v]:
+                    if inverse >= inv_room_top[v]:
+                        d, m = 1.0 / inverse, _ROOM_WALL
+                    else:
+                        d, m = np.inf, _BACKGROUND
+            depth[v, u] = d
+            material[v, u] = m
+            gain[v, u] = 255
+
+
+@numba.njit(**_JIT)
+def _between_floor_and(height, oz, up):  # pragma: no cover - compiled
+    """Ray parameters between which a ray rising by `up` is above the floor, below `height`."""
+    if up == 0:
+        return -np.inf, np.inf
+    t_ground, t_top = -oz / up, (height - oz) / up
+    return min(t_ground, t_top), max(t_ground, t_top)
+
+
+@numba.njit(**_JIT)
+def _box(b, ray_fwd, ray_left, ray_up, oz, depth, material, gain):  # pragma: no cover
+    """Slab test in the box's own frame; the slab that set the entry is the face hit.
+    Branch-free (every store is a select), so the compiler vectorises the row."""
+    lx, ly, c, s = b[4], b[5], b[6], b[7]
+    x0, x1, y0, y1 = b[8] - lx, b[9] - lx, b[10] - ly, b[11] - ly
+    pillar_from = b[13]
+    g_minus_x, g_plus_x = np.uint8(b[14]), np.uint8(b[15])
+    g_minus_y, g_plus_y = np.uint8(b[16]), np.uint8(b[17])
+    for v in range(int(b[0]), int(b[1])):
+        fwd = ray_fwd[v]
+        t_lo, t_hi = _between_floor_and(b[12], oz, ray_up[v])
+        depth_row, gain_row, material_row = depth[v], gain[v], material[v]
+        for u in range(int(b[2]), int(b[3])):
+            left = ray_left[u]
+            dx, dy = c * fwd - s * left, s * fwd + c * left
+            inv_x, inv_y = 1.0 / dx, 1.0 / dy
+            ta, tb = x0 * inv_x, x1 * inv_x
+            tc, td = y0 * inv_y, y1 * inv_y
+            tx_near, ty_near = min(ta, tb), min(tc, td)
+            enter = max(max(tx_near, ty_near), t_lo)
+            leave = min(min(max(ta, tb), max(tc, td)), t_hi)
+            old = depth_row[u]
+            hit = (enter <= leave) & (enter > 0.0) & (enter < old)
+            face_x = g_minus_x if dx > 0 else g_plus_x
+            face_y = g_minus_y if dy > 0 else g_plus_y
+            face = face_x if tx_near >= ty_near else face_y
+            paint = _VIOLET if lx + enter * dx >= pillar_from else _YELLOW
+            depth_row[u] = enter if hit else old
+            gain_row[u] = face if hit else gain_row[u]
+            material_row[u] = paint if hit else material_row[u]
+
+
+@numba.njit(**_JIT)
+def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth, material,
+              gain):  # pragma: no cover - compiled
+    """Ray against the circle in the floor plane, clipped to the cylinder's height."""
+    radius = c[8]
+    cc = c[4] * c[4] + c[5] * c[5] - radius * radius
+    for v in range(int(c[0]), int(c[1])):
+        fwd = ray_fwd[v]
+        t_lo, t_hi = _between_floor_and(c[9], oz, ray_up[v])
+        for u in range(int(c[2]), int(c[3])):
+            left = ray_left[u]
+            wx = c[6] * fwd - c[7] * left
+            wy = c[7] * fwd + c[6] * left
+            a = wx * wx + wy * wy
+            half_b = c[4] * wx + c[5] * wy
+            disc = half_b * half_b - a * cc
+            if disc < 0:
+                continue
+            root = math.sqrt(disc)
+            enter = max((-half_b - root) / a, t_lo)
+            leave = min((-half_b + root) / a, t_hi)
+            if enter <= leave and 0.0 < enter < depth[v, u]:
+                depth[v, u] = enter
+                nx, ny = (c[4] + enter * wx) / radius, (c[5] + enter * wy) / radius
+                lam = nx * light_x + ny * light_y
+                gain[v, u] = int(255.0 * (ambient + (1.0 - ambient) * (0.5 + 0.5 * lam)))
+                material[v, u] = int(c[10])
+
+
+@numba.njit(**_JIT)
+def _cloud_planes(depth, xn, yn, du, dv, planes):  # pragma: no cover - compiled
+    """The organised cloud from the depth image: the point behind colour pixel (u, v) sits
+    at (u + du, v + dv), offset by the registration shift."""
+    h, w = depth.shape
+    u0, u1 = max(0, -du), min(w, w - du)
+    for v in range(max(0, -dv), min(h, h - dv)):
+        x_row, y_row, z_row = planes[0, v + dv], planes[1, v + dv], planes[2, v + dv]
+        d_row, y_factor = depth[v], yn[v]
+        for u in range(u0, u1):
+            z = d_row[u]
+            x_row[u + du] = z * xn[u]
+            y_row[u + du] = z * y_factor
+            z_row[u + du] = z

@@ -1,0 +1,311 @@
+"""World files, format version 1 (docs/world-format.md): load, validate, write.
+
+Validation is strict: an unknown key, a wrong type or unphysical geometry is refused with
+one line that names the file, the key and its line, before anything runs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from franklin_bt.core.config import Config, load_config, world_defaults
+from franklin_bt.core.garage_model import GarageShape
+from franklin_bt.core.geometry import Pose2D, Rectangle
+from franklin_bt.core.yamlfile import (
+    KeyPath,
+    ReadLimits,
+    YamlDocument,
+    load_yaml_file,
+    load_yaml_text,
+)
+from franklin_bt.robot.sim.faults import Fault, fault_to_dict, parse_faults
+from franklin_bt.robot.sim.world_reader import COLOURS, Reader
+
+FORMAT_VERSION = 1
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    x: float
+    y: float
+    colour: str
+    radius: float
+    height: float
+
+
+@dataclass(frozen=True)
+class Room:
+    size_x: float
+    size_y: float
+    centre_x: float
+    centre_y: float
+
+    def contains_disc(self, x: float, y: float, radius: float) -> bool:
+        return (abs(x - self.centre_x) + radius <= self.size_x / 2
+                and abs(y - self.centre_y) + radius <= self.size_y / 2)
+
+
+@dataclass(frozen=True)
+class Sensors:
+    depth_noise: float
+    depth_dropout: float
+    depth_max: float
+    registration_shift: tuple[int, int]
+    brightness: float
+    colour_jitter: float
+
+
+@dataclass(frozen=True)
+class OdometryNoise:
+    scale_error: float
+    yaw_drift: float  # degrees per metre
+
+
+@dataclass(frozen=True)
+class World:
+    robot_pose: Pose2D
+    garage_pose: Pose2D
+    garage: GarageShape
+    obstacles: tuple[Obstacle, ...]
+    room: Room | None
+    sensors: Sensors
+    odometry: OdometryNoise
+    seed: int | None = None
+    name: str = ""
+    source: str = "<world>"
+    faults: tuple[Fault, ...] = ()
+
+    def garage_parts(self) -> dict[str, Rectangle]:
+        return self.garage.parts(self.garage_pose)
+
+
+# --- reading -------------------------------------------------------------------------
+
+def _defaults_of(section: Config) -> dict[str, Any]:
+    return {name: p.value for name, p in section.items()}
+
+
+def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
+    config = config or load_config()
+    defaults = world_defaults()
+    r = Reader(doc)
+    top = r.mapping(doc.data, (), {"version", "name", "robot", "garage", "obstacles", "room",
+                                   "sensors", "odometry", "seed", "faults"},
+                    required=("version", "robot", "garage"))
+    if top["version"] != FORMAT_VERSION or isinstance(top["version"], bool):
+        raise doc.error(("version",), f"expected {FORMAT_VERSION}, got {top['version']!r}")
+    name = top.get("name", "")
+    if not isinstance(name, str):
+        raise doc.error(("name",), f"expected text, got {name!r}")
+
+    robot = r.mapping(top["robot"], ("robot",), {"pose"}, required=("pose",))
+    rx, ry, ryaw = r.vector(robot["pose"], ("robot", "pose"), 3, "m, m, deg")
+    robot_pose = Pose2D(rx, ry, math.radians(ryaw))
+
+    g_defaults = _defaults_of(defaults.garage)
+    g = r.mapping(top["garage"], ("garage",), {"pose", *g_defaults}, required=("pose",))
+    gx, gy, gyaw = r.vector(g["pose"], ("garage", "pose"), 3, "m, m, deg")
+    dims = {key: r.number(g.get(key, default), ("garage", key), "m", 0.0, exclusive=True)
+            for key, default in g_defaults.items()}
+    shape = GarageShape(**dims)
+    robot_radius = config.robot.radius
+    if shape.outer_width <= 2 * shape.wall_thickness + 2 * robot_radius:
+        raise doc.error(("garage", "outer_width"),
+                        f"expected more than 2 * wall_thickness + robot diameter "
+                        f"({2 * shape.wall_thickness + 2 * robot_radius:.3f} m), "
+                        f"got {shape.outer_width}")
+    if shape.outer_depth <= shape.wall_thickness + shape.pillar_depth:
+        raise doc.error(("garage", "outer_depth"),
+                        "expected more than wall_thickness + pillar_depth, got "
+                        f"{shape.outer_depth}")
+
+    limits = config.input
+    for key, limit in (("obstacles", limits.obstacles), ("faults", limits.faults)):
+        items = top.get(key, [])
+        if isinstance(items, list) and len(items) > limit:
+            raise doc.error((key,), f"{len(items)} {key}, more than the limit of {int(limit)} "
+                            f"(input.{key})")
+    obstacles = _parse_obstacles(r, top.get("obstacles", []), defaults)
+    room = _parse_room(r, top["room"]) if "room" in top else None
+
+    s_defaults = _defaults_of(defaults.sensors)
+    s = {**s_defaults, **r.mapping(top.get("sensors", {}), ("sensors",), set(s_defaults))}
+    shift = s["registration_shift"]
+    if (not isinstance(shift, list) or len(shift) != 2
+            or not all(isinstance(v, int) and not isinstance(v, bool) for v in shift)):
+        raise doc.error(("sensors", "registration_shift"),
+                        f"expected a list of 2 whole numbers (px), got {shift!r}")
+    sensors = Sensors(
+        depth_noise=r.number(s["depth_noise"], ("sensors", "depth_noise"), "m", 0.0),
+        depth_dropout=r.number(s["depth_dropout"], ("sensors", "depth_dropout"), "ratio", 0.0,
+                               maximum=0.99),
+        depth_max=r.number(s["depth_max"], ("sensors", "depth_max"), "m", 0.0, exclusive=True),
+        registration_shift=(int(shift[0]), int(shift[1])),
+        brightness=r.number(s["brightness"], ("sensors", "brightness"), "ratio", 0.0,
+                            exclusive=True, maximum=5.0),
+        colour_jitter=r.number(s["colour_jitter"], ("sensors", "colour_jitter"), "hsv", 0.0),
+    )
+    o_defaults = _defaults_of(defaults.odometry)
+    o = {**o_defaults, **r.mapping(top.get("odometry", {}), ("odometry",), set(o_defaults))}
+    odometry = OdometryNoise(
+        scale_error=r.number(o["scale_error"], ("odometry", "scale_error"), "ratio", 0.0,
+                             maximum=0.5),
+        yaw_drift=r.number(o["yaw_drift"], ("odometry", "yaw_drift"), "deg/m", 0.0),
+    )
+    seed = top.get("seed")
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or seed < 0):
+        raise doc.error(("seed",), f"expected a whole number 0 or more, got {seed!r}")
+
+    world = World(robot_pose=robot_pose, garage_pose=Pose2D(gx, gy, math.radians(gyaw)),
+                  garage=shape, obstacles=tuple(obstacles), room=room, sensors=sensors,
+                  odometry=odometry, seed=seed, name=name, source=doc.source,
+                  faults=parse_faults(r, top.get("faults", []), defaults.faults))
+    _check_extent(world, doc, limits.world_extent)
+    _check_physical(world, doc, robot_radius)
+    return world
+
+
+def _check_extent(world: World, doc: YamlDocument, extent: float) -> None:
+    """Everything within `extent` of the origin and no larger than it: the pictures and
+    the solvability check grid the whole world, and a far-off point would make that huge."""
+    def check(path: KeyPath, *values: float) -> None:
+        for value in values:
+            if abs(value) > extent:
+                raise doc.error(path, f"{value:g} m is farther than the limit of {extent:g} m "
+                                "(input.world_extent)")
+
+    check(("robot", "pose"), world.robot_pose.x, world.robot_pose.y)
+    check(("garage", "pose"), world.garage_pose.x, world.garage_pose.y)
+    check(("garage", "outer_width"), world.garage.outer_width, world.garage.outer_depth,
+          world.garage.height)
+    for i, ob in enumerate(world.obstacles):
+        check(("obstacles", i), ob.x, ob.y, ob.radius, ob.height)
+    if world.room is not None:
+        check(("room",), world.room.size_x, world.room.size_y, world.room.centre_x,
+              world.room.centre_y)
+    for i, fault in enumerate(world.faults):
+        check(("faults", i), *(fault.near or ()), *fault.settings.get("position", ()))
+
+
+def _parse_obstacles(r: Reader, items: Any, defaults: Config) -> list[Obstacle]:
+    if not isinstance(items, list):
+        raise r.doc.error(("obstacles",), "expected a list of obstacles")
+    out = []
+    for i, item in enumerate(items):
+        path: KeyPath = ("obstacles", i)
+        ob = r.mapping(item, path, {"position", "colour", "color", "radius", "height"},
+                       required=("position",))
+        if "colour" in ob and "color" in ob:
+            raise r.doc.error((*path, "color"), "give colour or its alias color, not both")
+        key = "colour" if "colour" in ob else "color"
+        if key not in ob:
+            raise r.doc.error((*path, "colour"), "required key is missing")
+        if ob[key] not in COLOURS:
+            raise r.doc.error((*path, key),
+                              f"expected one of {', '.join(COLOURS)}, got {ob[key]!r}")
+        x, y = r.vector(ob["position"], (*path, "position"), 2, "m")
+        radius = r.number(ob.get("radius", defaults.obstacle.radius), (*path, "radius"), "m",
+                          0.0, exclusive=True)
+        height = r.number(ob.get("height", defaults.obstacle.height), (*path, "height"), "m",
+                          0.0, exclusive=True)
+        out.append(Obstacle(x, y, ob[key], radius, height))
+    return out
+
+
+def _parse_room(r: Reader, value: Any) -> Room:
+    room = r.mapping(value, ("room",), {"size", "centre"}, required=("size",))
+    sx, sy = r.vector(room["size"], ("room", "size"), 2, "m")
+    for i, v in enumerate((sx, sy)):
+        r.number(v, ("room", "size", i), "m", 0.0, exclusive=True)
+    cx, cy = r.vector(room.get("centre", [0.0, 0.0]), ("room", "centre"), 2, "m")
+    return Room(sx, sy, cx, cy)
+
+
+def _check_physical(world: World, doc: YamlDocument, robot_radius: float) -> None:
+    parts = world.garage_parts()
+    footprint = world.garage.footprint(world.garage_pose)
+    rp = world.robot_pose
+    for name, rect in parts.items():
+        if rect.distance(rp.x, rp.y) < robot_radius:
+            raise doc.error(("robot", "pose"), f"the robot overlaps the garage ({name})")
+    for i, ob in enumerate(world.obstacles):
+        path: KeyPath = ("obstacles", i, "position")
+        if footprint.distance(ob.x, ob.y) < ob.radius:
+            raise doc.error(path, "the obstacle overlaps the garage")
+        if math.hypot(ob.x - rp.x, ob.y - rp.y) < ob.radius + robot_radius:
+            raise doc.error(path, "the obstacle overlaps the robot at its start")
+        for j, other in enumerate(world.obstacles[:i]):
+            if math.hypot(ob.x - other.x, ob.y - other.y) < ob.radius + other.radius:
+                raise doc.error(path, f"the obstacle overlaps obstacle {j}")
+    room = world.room
+    if room is None:
+        return
+    if not room.contains_disc(rp.x, rp.y, robot_radius):
+        raise doc.error(("robot", "pose"), "the robot is not inside the room")
+    corners = footprint.corners()
+    if not all(room.contains_disc(float(cx), float(cy), 0.0) for cx, cy in corners):
+        raise doc.error(("garage", "pose"), "the garage is not inside the room")
+    for i, ob in enumerate(world.obstacles):
+        if not room.contains_disc(ob.x, ob.y, ob.radius):
+            raise doc.error(("obstacles", i, "position"), "the obstacle is not inside the room")
+
+
+def load_world(path: str | Path, config: Config | None = None) -> World:
+    config = config or load_config()
+    return parse_world(load_yaml_file(path, ReadLimits.from_config(config.input)), config)
+
+
+def parse_world_text(text: str, source: str = "<world>", config: Config | None = None) -> World:
+    config = config or load_config()
+    return parse_world(load_yaml_text(text, source, ReadLimits.from_config(config.input)),
+                       config)
+
+
+# --- writing -------------------------------------------------------------------------
+
+
+def world_to_dict(world: World) -> dict[str, Any]:
+    """The world as format-version-1 data; every default is written out explicitly."""
+
+    def r6(v: float) -> float:
+        return round(float(v), 6)
+
+    g, s, o = world.garage, world.sensors, world.odometry
+    data: dict[str, Any] = {"version": FORMAT_VERSION}
+    if world.name:
+        data["name"] = world.name
+    data["robot"] = {"pose": [r6(world.robot_pose.x), r6(world.robot_pose.y),
+                              r6(math.degrees(world.robot_pose.yaw))]}
+    data["garage"] = {
+        "pose": [r6(world.garage_pose.x), r6(world.garage_pose.y),
+                 r6(math.degrees(world.garage_pose.yaw))],
+        "outer_width": g.outer_width, "outer_depth": g.outer_depth,
+        "wall_thickness": g.wall_thickness, "height": g.height, "pillar_depth": g.pillar_depth,
+    }
+    if world.obstacles:
+        data["obstacles"] = [{"position": [r6(ob.x), r6(ob.y)], "colour": ob.colour,
+                              "radius": ob.radius, "height": ob.height}
+                             for ob in world.obstacles]
+    if world.room is not None:
+        data["room"] = {"size": [r6(world.room.size_x), r6(world.room.size_y)],
+                        "centre": [r6(world.room.centre_x), r6(world.room.centre_y)]}
+    data["sensors"] = {"depth_noise": s.depth_noise, "depth_dropout": s.depth_dropout,
+                       "depth_max": s.depth_max,
+                       "registration_shift": list(s.registration_shift),
+                       "brightness": s.brightness, "colour_jitter": s.colour_jitter}
+    data["odometry"] = {"scale_error": o.scale_error, "yaw_drift": o.yaw_drift}
+    if world.seed is not None:
+        data["seed"] = world.seed
+    if world.faults:
+        data["faults"] = [fault_to_dict(f) for f in world.faults]
+    return data
+
+
+def write_world(world: World, path: str | Path) -> None:
+    text = yaml.safe_dump(world_to_dict(world), sort_keys=False, default_flow_style=None)
+    Path(path).write_text(text, encoding="utf-8")
