@@ -76,8 +76,8 @@ class EmergencyStop(py_trees.decorators.Decorator):
         if self.compensate and cloud_stamp is not None and history is not None and \
                 len(history):
             moved = history.motion(cloud_stamp.time, now)
-        danger = self.zone.check(cloud, max(linear, measured),
-                                 known_garage, moved)
+        danger = self.zone.check(cloud, max(linear, measured), known_garage, moved,
+                                 curvature=angular / linear)
         if danger is not None:
             self.bb.cmd_vel = (0.0, angular)
             self.stops += 1

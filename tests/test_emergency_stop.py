@@ -116,3 +116,14 @@ def test_a_garage_known_from_its_walls_alone_still_stops_the_robot(make_sim, con
     assert sim.contacts == [] and guard.stops > 0
     back_wall = 1.2 - default_shape().outer_depth / 2
     assert 0.0 < back_wall - config.robot.radius - sim.pose.x < 0.2
+
+
+def test_the_corridor_follows_the_commanded_arc(make_sim, zone):
+    """A cylinder beside the robot, to its front left: driving straight passes it, driving
+    while turning left sweeps into it."""
+    sim = scene(make_sim, (0.5, 0.235))  # just outside the straight corridor, in view
+    cloud = sim.get_point_cloud()
+    assert zone.check(cloud, 0.7) is None
+    danger = zone.check(cloud, 0.7, curvature=1.5)  # a 0.67 m turn to the left
+    assert danger is not None and danger.y > 0.19
+    assert zone.check(cloud, 0.7, curvature=-1.5) is None  # turning away from it

@@ -111,6 +111,8 @@ def bench(args: argparse.Namespace, config: Config) -> int:
     ticks_before = cpu_ticks()
     runs, wall = run_cases(cases, jobs, str(args.config) if args.config else None,
                            progress=not args.no_progress)
+    for run in runs:  # results name files as the user did, not by this machine's paths
+        run["tree"] = args.tree
     summary = summarise(runs, wall, config)
     stolen = stolen_share(ticks_before, cpu_ticks())
     summary["cpu_stolen_share"] = None if stolen is None else round(stolen, 3)

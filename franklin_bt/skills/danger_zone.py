@@ -2,7 +2,9 @@
 
 Independent of perception and the map: any point above the floor and below the robot's
 top, inside the disc's width, and nearer than the stopping distance at the commanded
-speed is in the way, whatever its colour. The stopping distance is what the robot covers
+speed is in the way, whatever its colour. The corridor follows the commanded arc: driving
+and turning at once, the disc sweeps a curved band, and a straight one misses what
+stands beside the robot on the inside of the turn. The stopping distance is what the robot covers
 during the latency (frame age, a tick, the base's response) plus its braking distance,
 plus a margin in front of the bumper.
 """
@@ -44,11 +46,12 @@ class DangerZone:
 
     def check(self, cloud: np.ndarray, speed: float,
               garage: tuple[Pose2D, GarageShape] | None = None,
-              moved: Pose2D | None = None) -> Danger | None:
+              moved: Pose2D | None = None, curvature: float = 0.0) -> Danger | None:
         """`garage`: where the garage is believed to be, in the robot frame, with its shape:
         its walls are what parking drives toward, so points on them do not count.
         `moved`: the pose the cloud was captured from, in the robot frame now: the points
-        are carried into the present before the corridor is checked."""
+        are carried into the present before the corridor is checked. `curvature`: of the
+        commanded arc (1/m, left positive), no sharper than a turn about the disc's edge."""
         if cloud is None or speed <= 0.0:
             return None
         k = self.stride
@@ -65,25 +68,41 @@ class DangerZone:
                 c, s = math.cos(moved.yaw), math.sin(moved.yaw)
                 forward, left = (moved.x + c * forward - s * left,
                                  moved.y + s * forward + c * left)
+            along, across = _on_arc(forward, left, curvature, self.radius)
             half_width = self.radius + self.s.side_margin
             # Nearest possible candidates first: a cheap box before the disc's front edge.
-            near = (forward > 0.0) & (forward < self.radius + reach) & \
-                (np.abs(left) < half_width) & (up > self.s.floor_clearance) & (up < self.s.top)
+            near = (along > 0.0) & (along < self.radius + reach) & \
+                (np.abs(across) < half_width) & (up > self.s.floor_clearance) & (up < self.s.top)
         if np.count_nonzero(near) < self.s.min_points:
             return None
         fx, lx = forward[near].astype(float), left[near].astype(float)
+        ax, cx = along[near].astype(float), across[near].astype(float)
         if garage is not None:
             pose, shape = garage
             gx, gy = pose.inverse_transform_points(np.column_stack((fx, lx))).T
             margin = self.s.garage_margin
             off = (np.abs(gx) > shape.outer_depth / 2 + margin) | \
                 (np.abs(gy) > shape.outer_width / 2 + margin)
-            fx, lx = fx[off], lx[off]
-        edge = np.sqrt(np.maximum(self.radius ** 2 - np.minimum(lx * lx, self.radius ** 2), 0))
-        gap = fx - edge
+            fx, lx, ax, cx = fx[off], lx[off], ax[off], cx[off]
+        edge = np.sqrt(np.maximum(self.radius ** 2 - np.minimum(cx * cx, self.radius ** 2), 0))
+        gap = ax - edge
         inside = gap < reach
         if np.count_nonzero(inside) < self.s.min_points:
             return None
         nearest = int(np.argmin(np.where(inside, gap, np.inf)))
         return Danger(float(fx[nearest]), float(lx[nearest]), float(gap[nearest]),
                       int(np.count_nonzero(inside)))
+
+
+def _on_arc(forward: np.ndarray, left: np.ndarray, curvature: float,
+            disc_radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """Robot-frame points as (distance along the arc, offset across it, left positive)."""
+    limit = 1.0 / disc_radius
+    curvature = max(-limit, min(limit, curvature))
+    if abs(curvature) < 1e-6:
+        return forward, left
+    radius = 1.0 / curvature  # signed: the turn's centre is at (0, radius)
+    dy = left - radius
+    across = math.copysign(1.0, radius) * (abs(radius) - np.hypot(forward, dy))
+    along = abs(radius) * np.arctan2(forward, -dy * math.copysign(1.0, radius))
+    return along, across
