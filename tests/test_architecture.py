@@ -128,3 +128,16 @@ def test_the_core_package_is_a_handful_of_modules_beside_its_sub_packages():
 @pytest.mark.parametrize("module", ["franklin_bt.bt.registry", "franklin_bt.bt.tree_file"])
 def test_the_tree_loader_names_no_module_of_the_leaves(module):
     assert not any(rank(t)[0] == "franklin_bt.behaviours" for t in GRAPH[module])
+
+
+def test_each_blackboard_key_is_written_only_by_its_owner():
+    """KEYS names each key's writer; no node of the registry writes a key it does not own
+    (`the active leaf` keys excepted: whichever leaf runs writes them, one at a time)."""
+    from franklin_bt.bt.blackboard import KEYS
+    from franklin_bt.bt.registry import nodes
+
+    shared = {key for key, spec in KEYS.items() if spec.owner.startswith("the active leaf")}
+    strays = [f"{name} writes {key} (owner: {KEYS[key].owner})"
+              for name, spec in nodes().items() for key in spec.writes
+              if key not in shared and name not in KEYS[key].owner]
+    assert not strays, strays

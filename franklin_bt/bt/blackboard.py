@@ -3,8 +3,9 @@
 Behaviours and decorators register the keys they read and write through py_trees'
 blackboard clients (`declare`, with the tree file's remapping); `KEYS` is the single list
 they come from, so an unknown key is an error at load time. A key has one writer, named
-in `owner`; the three that say "the active leaf" (`cmd_vel`, `path`, `failure_reason`)
-are written by whichever leaf the tree is running, so one at a time. A reader never
+in `owner`; those that say "the active leaf" (`cmd_vel`, `path`, `looks`,
+`failure_reason`) are written by whichever leaf the tree is running, so one at a time
+(`tests/test_architecture.py` holds every node to its keys). A reader never
 changes what it reads: what a leaf has to tell the owner of a value (a hazard for the
 map, a look for the viewed area) goes on a key of its own, which the owner folds in.
 """
@@ -41,7 +42,7 @@ KEYS: dict[str, Key] = {
     "hazards": Key("tuple[tuple[float, float], ...]", "EmergencyStop",
                    "where the emergency stop found something in the way (odometry frame): "
                    "Perceive puts them in the map"),
-    "looks": Key("tuple[Pose2D, ...]", "GoToGoal",
+    "looks": Key("tuple[Pose2D, ...]", "the active leaf (GoToGoal, DriveAroundGarage)",
                  "poses at rest after a turn to look: Perceive marks them in the viewed area"),
     "garage": Key("GarageEstimate | None", "Perceive", "fused garage pose, odometry frame"),
     "garage_heading": Key("float | None", "Perceive",
