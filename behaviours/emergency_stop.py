@@ -73,9 +73,8 @@ class EmergencyStop(py_trees.decorators.Decorator):
             known_garage = (garage.pose.relative_to(pose), world_map.garage_shape)
         history = read_or(self.bb, "pose_history")
         moved = None
-        if self.compensate and cloud_stamp is not None and history is not None and \
-                len(history):
-            moved = history.motion(cloud_stamp.time, now)
+        if self.compensate and cloud_stamp is not None and history is not None:
+            moved = history.motion(cloud_stamp.time, now)  # None while it is empty
         danger = self.zone.check(cloud, max(linear, measured), known_garage, moved,
                                  curvature=angular / linear)
         if danger is not None:

@@ -153,16 +153,19 @@ def cloud_array(msg, shapes: tuple[tuple[int, int], ...] = CLOUD_SHAPES) -> np.n
                          f"rows of {row_step} bytes with {width} points of {msg.point_step}")
     rows = np.frombuffer(msg.data, np.uint8, count=height * row_step).reshape(height, row_step)
     points = rows[:, :width * msg.point_step].view(layout).reshape(height, width)
-    if height == 1:
-        for shape in shapes:
-            if shape[0] * shape[1] == width:
-                points = points.reshape(shape)
-                break
+    if height == 1 and (shape := camera_shape(width, shapes)) is not None:
+        points = points.reshape(shape)
     cloud = np.empty((*points.shape, 3), dtype=np.float32)
     for k, name in enumerate("xyz"):
         cloud[..., k] = points[name]
     cloud.flags.writeable = False
     return cloud
+
+
+def camera_shape(points: int, shapes: tuple[tuple[int, int], ...] = CLOUD_SHAPES
+                 ) -> tuple[int, int] | None:
+    """The camera size a cloud of this many points is organised in, if one fits."""
+    return next((shape for shape in shapes if shape[0] * shape[1] == points), None)
 
 
 def image_array(msg) -> np.ndarray:
@@ -207,6 +210,14 @@ def read_points_one_by_one(msg) -> list[tuple[float, float, float]]:
             points.append(unpack_from(data, offset))
             offset += msg.point_step
     return points
+
+
+def robolab_cloud(msg) -> np.ndarray:
+    """The cloud as robolab's `get_point_cloud()` makes it: every point unpacked in Python
+    (`read_points_one_by_one`), then shaped as the camera's image where a size fits."""
+    points = np.array(read_points_one_by_one(msg))
+    shape = camera_shape(len(points))
+    return points if shape is None else points.reshape(*shape, 3)
 
 
 # -- building (what the driver publishes) --------------------------------------------

@@ -223,7 +223,7 @@ def test_an_exception_inside_a_tick_leaves_the_base_stopped(ros, config, tmp_pat
 
 @pytest.mark.slow
 def test_a_whole_mission_through_the_adapter_parks_and_processes_each_frame_once(config):
-    from franklin_bt.behaviours.sensing import Perceive
+    from franklin_bt.bench.lab import MissionWatch
     from franklin_bt.bt.runner import MissionRunner
     from franklin_bt.bt.tree_file import load_tree
     from franklin_bt.bt.tree_paths import resolve_tree
@@ -236,29 +236,17 @@ def test_a_whole_mission_through_the_adapter_parks_and_processes_each_frame_once
     fake = FakeRobolab(config, sim)
     lab = LabTurtlebot(config, module=fake)
     tree = load_tree(resolve_tree("park_visible"), config)
-    perceive = next(n for n in tree.root.iterate() if isinstance(n, Perceive))
-    processed: list = []
-    started: list[float] = []
-
-    def press_button_and_count_frames(now: float) -> None:
-        if not started:  # the leaves are set up by the first tick
-            started.append(now)
-            detect = perceive.perception.detect
-            perceive.perception.detect = lambda *a: (processed.append(lab.get_rgb_stamp()),
-                                                     detect(*a))[1]
-        elif len(started) == 1 and now - started[0] >= config.simulator.button_delay:
-            started.append(now)
-            sim.press_button(0)
-
+    watch = MissionWatch(lab, sim, config, tree)  # presses the button, counts frames
     try:
         outcome = MissionRunner(tree, lab, config, out=None, time_limit=60.0,
-                                before_tick=press_button_and_count_frames).run()
+                                before_tick=watch.before, after_tick=watch.after).run()
     finally:
         lab.close()
     sim.advance(0.5)
     assert outcome.reason == "parked" and sim.is_parked() and not sim.contacts
     assert fake.instances[0].commands[-1][1:] == (0.0, 0.0)
-    assert len(processed) > 100 and len(set(processed)) == len(processed)  # none twice
+    processed = watch.processed  # colour frames perception processed, by stamp
+    assert sum(processed.values()) > 100 and max(processed.values()) == 1  # none twice
     assert fake.instances[0].conversions == {"rgb": 0, "pc": 0}
     assert lab.watchdog.trips == 0
 

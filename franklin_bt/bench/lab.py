@@ -19,7 +19,7 @@ import py_trees
 from py_trees.common import Access
 
 from franklin_bt.behaviours.sensing import Localise, Perceive
-from franklin_bt.bench.runs import percentile
+from franklin_bt.bench.runs import percentile, rounded
 from franklin_bt.bt import blackboard
 from franklin_bt.bt.runner import MissionRunner
 from franklin_bt.bt.tree_file import load_tree
@@ -46,11 +46,11 @@ class LabFigures:
     slowest: list[tuple[float, str]] = field(default_factory=list)  # per mission
 
     def as_json(self) -> dict:
-        return {"tick_median_s": _round(statistics.median(self.tick_s)),
-                "tick_p99_s": _round(percentile(self.tick_s, 0.99)),
+        return {"tick_median_s": rounded(statistics.median(self.tick_s)),
+                "tick_p99_s": rounded(percentile(self.tick_s, 0.99)),
                 "ticks": len(self.tick_s),
-                "cloud_convert_ms": _round(statistics.median(self.cloud_convert_ms)),
-                "robolab_cloud_convert_ms": _round(statistics.median(self.robolab_convert_ms)),
+                "cloud_convert_ms": rounded(statistics.median(self.cloud_convert_ms)),
+                "robolab_cloud_convert_ms": rounded(statistics.median(self.robolab_convert_ms)),
                 "watchdog_trips": self.watchdog_trips,
                 "frames_processed": self.frames_processed,
                 "frames_processed_twice": self.frames_processed_twice,
@@ -74,7 +74,7 @@ def conversion_times(config: Config, figures: LabFigures, repeats: int,
         figures.cloud_convert_ms.append(1000.0 * (time.perf_counter() - t0))
     for _ in range(robolab_repeats):
         t0 = time.perf_counter()
-        np.array(ros_messages.read_points_one_by_one(msg)).reshape(480, 640, 3)
+        ros_messages.robolab_cloud(msg)
         figures.robolab_convert_ms.append(1000.0 * (time.perf_counter() - t0))
 
 
@@ -92,7 +92,7 @@ def lab_missions(config: Config, tree_name: str, seconds: float, seed: int,
         tree = load_tree(resolve_tree(tree_name), config)
         lab = LabTurtlebot(config, module=fake)
         try:
-            watch = _TickWatch(lab, sim, config, tree)
+            watch = MissionWatch(lab, sim, config, tree)
             runner = MissionRunner(tree, lab, config, out=None, before_tick=watch.before,
                                    after_tick=watch.after)
             outcome = runner.run()
@@ -107,7 +107,7 @@ def lab_missions(config: Config, tree_name: str, seconds: float, seed: int,
         figures.outcomes[outcome.reason] += 1
 
 
-class _TickWatch:
+class MissionWatch:
     """Times each tick, presses the start button, and counts the colour frames perception
     processes, by their stamps."""
 
@@ -189,8 +189,9 @@ def map_error_turning(config: Config, compensated: bool, *, distance: float,
                              "<turning past an obstacle>")
     sim = SimulatedTurtlebot(world, settings)
     board = blackboard.reset()
+    perceive = Perceive("Perceive")
     root = py_trees.composites.Sequence("Sense", memory=False,
-                                        children=[Localise("Localise"), Perceive("Perceive")])
+                                        children=[Localise("Localise"), perceive])
     tree = py_trees.trees.BehaviourTree(root)
     tree.setup(robot=sim, clock=sim.clock, config=settings)
     reader = py_trees.blackboard.Client(name="map error")
@@ -208,7 +209,8 @@ def map_error_turning(config: Config, compensated: bool, *, distance: float,
         if reader.detections_time == last_seen or not turning:
             continue
         last_seen = reader.detections_time
-        whole = [o for o in reader.detections.obstacles if not _cut(o, settings)]
+        whole = [o for o in reader.detections.obstacles
+                 if not perceive.perception.cut_by_border(o.blob)]
         views += bool(whole)
         placed += any(o.placed for o in whole)
     truth = world.obstacles[0]
@@ -217,13 +219,3 @@ def map_error_turning(config: Config, compensated: bool, *, distance: float,
                                        (truth.x, truth.y)))) for lm in reds]
     return MapError(compensated, paired, views, placed, len(reds),
                     min(errors) if errors else None)
-
-
-def _cut(obstacle, config: Config) -> bool:
-    u0, _, u1, _ = obstacle.blob.box
-    margin = config.perception.border_margin
-    return u0 <= margin or u1 >= config.camera.width - margin
-
-
-def _round(value: float | None) -> float | None:
-    return None if value is None else round(value, 4)

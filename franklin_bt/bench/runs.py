@@ -148,11 +148,11 @@ def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str,
                                  if c["object"] == "obstacle"),
         "forbidden_contact_runs": sum(1 for r in runs if any(
             c["object"] in OBSTACLE_LIKE for c in r["contacts"])),
-        "median_sim_time_s": _round(statistics.median([r["sim_time_s"] for r in parked])
+        "median_sim_time_s": rounded(statistics.median([r["sim_time_s"] for r in parked])
                                     if parked else None),
-        "p90_abs_lateral_m": _round(percentile([abs(r["garage_offset"][0]) for r in parked],
+        "p90_abs_lateral_m": rounded(percentile([abs(r["garage_offset"][0]) for r in parked],
                                                 0.9)),
-        "p90_abs_yaw_deg": _round(percentile([abs(r["garage_offset"][2]) for r in parked],
+        "p90_abs_yaw_deg": rounded(percentile([abs(r["garage_offset"][2]) for r in parked],
                                               0.9)),
         "well_placed_rate": round(len(placed) / len(parked), 4) if parked else 0.0,
         "faults_fired": sum(1 for r in runs if r.get("faults")),
@@ -163,7 +163,8 @@ def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str,
     return summary
 
 
-def _round(value: float | None) -> float | None:
+def rounded(value: float | None) -> float | None:
+    """A figure to 4 decimals for the JSON; None stays None."""
     return None if value is None else round(value, 4)
 
 

@@ -65,9 +65,7 @@ class DangerZone:
             left = cam.mount_y - xo
             up = cam.mount_z - sp * zo - cp * yo
             if moved is not None:
-                c, s = math.cos(moved.yaw), math.sin(moved.yaw)
-                forward, left = (moved.x + c * forward - s * left,
-                                 moved.y + s * forward + c * left)
+                forward, left = moved.transform(forward, left)
             along, across = _on_arc(forward, left, curvature, self.radius)
             half_width = self.radius + self.s.side_margin
             # Nearest possible candidates first: a cheap box before the disc's front edge.

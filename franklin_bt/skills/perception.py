@@ -154,7 +154,7 @@ class Perception:
             # A pillar cut by the image's side is seen but not placed: its median is not its
             # centre, and a wrong gate is worse than none. An obstacle is always placed: a
             # part of one is still in the way.
-            pillar = Placed(blob, colour="violet") if self._cut_by_border(blob) else \
+            pillar = Placed(blob, colour="violet") if self.cut_by_border(blob) else \
                 self._place(blob, contour, core, cloud, "violet", self.p.pillar_half_depth)
             if pillar.placed and any(p.placed and math.hypot(p.x - pillar.x, p.y - pillar.y)
                                      < self.p.pillar_merge for p in accepted):
@@ -261,7 +261,7 @@ class Perception:
         k = (rng + behind_surface) / rng
         return Placed(blob, cam_x + (x - cam_x) * k, cam_y + (y - cam_y) * k, colour)
 
-    def _cut_by_border(self, blob: Blob) -> bool:
+    def cut_by_border(self, blob: Blob) -> bool:
         """A blob touching the image's left or right edge shows only part of its object."""
         margin = self.p.border_margin
         u0, _, u1, _ = blob.box

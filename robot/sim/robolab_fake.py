@@ -255,11 +255,7 @@ class FakeTurtlebot:
         if msg is None:
             return None
         self.conversions["pc"] += 1
-        points = np.array(ros.read_points_one_by_one(msg))
-        for shape in ros.CLOUD_SHAPES:
-            if len(points) == shape[0] * shape[1]:
-                return points.reshape(*shape, 3)
-        return points
+        return ros.robolab_cloud(msg)
 
     def get_depth_image(self) -> np.ndarray:
         return np.zeros((480, 640), np.uint16)
