@@ -18,12 +18,16 @@ from franklin_bt.skills.garage_estimation import GarageEstimator
 from franklin_bt.skills.mapping import WorldMap
 from franklin_bt.skills.perception import Detections, Perception
 from franklin_bt.skills.pose_history import PoseHistory
+from franklin_bt.skills.unseen_motion import UnseenMotion
 
 
 @register
 class Localise(FranklinBehaviour):
-    """Odometry through the Kalman filter onto the blackboard, at the odometry's stamp, and
-    into the pose history; succeeds every tick."""
+    """Odometry through the Kalman filter onto the blackboard, at the odometry's stamp; the
+    readings themselves (in the filter's frame) into the pose history, which places what the
+    camera saw: over the tenth of a second between two captures the wheels are exact, while
+    the filter, predicting from the command, runs up to a degree ahead of a turn's start.
+    Succeeds every tick."""
 
     READS = ("cmd_sent",)
     WRITES = ("pose", "velocity", "pose_history")
@@ -42,7 +46,7 @@ class Localise(FranklinBehaviour):
         if not self.filter.ready:
             self.feedback_message = "waiting for odometry"
             return Status.RUNNING
-        self.history.add(measured_at, pose)
+        self.history.add(measured_at, self.filter.measured)
         self.bb.pose = pose
         self.bb.velocity = self.filter.velocity
         return Status.SUCCESS
@@ -52,7 +56,9 @@ class Localise(FranklinBehaviour):
 class Perceive(FranklinBehaviour):
     """The newest camera frame into detections, the obstacle map and the garage estimate;
     each frame is processed once (by its stamp). What it shows is placed from the pose at
-    its capture, with the cloud carried to that moment (`cloud_alignment`). Owns the map:
+    its capture, with the cloud carried to that moment (`cloud_alignment`); a cloud captured
+    on the other side of a motion odometry did not see (`unseen_motion`) is not used. Owns
+    the map:
     the hazards and looks other leaves report go into it first. Succeeds every tick once
     a frame has arrived."""
 
@@ -72,6 +78,8 @@ class Perceive(FranklinBehaviour):
         self.bb.detections_time = None
         self.compensate = bool(self.config.perception.latency_compensation)
         self.cloud_timeout = float(self.config.safety.camera_timeout)
+        self.unseen = UnseenMotion(self.config, camera, self.perception.band_bits)
+        self._unseen_between: list[tuple[float, float]] = []  # captures a push came between
         self._last_image = None
         self._last_stamp: Stamp | None = None
         self._last_sample = None
@@ -94,6 +102,7 @@ class Perceive(FranklinBehaviour):
             return Status.SUCCESS
         self._last_sample = sample.copy()
         captured = self.now() if stamp is None else stamp.time
+        self._note_unseen_motion(image, captured)
         view_pose, cloud = self._view(pose, captured)
         detections = self.perception.detect(image, cloud)
         known = read_or(self.bb, "garage")  # the garage hides what stands behind it
@@ -114,12 +123,29 @@ class Perceive(FranklinBehaviour):
         self._last_image, self._last_stamp = image, stamp
         return not seen
 
+    def _note_unseen_motion(self, image: np.ndarray, captured: float) -> None:
+        history = read_or(self.bb, "pose_history")
+        if history is None or not len(history):
+            return
+        between = self.unseen.check(image, captured, history)
+        if between is not None:
+            self._unseen_between.append(between)
+        self._unseen_between = [b for b in self._unseen_between
+                                if b[1] > captured - self.cloud_timeout]
+
+    def _straddles(self, cloud_time: float, captured: float) -> bool:
+        """A cloud and a colour frame captured on two sides of an unseen motion disagree."""
+        low, high = min(cloud_time, captured), max(cloud_time, captured)
+        return any(low < end and high > start for start, end in self._unseen_between)
+
     def _view(self, pose, captured: float):
         """The pose the frame was seen from, and the cloud as at that moment: a cloud older
-        than `safety.camera_timeout` is no cloud (seen, not placed)."""
+        than `safety.camera_timeout`, or captured across an unseen motion, is no cloud
+        (seen, not placed)."""
         cloud, cloud_stamp = self.robot.get_point_cloud(), self.robot.get_point_cloud_stamp()
-        if cloud is not None and cloud_stamp is not None and \
-                captured - cloud_stamp.time > self.cloud_timeout:
+        if cloud is not None and cloud_stamp is not None and (
+                captured - cloud_stamp.time > self.cloud_timeout
+                or self._straddles(cloud_stamp.time, captured)):
             cloud = None
         history = read_or(self.bb, "pose_history")
         if not self.compensate or history is None or not len(history):

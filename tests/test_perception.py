@@ -196,3 +196,64 @@ def test_two_cylinders_of_one_colour_one_behind_the_other_are_both_placed(config
     assert len(placed) == 2
     for (x, y), (tx, ty) in zip(placed, [(0.8, 0.0), (1.25, 0.05)], strict=True):
         assert math.hypot(x - tx, y - ty) < 0.03
+
+
+BESIDE = """
+version: 1
+robot: {pose: [0, 0, 0]}
+garage: {pose: [2.2, 0.9, 180]}
+obstacles:
+  - {position: [1.0, -0.3], colour: red}
+  - {position: [1.6, 0.25], colour: blue}
+  - {position: [0.8, 0.35], colour: green}
+  - {position: [2.0, -0.8], colour: red}
+"""
+
+
+@pytest.mark.parametrize("turn_deg", [-6.0, -3.0, 3.0])
+def test_a_blob_whose_depth_is_what_stands_beside_it_is_not_placed(config, perception,
+                                                                   turn_deg):
+    """The colour frame from one heading, the cloud from a few degrees round (a push came
+    between the captures): a blob's pixels then carry the depth of the wall or the garage
+    beside the cylinder. An object stands in front of what is beside it, so such a blob is
+    seen, not placed; what is placed stands where a cylinder does, seen from one of the
+    two headings."""
+    from franklin_bt.core.geometry import Pose2D
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+
+    sim = SimulatedTurtlebot(world_from(BESIDE + NOISELESS), config)
+    colour_pose, cloud_pose = Pose2D(0.0, 0.0, 0.0), Pose2D(0.0, 0.0, math.radians(turn_deg))
+    colour = sim.renderer.render(colour_pose, 10, 1.0)
+    cloud = sim.renderer.render(cloud_pose, 11, 1.1).cloud()
+    found = perception.detect(colour.bgr, cloud).obstacles
+    assert len(found) >= 3  # every cylinder in view is still seen
+    for ob in found:
+        if ob.placed:
+            truth = [p.inverse_transform(o.x, o.y) for o in sim.world.obstacles
+                     if o.colour == ob.colour for p in (colour_pose, cloud_pose)]
+            assert min(math.hypot(ob.x - x, ob.y - y) for x, y in truth) < 0.1, ob
+
+
+def test_a_nearer_neighbours_depth_bled_into_a_blob_is_not_a_second_cylinder(config,
+                                                                             perception):
+    """A red cylinder half hidden by a nearer blue one: where the cloud sits a few pixels
+    off the colour frame, the red blob's edge carries the blue one's depth, a sliver of
+    points apart in range from the red's own. Split by range, the sliver was placed as a
+    red cylinder where the blue one stands; no wider than the misregistration, it is what
+    stands beside the blob, and only the red's own points place it."""
+    text = ("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3.5, 1.5, 180]}\n"
+            "obstacles:\n  - {position: [0.6, 0.0], colour: blue}\n"
+            "  - {position: [1.3, -0.07], colour: red}\n")
+    _, image, cloud = frame_of(config, text + NOISELESS)
+    bits = perception.band_bits(cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_BGR2HSV))
+    red_mask = perception.mask(bits, "red") > 0
+    bled = np.array(cloud, dtype=np.float32)
+    blue_depth = float(np.nanmedian(bled[..., 2][perception.mask(bits, "blue") > 0]))
+    for v in np.nonzero(red_mask.any(axis=1))[0]:
+        edge = np.nonzero(red_mask[v])[0][:5]  # the red's side toward the blue one
+        bled[v, edge] *= blue_depth / bled[v, edge, 2:3]  # along each pixel's ray
+    red = [o for o in perception.detect(image, bled).obstacles if o.colour == "red"]
+    placed = [(o.x, o.y) for o in red if o.placed]
+    assert placed, "the red cylinder is still placed"
+    for x, y in placed:
+        assert math.hypot(x - 1.3, y + 0.07) < 0.05, (x, y)

@@ -127,6 +127,27 @@ perception:
       why: "the middle 90 % of an obstacle blob's points span at most this across the line of sight:
       a cylinder's face is 5.3 cm wide, plus 1 cm of depth noise and a pixel of blur on each side;
       wider is the floor or a wall behind the blob"}
+  edge_bleed: {min: 0, max: 40, value: 6, unit: px,
+      why: "the cloud may sit this far off the colour frame at a blob's edge: 2 px of registration,
+      and up to 4 more where the cloud is carried across the start of a turn; what is beside a
+      blob is read beyond it"}
+  beside_rows: {min: 1, max: 100, value: 4, unit: rows,
+      why: "a side of a blob is judged from at least this many rows with depth: fewer are a thin
+      blob's noise"}
+  unseen_turn: {min: 0.1, max: 45.0, value: 2.0, unit: deg,
+      why: "a view turned this much more than odometry says between two frames was pushed, or the
+      odometry jumped: a fast turn leaves at most 1.5 deg between the two, a push or a glitch 3 deg
+      and more"}
+  unseen_stride: {min: 1, max: 16, value: 4, unit: px,
+      why: "the motion check reads every 4th pixel of the colour frame: a 160-column profile,
+      fine to 0.4 deg"}
+  unseen_search: {min: 8, max: 320, value: 120, unit: px,
+      why: "the largest unseen turn looked for, as an image shift: 11 deg, twice a person's push"}
+  unseen_min_match: {min: 0.0, max: 1.0, value: 0.5, unit: correlation,
+      why: "the two profiles must match at least this well at the best shift; less is too little
+      colour in view to tell"}
+  unseen_max_gap: {min: 0.05, max: 2.0, value: 0.5, unit: s,
+      why: "frames further apart are not compared: the view changes too much in between"}
   floor_band: {value: [0.02, 0.40], unit: m,
       why: "heights of cloud points that belong to an object, not the floor or beyond the garage
       height"}

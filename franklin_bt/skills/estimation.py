@@ -67,6 +67,7 @@ class OdometryFilter:
         self._offset = Pose2D(0.0, 0.0, 0.0)  # odometry frame -> filter frame
         self._reset_expected = False
         self._initialised = False
+        self.measured: Pose2D | None = None  # the last reading, in the filter's frame
 
     @property
     def pose(self) -> Pose2D:
@@ -102,6 +103,7 @@ class OdometryFilter:
         if not self._initialised:  # the first reading defines the filter's frame
             self.ekf.x[:3, 0] = [reading.x, reading.y, reading.yaw]
             self._initialised = True
+            self.measured = reading
             return self.pose
         measured = self._offset.compose(reading)
         jump = math.hypot(measured.x - self.pose.x, measured.y - self.pose.y)
@@ -111,6 +113,7 @@ class OdometryFilter:
             self._offset = self.pose.compose(_inverse(reading))
             self._reset_expected = False
             measured = self._offset.compose(reading)
+        self.measured = measured
         z = np.array([[measured.x], [measured.y], [measured.yaw]])
         self.ekf.update(z, _h_jacobian, _h, residual=_residual)
         self.ekf.x[2, 0] = wrap_angle(float(self.ekf.x[2, 0]))

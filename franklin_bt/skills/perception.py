@@ -190,34 +190,92 @@ class Perception:
                     cloud: np.ndarray | None, colour: str) -> list[Placed]:
         """An obstacle blob may be two cylinders of one colour, one behind the other: their
         points fall into groups of range with a gap between (`perception.depth_gap`), and
-        each group large enough is placed on its own. One group: the blob's median."""
+        each group large enough is placed on its own (one group: the blob's median). A
+        group no wider than the cloud's misregistration (`perception.edge_bleed`) is the
+        depth of a neighbour seen past the blob's edge, and is left out; a group is placed
+        only where it stands in front of what is seen beside the blob (`_stands_out`)."""
         points = self._floor_points(contour, core, cloud)
         if points is None:
             return [Placed(blob, colour=colour)]
-        cam = (self.camera.mount_x, self.camera.mount_y)
-        ranges = np.hypot(points[:, 0] - cam[0], points[:, 1] - cam[1])
+        ranges = self._ranges(points)
         order = np.argsort(ranges)
         cuts = np.nonzero(np.diff(ranges[order]) > self.p.depth_gap)[0] + 1
         groups = [g for g in np.split(order, cuts) if len(g) >= self._enough * 0.8]
         if len(groups) <= 1:
             groups = [order]
+        else:  # a group no wider than the misregistration is what stands beside, bled in
+            wide = [g for g in groups if self._width_px(points[g]) > self.p.edge_bleed]
+            groups = wide or [max(groups, key=len)]
+        beside = self._beside(contour, cloud)
         return [self._placed_at(blob, points[g], colour, self.p.obstacle_radius)
-                if self._one_cylinder(points[g]) else Placed(blob, colour=colour)
+                if self._one_cylinder(points[g]) and
+                self._stands_out(float(np.median(ranges[g])), beside)
+                else Placed(blob, colour=colour)
                 for g in groups]
+
+    def _width_px(self, points: np.ndarray) -> float:
+        """The points' width across the line of sight, in image columns."""
+        span, distance = self._across(points)
+        return span / distance * self.camera.fx if distance > 0.0 else 0.0
+
+    def _across(self, points: np.ndarray) -> tuple[float, float]:
+        """How far the middle 90 % of the points span across the line of sight to their
+        median (m), and the median's distance from the camera (m; 0: no direction)."""
+        rel = points[:, :2] - np.array([self.camera.mount_x, self.camera.mount_y])
+        centre = np.median(rel, axis=0)
+        distance = float(np.hypot(*centre))
+        if distance == 0.0:
+            return 0.0, 0.0
+        across = (rel[:, 0] * centre[1] - rel[:, 1] * centre[0]) / distance
+        low, high = np.percentile(across, (5.0, 95.0))
+        return float(high - low), distance
+
+    def _ranges(self, points: np.ndarray) -> np.ndarray:
+        """Robot-frame points' distances on the floor from the camera (m)."""
+        return np.hypot(points[:, 0] - self.camera.mount_x, points[:, 1] - self.camera.mount_y)
+
+    def _beside(self, contour: np.ndarray, cloud: np.ndarray) -> list[float]:
+        """The median range of what the cloud shows just left and just right of the blob
+        (outside its colour edge by more than the cloud may be misregistered,
+        `perception.edge_bleed`), row by row over the blob's middle; a side with too few
+        points, or out of the image, is left out."""
+        x, y, w, h = cv2.boundingRect(contour)
+        mask = np.zeros((h, w), np.uint8)
+        cv2.drawContours(mask, [contour - np.array([x, y], dtype=contour.dtype)], -1, 1, -1)
+        rows = np.arange(int(h * 0.15), int(h * 0.85) + 1, max(1, h // 24))
+        rows = rows[mask[rows].any(axis=1)]
+        if len(rows) == 0:
+            return []
+        filled = mask[rows].astype(bool)
+        first = np.argmax(filled, axis=1)
+        last = w - 1 - np.argmax(filled[:, ::-1], axis=1)
+        reach = int(self.p.edge_bleed) + 2
+        sides = []
+        for cols in (x + first - reach, x + last + reach):
+            inside = (cols >= 0) & (cols < self.camera.width)
+            pts = cloud[y + rows[inside], cols[inside]]
+            pts = pts[np.isfinite(pts[:, 2])]
+            if len(pts) >= self.p.beside_rows:
+                robot = self.camera.optical_to_robot(pts.astype(np.float64))
+                sides.append(float(np.median(self._ranges(robot))))
+        return sides
+
+    def _stands_out(self, distance: float, beside: list[float]) -> bool:
+        """Whether a surface `distance` away stands in front of what is beside the blob, on
+        one side at least, by `perception.depth_gap`. An object on the floor hides what is
+        behind it, so its colour edge is a step in depth; points no nearer than both sides
+        are that background, seen through the blob where the cloud and the colour frame
+        disagree (misregistered at the edge, or captured apart while the robot moved in a
+        way odometry did not see). With neither side in the cloud, nothing tells."""
+        return not beside or any(side - distance > self.p.depth_gap for side in beside)
 
     def _one_cylinder(self, points: np.ndarray) -> bool:
         """Whether the points can be one cylinder's face: across the line of sight it spans
         no more than the cylinder is wide. Wider, they lie on what stands behind the blob
         (the cloud and the colour frame disagree: the robot moved between their captures
         in a way odometry did not see), and the blob is seen, not placed."""
-        rel = points[:, :2] - np.array([self.camera.mount_x, self.camera.mount_y])
-        centre = np.median(rel, axis=0)
-        distance = float(np.hypot(*centre))
-        if distance == 0.0:
-            return False
-        across = (rel[:, 0] * centre[1] - rel[:, 1] * centre[0]) / distance
-        low, high = np.percentile(across, (5.0, 95.0))
-        return high - low <= self.p.max_surface_spread
+        span, distance = self._across(points)
+        return distance > 0.0 and span <= self.p.max_surface_spread
 
     @property
     def _enough(self) -> int:
