@@ -43,6 +43,13 @@ class FranklinBehaviour(py_trees.behaviour.Behaviour):
         self.clock = kwargs["clock"]
         self.config = kwargs["config"]
 
+    def tick(self):
+        """py_trees' tick; a leaf starting anew (not RUNNING) first drops what it said last
+        time, so a message is never older than the leaf's current run."""
+        if self.status != Status.RUNNING:
+            self.feedback_message = ""
+        yield from super().tick()
+
     def now(self) -> float:
         return self.clock.now()
 

@@ -70,7 +70,10 @@ def test_readme_table_is_written_between_its_markers(tmp_path):
     assert "old" not in text and "| parked | 90.0 % |" in text and text.endswith("end\n")
     assert markdown_table([result]).startswith("| | variant 1 |")
     result["summary"]["cpu_stolen_share"] = 0.4
-    assert "| 60 s (40 % of the CPU taken by the host) |" in markdown_table([result])
+    assert "| 60 s (other virtual machines on the host took 40 % of the CPU) |" \
+        in markdown_table([result])
+    result["summary"]["cpu_stolen_share"] = 0.004  # rounds to none: not worth a word
+    assert "| 60 s |" in markdown_table([result])
 
 
 def test_the_hosts_share_of_the_cpu_comes_from_proc_stat(tmp_path, monkeypatch):
@@ -94,3 +97,53 @@ def test_bench_refuses_bad_input_before_running(tmp_path, capsys):
     bad.write_text("version: 1\nrobot: {pose: [0, 0, 0]}\n")
     assert main(["bench", "park_visible", "--worlds", str(bad)]) == 2
     assert "garage: required key is missing" in capsys.readouterr().err
+
+
+def _fake_run(case):
+    """Stands in for a mission in a bench worker: instant, or the worker dies."""
+    import os
+
+    if case.index == 2:
+        os._exit(9)  # as a worker killed by the kernel would end
+    return {"outcome": "parked", "reason": "parked", "case": case.label}
+
+
+def test_a_worker_that_dies_fails_its_run_and_the_bench_goes_on(monkeypatch):
+    """The pool's workers fork with the stand-in: the run that kills its worker is
+    tried again on its own, dies again, and is a failed run saying so; every other run
+    is there once."""
+    from franklin_bt.bench import runs
+
+    monkeypatch.setattr(runs, "run_case", _fake_run)
+    cases = [runs.Case("park_visible", variant=1, seed=1, index=i) for i in range(6)]
+    batch = runs.run_cases(cases, jobs=2, progress=False)
+    assert not batch.interrupted and len(batch.runs) == 6
+    assert [r["case"] for r in batch.runs] == [c.label for c in cases]
+    died = batch.runs[2]
+    assert died["outcome"] == "failed" and "worker process running it died" in died["reason"]
+    assert all(r["outcome"] == "parked" for k, r in enumerate(batch.runs) if k != 2)
+
+
+@pytest.mark.slow
+def test_ctrl_c_during_a_bench_writes_the_finished_runs(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "b.json"
+    bench = subprocess.Popen(
+        [sys.executable, "-m", "franklin_bt.cli", "bench", "park_visible", "--variant", "1",
+         "--count", "8", "--jobs", "2", "--out", str(out)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    progress = ""
+    deadline = time.monotonic() + 300
+    while "1/8" not in progress and time.monotonic() < deadline:
+        progress += bench.stderr.read(1)
+    bench.send_signal(signal.SIGINT)
+    _, err = bench.communicate(timeout=60)
+    assert bench.returncode == 130, err
+    data = json.loads(out.read_text())
+    finished = data["summary"]["incomplete"]["finished"]
+    assert 1 <= finished < 8 and len(data["runs"]) == finished
+    assert "interrupted after" in err and "Traceback" not in err

@@ -11,6 +11,7 @@ import pytest
 
 from franklin_bt.cli import main
 
+GARAGE_BGR = (0x27, 0xc2, 0xe9)  # run_figures' garage yellow, #e9c227
 RESULT_KEYS = {"outcome", "reason", "parked", "contacts", "faults", "sim_time_s", "wall_time_s",
                "distance_m", "ticks", "final_pose", "garage_offset", "world", "tree", "seed"}
 
@@ -31,10 +32,11 @@ def test_run_writes_result_and_trajectory(tmp_path, capsys):
     assert data["outcome"] == "parked" and data["parked"] and data["seed"] == 4
     assert len(data["final_pose"]) == 3 and len(data["garage_offset"]) == 3
     picture = cv2.imread(str(tmp_path / "trajectory.png"))
-    assert picture is not None and picture.shape[0] > 200
+    assert picture is not None and picture.shape[0] > 400 and picture.shape[1] > 600
     robot_map = cv2.imread(str(tmp_path / "map.png"))
-    assert robot_map is not None and (robot_map == (40, 200, 230)).all(axis=2).any()  # garage
-    assert "WaitForButton" in out and "parked" in out
+    assert robot_map is not None and (robot_map == GARAGE_BGR).all(axis=2).any()  # the garage
+    assert "WaitForButton" in out and "the simulator presses the robot's button" in out
+    assert all(len(line) <= 100 for line in out.splitlines())
 
 
 @pytest.mark.slow
@@ -71,3 +73,102 @@ def test_validate_and_render(tmp_path):
         assert done.returncode == 0, done.stderr
         data = out.read_bytes()
         assert data.startswith(b"\x89PNG") if fmt == "png" else b"<svg" in data
+
+
+def test_render_titles_the_tree_groups_its_subtrees_and_names_nodes_as_written():
+    dot = franklin("render", "park_with_obstacles", "--format", "dot").stdout
+    assert 'label="park_with_obstacles"' in dot
+    assert dot.count("subgraph cluster_") == 4  # find_garage, reach_entrance (and within it
+    assert 'label="subtrees/park.yaml"' in dot  # see_the_gate), park
+    assert "*" not in dot  # a name used twice (GateKnown) is drawn as written
+    ascii_tree = franklin("render", "park_with_obstacles").stdout.splitlines()
+    assert ascii_tree[0] == "park_with_obstacles"
+    recovery = next(i for i, line in enumerate(ascii_tree) if "Reach the entrance" in line)
+    assert "{*} Reach the entrance (Recovery)" in ascii_tree[recovery]  # a composite, not a leaf
+    indent = len(ascii_tree[recovery]) - len(ascii_tree[recovery].lstrip())
+    child = ascii_tree[recovery + 1]
+    assert len(child) - len(child.lstrip()) > indent and "One attempt" in child
+
+
+@pytest.mark.parametrize(("name", "expected"), [("t.jpg", "unknown picture type '.jpg'"),
+                                                ("t", "unknown picture type '(none)'")])
+def test_render_refuses_a_suffix_that_names_no_format(tmp_path, name, expected):
+    out = tmp_path / name
+    done = franklin("render", "park_visible", "-o", str(out))
+    assert done.returncode == 2 and done.stderr.count("\n") == 1 and expected in done.stderr
+    assert not out.exists()
+    done = franklin("render", "park_visible", "-o", str(tmp_path / "t.svg"), "--format", "png")
+    assert done.returncode == 2 and "png does not fit a .svg file" in done.stderr
+
+
+def test_render_takes_the_format_from_the_suffix(tmp_path):
+    out = tmp_path / "tree.txt"
+    assert franklin("render", "park_visible", "-o", str(out)).returncode == 0
+    assert out.read_text().splitlines()[0] == "park_visible"
+
+
+def test_every_mistake_is_one_line_and_exit_2(tmp_path):
+    existing = tmp_path / "a_file"
+    existing.write_text("")
+    cases = [
+        (("run", "park_visible", "--world", "visible_entrance", "--out", str(existing)),
+         "--out: expected a folder, found a file"),
+        (("worlds", "generate", "--variant", "1", "--count", "1", "--out", str(existing)),
+         "--out: expected a folder, found a file"),
+        (("run", "park_visible", "--world", "no_such_world"),
+         "no such world file (packaged worlds: garage_behind"),
+        (("bench", "park_visible", "--variant", "1"), "franklin bench: --count: --variant"),
+    ]
+    for args, expected in cases:
+        done = franklin(*args)
+        assert done.returncode == 2, (args, done.stderr)
+        assert done.stderr.count("\n") == 1 and expected in done.stderr, done.stderr
+        assert "franklin: franklin" not in done.stderr and "Traceback" not in done.stderr
+
+
+def test_a_packaged_world_resolves_by_name(tmp_path):
+    done = franklin("run", "park_visible", "--world", "visible_entrance", "--time-limit", "1",
+                    "--out", str(tmp_path), "--quiet")
+    assert done.returncode == 1, done.stderr  # ran, and stopped at the time limit
+    assert json.loads((tmp_path / "result.json").read_text())["reason"] == "time limit"
+
+
+def test_version_and_help_texts():
+    done = franklin("--version")
+    assert done.returncode == 0 and done.stdout.startswith("franklin ")
+    from franklin_bt.cli.command_line import build_parser
+
+    def options(parser):
+        for action in parser._actions:
+            if action.dest in ("help", "version"):
+                continue
+            if hasattr(action, "choices") and isinstance(action.choices, dict):
+                for sub in action.choices.values():  # sub-commands
+                    yield from options(sub)
+            else:
+                yield parser.prog, action
+
+    missing = [f"{prog} {a.option_strings or a.dest}" for prog, a in options(build_parser())
+               if not a.help]
+    assert not missing
+
+
+def test_the_command_line_is_built_without_the_numerical_modules():
+    """`franklin --help` must answer at once: building the parser imports no numpy,
+    OpenCV, numba or matplotlib (each subcommand loads them when it runs)."""
+    probe = ("import sys; from franklin_bt.cli.command_line import build_parser; "
+             "build_parser(); heavy = {'numpy', 'cv2', 'numba', 'matplotlib', 'py_trees'}; "
+             "print(sorted(heavy & set(sys.modules)))")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stdout.strip() == "[]", done.stdout + done.stderr
+
+
+@pytest.mark.slow
+def test_show_tree_piped_is_short_plain_lines(tmp_path):
+    done = franklin("run", "park_with_obstacles", "--world", "obstacle_course", "--show-tree")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert len(lines) <= 60
+    assert all(len(line) <= 100 for line in lines)
+    assert any("Park in time (Timeout)" in line and "[ok]" in line for line in lines)
+    assert not any("\x1b[" in line for line in lines)  # no terminal codes in a file

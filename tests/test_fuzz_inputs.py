@@ -203,7 +203,7 @@ def test_any_command_line_ends_in_a_clear_exit_code(no_missions, argv):
             code = cli.main(argv)
         except SystemExit as exit_:  # argparse's usage errors and --help
             code = exit_.code
-    assert code in (0, 1, 2), (argv, err.getvalue())
+    assert code in (0, 1, 2, 130), (argv, err.getvalue())
     assert "Traceback" not in err.getvalue()
     if code == 2:  # refused: said on stderr, and nothing was started
         assert err.getvalue().strip().startswith("franklin") or "usage" in err.getvalue()
@@ -237,7 +237,7 @@ def no_missions(tmp_path_factory):
 
     def no_bench(cases, jobs, config_path=None, progress=True):
         guard.started = True
-        raise KeyboardInterrupt  # ends the command as Ctrl-C would: exit code 1
+        raise KeyboardInterrupt  # ends the command as Ctrl-C would: exit code 130
 
     mp.setattr(runner.MissionRunner, "run", no_run)
     mp.setattr(bench, "run_cases", no_bench)

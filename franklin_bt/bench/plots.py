@@ -97,11 +97,12 @@ def _failures(failures, path, title):
     rows = math.ceil(n / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(3 * cols, 3 * rows), squeeze=False)
     for ax, r in zip(axes.flat, failures, strict=False):
-        gx, gy, gyaw = r["garage_pose"]
-        for name, rect in shape.parts(Pose2D(gx, gy, math.radians(gyaw))).items():
-            corners = rect.corners()
-            ax.fill(corners[:, 0], corners[:, 1],
-                    color="purple" if name.startswith("pillar") else "gold")
+        if "garage_pose" in r:  # a run whose worker died has no world to draw
+            gx, gy, gyaw = r["garage_pose"]
+            for name, rect in shape.parts(Pose2D(gx, gy, math.radians(gyaw))).items():
+                corners = rect.corners()
+                ax.fill(corners[:, 0], corners[:, 1],
+                        color="purple" if name.startswith("pillar") else "gold")
         traj = r.get("trajectory") or []
         if traj:
             xs, ys = zip(*traj, strict=True)

@@ -41,8 +41,11 @@ class Case:
 
 
 def _worker_init(config_path: str | None) -> None:
+    import signal
+
     import cv2
 
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     cv2.setNumThreads(1)  # one mission per core: no thread oversubscription
     global _CONFIG
     _CONFIG = load_config(config_path)
@@ -79,11 +82,8 @@ def run_case(case: Case) -> dict[str, Any]:
                     data["trajectory"].append([round(x, 3), round(y, 3)])
                     last = t
     except Exception as exc:  # a crash is a failed run with its reason, not a lost bench
-        data = {"outcome": "failed", "reason": f"internal error: {exc.__class__.__name__}: "
-                f"{exc}", "parked": False, "contacts": [], "faults": [], "sim_time_s": 0.0,
-                "wall_time_s": 0.0, "distance_m": 0.0, "ticks": 0,
-                "final_pose": [0, 0, 0], "garage_offset": [0, 0, 0],
-                "world": case.label, "tree": case.tree, "seed": world.seed}
+        data = _failed_run(case, f"internal error: {exc.__class__.__name__}: {exc}",
+                           world.seed)
     g = world.garage_pose
     data["garage_pose"] = [g.x, g.y, math.degrees(g.yaw)]
     data["variant"] = case.variant
@@ -93,27 +93,94 @@ def run_case(case: Case) -> dict[str, Any]:
     return data
 
 
+@dataclass
+class Batch:
+    """What a bench ran: every finished run in case order, the wall time, and whether
+    Ctrl-C stopped it early (the runs are then the finished ones only)."""
+
+    runs: list[dict]
+    wall_time_s: float
+    interrupted: bool = False
+
+
 def run_cases(cases: list[Case], jobs: int, config_path: str | None = None,
-              progress: bool = True) -> tuple[list[dict], float]:
+              progress: bool = True) -> Batch:
+    """Every case on a pool of `jobs` worker processes. A worker that dies (killed, out of
+    memory, a crash in compiled code) takes down the pool: the runs it held are tried
+    again one at a time, each in a pool of its own, and the one that dies again is a
+    failed run saying so; the rest go on. Ctrl-C stops the workers at once and returns
+    what had finished."""
     start = time.perf_counter()
     results: list[dict | None] = [None] * len(cases)
-    done = parked = 0
-    ctx = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
-    with ctx.Pool(jobs, initializer=_worker_init, initargs=(config_path,)) as pool:
-        for i, result in pool.imap_unordered(_indexed, list(enumerate(cases))):
-            results[i] = result
-            done += 1
-            parked += result["outcome"] == "parked"
-            if progress:
-                _progress(done, len(cases), parked, time.perf_counter() - start)
+    counts = {"done": 0, "parked": 0}
+
+    def finished(i: int, result: dict) -> None:
+        results[i] = result
+        counts["done"] += 1
+        counts["parked"] += result["outcome"] == "parked"
+        if progress:
+            _progress(counts["done"], len(cases), counts["parked"], time.perf_counter() - start)
+
+    interrupted = False
+    try:
+        lost = _run_on_pool(cases, list(range(len(cases))), jobs, config_path, finished)
+        while lost:
+            i, *rest = lost
+            if _run_on_pool(cases, [i], 1, config_path, finished):
+                finished(i, _died(cases[i]))
+            lost = _run_on_pool(cases, rest, jobs, config_path, finished) if rest else []
+    except KeyboardInterrupt:
+        interrupted = True
     if progress:
         print(file=sys.stderr)
-    return [r for r in results if r is not None], time.perf_counter() - start
+    return Batch([r for r in results if r is not None], time.perf_counter() - start,
+                 interrupted)
 
 
-def _indexed(item: tuple[int, Case]) -> tuple[int, dict]:
-    i, case = item
-    return i, run_case(case)
+def _run_on_pool(cases: list[Case], indices: list[int], jobs: int, config_path: str | None,
+                 finished) -> list[int]:
+    """The cases at `indices` on a fresh pool; the indices still unfinished when a worker
+    died, which broke the pool."""
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
+
+    ctx = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    pool = ProcessPoolExecutor(min(jobs, len(indices)), mp_context=ctx,
+                               initializer=_worker_init, initargs=(config_path,))
+    futures = {pool.submit(run_case, cases[i]): i for i in indices}
+    lost: list[int] = []
+    try:
+        for future in as_completed(futures):
+            try:
+                finished(futures[future], future.result())
+            except BrokenProcessPool:
+                lost.append(futures[future])
+    except KeyboardInterrupt:
+        _stop_workers(pool)
+        raise
+    pool.shutdown(wait=True)
+    return sorted(lost)
+
+
+def _stop_workers(pool) -> None:
+    """Ctrl-C: no run is waited for. The workers ignore SIGINT (`_worker_init`), so that
+    the terminal's Ctrl-C reaches only this process; they are ended here."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.terminate()
+
+
+def _died(case: Case) -> dict[str, Any]:
+    return _failed_run(case, "internal error: the worker process running it died")
+
+
+def _failed_run(case: Case, reason: str, seed: int | None = None) -> dict[str, Any]:
+    return {"outcome": "failed", "reason": reason, "parked": False, "contacts": [],
+            "faults": [], "sim_time_s": 0.0, "wall_time_s": 0.0, "distance_m": 0.0,
+            "ticks": 0, "final_pose": [0, 0, 0], "garage_offset": [0, 0, 0],
+            "world": case.label, "tree": case.tree, "seed": seed, "case": case.label,
+            "variant": case.variant, **({"fault": case.fault} if case.fault else {})}
 
 
 def _progress(done: int, total: int, parked: int, elapsed: float) -> None:
@@ -198,7 +265,8 @@ def table(summary: dict[str, Any], title: str = "") -> str:
 def stolen_note(summary: dict[str, Any]) -> str:
     """The host's share of the CPU, beside a wall time it slowed (host_cpu.py)."""
     stolen = summary.get("cpu_stolen_share")
-    return f" ({100 * stolen:.0f} % of the CPU taken by the host)" if stolen else ""
+    return f" (other virtual machines on the host took {100 * stolen:.0f} % of the CPU)" \
+        if stolen and round(100 * stolen) >= 1 else ""
 
 
 def _fmt(value: float | None, unit: str) -> str:

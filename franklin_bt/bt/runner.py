@@ -16,6 +16,7 @@ import py_trees
 from py_trees.common import Status
 
 from franklin_bt.bt import blackboard
+from franklin_bt.bt.mission_view import make_view
 from franklin_bt.bt.tick_log import TickLog, node_paths
 from franklin_bt.bt.tree_file import Tree
 from franklin_bt.core.config import Config
@@ -57,11 +58,12 @@ class MissionRunner:
         limits = config.robot
         self.max_linear, self.max_angular = limits.max_linear_speed, limits.max_angular_speed
         self._start = 0.0
+        self._view = None
 
-    def _say(self, text: str) -> None:
-        if self.out is not None:
-            print(f"[{self.clock.now() - self._start:7.2f} s] {text}", file=self.out,
-                  flush=True)
+    def say(self, text: str) -> None:
+        """A line for the user, stamped with the mission's time (hooks use it too)."""
+        if self._view is not None:
+            self._view.say(self.clock.now() - self._start, text)
 
     def run(self) -> RunOutcome:
         board = blackboard.reset()
@@ -75,7 +77,7 @@ class MissionRunner:
         ticks, reason, status = 0, "", "failure"
         paths: list[np.ndarray] = []
         wall_start = time.perf_counter()
-        last_tip = None
+        self._view = make_view(self.out, self.show_tree)
         try:
             bt.setup(robot=self.robot, clock=self.clock, config=self.config)
             while True:
@@ -95,13 +97,8 @@ class MissionRunner:
                 if self.after_tick:
                     self.after_tick(ticks, now, names[tip.id] if tip is not None else "",
                                     blackboard.values())
-                if tip is not None and tip.id != last_tip:
-                    last_tip = tip.id
-                    message = f" — {tip.feedback_message}" if tip.feedback_message else ""
-                    self._say(f"{names[tip.id]}{message}")
-                    if self.show_tree:
-                        print(py_trees.display.unicode_tree(bt.root, show_status=True),
-                              file=self.out)
+                if self._view is not None:
+                    self._view.tick(now - self._start, bt.root, blackboard.values())
                 if bt.root.status == Status.SUCCESS:
                     status, reason = "success", "parked"
                     break
@@ -121,9 +118,13 @@ class MissionRunner:
             reason = f"internal error: {exc.__class__.__name__}: {exc}"
             raise
         finally:
+            if self._view is not None:
+                self._view.finish(bt.root)
             self._stop(bt)
             log.close()
-            self._say(f"mission {'succeeded' if status == 'success' else 'failed'}: {reason}")
+            self.say(f"mission {'succeeded' if status == 'success' else 'failed'}: {reason}")
+            if self._view is not None:
+                self._view.close()
         return RunOutcome(status, reason, ticks, self.clock.now() - self._start,
                           time.perf_counter() - wall_start, paths, blackboard.values())
 

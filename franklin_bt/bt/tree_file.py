@@ -119,6 +119,12 @@ class TreeLoader:
             raise doc.error(path, "expected a node: a mapping with one key, its type")
         if "include" in value:
             return self._include(value, path, scope, here)
+        node = self._typed_node(value, path, scope, here)
+        node.tree_type = next(iter(value))  # its type as the tree file names it
+        return node
+
+    def _typed_node(self, value: dict[str, Any], path: KeyPath, scope: _Scope, here: Path):
+        doc = scope.doc
         self.nodes += 1
         if self.nodes > self.config.input.tree_nodes:
             raise doc.error(path, f"more than {int(self.config.input.tree_nodes)} nodes "
@@ -279,6 +285,7 @@ class TreeLoader:
         sub = _Scope(sub_doc, self._parameters(sub_doc, top, resolved), merged,
                      (*scope.stack, str(file)))
         node = self._node(top["root"], ("root",), sub, file.parent)
+        node.included_from = target  # drawn as a labelled group (tree_render)
         if "name" in value:
             if not isinstance(value["name"], str):
                 raise doc.error((*path, "name"), "expected text")

@@ -1,8 +1,11 @@
 """Drawing a tree for documentation: ascii, dot, and svg or png through Graphviz.
 
-The dot text comes from py_trees itself; the picture from the Graphviz `dot` command if
-the machine has one, else from graphviz-pure, a dot-compatible renderer installed from
-PyPI with this package, so drawing works after a plain pip set-up.
+Drawn from the tree itself, not from py_trees' display: the picture carries the tree's
+name as its title, an included subtree is a labelled group, a name used twice is shown
+as written (no asterisks), and a node with children of our own (Recovery) is drawn as the
+composite it is. The picture comes from the Graphviz `dot` command if the machine has
+one, else from graphviz-pure, a dot-compatible renderer installed from PyPI with this
+package, so drawing works after a plain pip set-up.
 """
 
 from __future__ import annotations
@@ -14,14 +17,90 @@ from pathlib import Path
 
 import py_trees
 
-FORMATS = ("ascii", "dot", "svg", "png")
+_SEQUENCE, _SELECTOR, _PARALLEL, _DECORATOR, _LEAF, _OTHER = range(6)
+_ASCII = {_SEQUENCE: "{-}", _SELECTOR: "{o}", _PARALLEL: "/_/", _DECORATOR: "-^-",
+          _LEAF: "-->", _OTHER: "{*}"}
+_SHAPES = {_SEQUENCE: ("box", "#ff9900"), _SELECTOR: ("octagon", "#00ccff"),
+           _PARALLEL: ("parallelogram", "#ffcc00"), _DECORATOR: ("ellipse", "#dddddd"),
+           _LEAF: ("ellipse", "#99e699"), _OTHER: ("box", "#ffcc99")}
 
 
-def dot_source(root: py_trees.behaviour.Behaviour) -> str:
-    """py_trees' graph; its memory mark (a circled M) is spelled out, since common fonts
-    lack the glyph and pictures would show an empty box."""
-    graph = py_trees.display.dot_tree(root, collapse_decorators=False)
-    return graph.to_string().replace("\u24c2 ", "(M) ")
+def _kind(node: py_trees.behaviour.Behaviour) -> int:
+    if isinstance(node, py_trees.composites.Sequence):
+        return _SEQUENCE
+    if isinstance(node, py_trees.composites.Selector):
+        return _SELECTOR
+    if isinstance(node, py_trees.composites.Parallel):
+        return _PARALLEL
+    if isinstance(node, py_trees.decorators.Decorator):
+        return _DECORATOR
+    return _OTHER if node.children else _LEAF
+
+
+def _label(node: py_trees.behaviour.Behaviour) -> str:
+    """The name as written; the type where the name does not say it, and (M) for a
+    composite with memory."""
+    kind = _kind(node)
+    extra = []
+    written = getattr(node, "tree_type", type(node).__name__)
+    if kind in (_OTHER, _DECORATOR) and node.name != written:
+        extra.append(written)
+    if getattr(node, "memory", False) and kind in (_SEQUENCE, _SELECTOR):
+        extra.append("M")
+    return node.name + (f" ({', '.join(extra)})" if extra else "")
+
+
+def tree_rows(root: py_trees.behaviour.Behaviour):
+    """(depth, line, node) for every node, depth first: the line is the node's symbol,
+    label and, for an included subtree, its file."""
+    def walk(node, depth: int):
+        group = getattr(node, "included_from", None)
+        note = f"   [{group}]" if group else ""
+        yield depth, f"{_ASCII[_kind(node)]} {_label(node)}{note}", node
+        for child in node.children:
+            yield from walk(child, depth + 1)
+
+    yield from walk(root, 0)
+
+
+def ascii_tree(root: py_trees.behaviour.Behaviour, title: str = "") -> str:
+    lines = [title] if title else []
+    lines += [f"{'    ' * depth}{line}" for depth, line, _ in tree_rows(root)]
+    return "\n".join(lines) + "\n"
+
+
+def dot_source(root: py_trees.behaviour.Behaviour, title: str = "") -> str:
+    """Graphviz text: one dot node a tree node (by id, so repeated names stay apart),
+    each included subtree a cluster labelled with its file."""
+    out = ["digraph tree {", f'  label="{_quoted(title)}"; labelloc=t; fontsize=20;',
+           '  graph [fontname="Helvetica"]; node [fontname="Helvetica", style=filled];',
+           "  edge [arrowhead=none];"]
+    edges: list[str] = []
+    clusters = 0
+
+    def walk(node, indent: str) -> None:
+        nonlocal clusters
+        group = getattr(node, "included_from", None)
+        if group:
+            clusters += 1
+            out.append(f"{indent}subgraph cluster_{clusters} {{")
+            out.append(f'{indent}  label="{_quoted(group)}"; style=rounded; color="#888888";')
+            indent += "  "
+        shape, colour = _SHAPES[_kind(node)]
+        out.append(f'{indent}"{node.id}" [label="{_quoted(_label(node))}", shape={shape}, '
+                   f'fillcolor="{colour}"];')
+        for child in node.children:
+            edges.append(f'  "{node.id}" -> "{child.id}";')
+            walk(child, indent)
+        if group:
+            out.append(f"{indent[:-2]}}}")
+
+    walk(root, "  ")
+    return "\n".join([*out, *edges, "}"]) + "\n"
+
+
+def _quoted(text: str) -> str:
+    return text.replace("\\", "\\\\").replace('"', '\\"')
 
 
 def renderer() -> str | None:
@@ -32,10 +111,10 @@ def renderer() -> str | None:
     return None
 
 
-def render(root: py_trees.behaviour.Behaviour, fmt: str) -> bytes:
+def render(root: py_trees.behaviour.Behaviour, fmt: str, title: str = "") -> bytes:
     if fmt == "ascii":
-        return (py_trees.display.unicode_tree(root) + "\n").encode("utf-8")
-    source = dot_source(root)
+        return ascii_tree(root, title).encode("utf-8")
+    source = dot_source(root, title)
     if fmt == "dot":
         return source.encode("utf-8")
     program = renderer()

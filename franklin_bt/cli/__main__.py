@@ -2,6 +2,6 @@
 
 import sys
 
-from franklin_bt.cli.command_line import main
+from franklin_bt.cli import main
 
 sys.exit(main())

@@ -5,35 +5,45 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from franklin_bt.bt.tree_paths import resolve_tree
-from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
+
+if TYPE_CHECKING:
+    from franklin_bt.core.config import Config
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
-    b = sub.add_parser("bench", help="run many missions in parallel and summarise them")
-    b.add_argument("tree")
+    b = sub.add_parser("bench", help="run many missions in parallel and summarise them",
+                       description="Either --worlds FILES, or --variant V --count N "
+                       "[--seed S]: N generated worlds of the task's variant V.")
+    b.add_argument("tree", help="tree file (.yaml), or the name of a packaged tree")
     src = b.add_mutually_exclusive_group(required=True)
     src.add_argument("--worlds", nargs="+", type=Path, help="world files or folders of them")
-    src.add_argument("--variant", type=int, choices=(1, 2, 3))
-    b.add_argument("--count", type=int, default=None, help="with --variant: how many worlds")
-    b.add_argument("--seed", type=int, default=None, help="with --variant: generator seed")
+    src.add_argument("--variant", type=int, choices=(1, 2, 3),
+                     help="generated worlds of this task variant (needs --count)")
+    b.add_argument("--count", type=int, default=None,
+                   help="with --variant: how many worlds (required)")
+    b.add_argument("--seed", type=int, default=1,
+                   help="with --variant: generator seed (default 1)")
     b.add_argument("--fault", default=None, help="with --variant: add one fault of this kind "
                    "to every world (docs/world-faults.md), or `all`: each kind in turn")
     b.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
     b.add_argument("--out", type=Path, default=None, help="JSON of every run and the summary")
     b.add_argument("--plots", type=Path, default=None, help="folder for the PNG plots "
                    "(default: beside --out)")
-    b.add_argument("--compare", type=Path, default=None, help="an earlier bench JSON")
-    b.add_argument("--title", default=None)
-    b.add_argument("--no-progress", action="store_true")
+    b.add_argument("--compare", type=Path, default=None,
+                   help="an earlier bench JSON: print what changed")
+    b.add_argument("--title", default=None, help="the suite's name in the summary and plots")
+    b.add_argument("--no-progress", action="store_true", help="no progress bar")
     b.set_defaults(handler=bench)
     t = sub.add_parser("bench-table", help="a markdown table of bench results, optionally "
                        "written into a marked section of a README")
-    t.add_argument("results", nargs="+", type=Path)
-    t.add_argument("--readme", type=Path, default=None)
+    t.add_argument("results", nargs="+", type=Path, help="bench JSON files, one column each")
+    t.add_argument("--readme", type=Path, default=None,
+                   help="markdown file whose marked section receives the table")
     t.add_argument("--section", default=None, help="fill <!-- bench-table SECTION --> "
                    "instead of <!-- bench-table -->")
     t.set_defaults(handler=bench_table)
@@ -78,14 +88,17 @@ def bench(args: argparse.Namespace, config: Config) -> int:
         write,
     )
     from franklin_bt.bt.tree_file import load_tree
+    from franklin_bt.bt.tree_paths import resolve_tree
     from franklin_bt.robot.sim.world import load_world
 
+    if args.out is not None and args.out.is_dir():
+        raise InputError(str(args.out), "--out", "expected a JSON file name, found a folder")
     tree = str(resolve_tree(args.tree))
     load_tree(tree, config)  # validate before starting any worker
     if args.variant is not None:
-        if args.count is None or args.seed is None or args.count < 1:
-            raise InputError("franklin bench", "--count/--seed",
-                             "--variant needs --count N (1 or more) and --seed S")
+        if args.count is None or args.count < 1:
+            raise InputError("franklin bench", "--count", "--variant needs --count N, "
+                             "1 or more")
         faults = _fault_kinds(args.fault)
         cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind)
                  for kind in faults for i in range(args.count)]
@@ -109,11 +122,15 @@ def bench(args: argparse.Namespace, config: Config) -> int:
                 from None
     jobs = args.jobs or default_jobs()
     ticks_before = cpu_ticks()
-    runs, wall = run_cases(cases, jobs, str(args.config) if args.config else None,
-                           progress=not args.no_progress)
+    batch = run_cases(cases, jobs, str(args.config) if args.config else None,
+                      progress=not args.no_progress)
+    runs = batch.runs
     for run in runs:  # results name files as the user did, not by this machine's paths
         run["tree"] = args.tree
-    summary = summarise(runs, wall, config)
+    summary = summarise(runs, batch.wall_time_s, config)
+    if batch.interrupted:
+        summary["incomplete"] = {"finished": len(runs), "planned": len(cases)}
+        title = f"{title} (interrupted: {len(runs)} of {len(cases)} runs)"
     stolen = stolen_share(ticks_before, cpu_ticks())
     summary["cpu_stolen_share"] = None if stolen is None else round(stolen, 3)
     summary["title"] = title
@@ -136,6 +153,10 @@ def bench(args: argparse.Namespace, config: Config) -> int:
             print(f"wrote {p}")
     if old is not None:
         print(compare(old, {"runs": runs, "summary": summary}))
+    if batch.interrupted:
+        print(f"franklin: interrupted after {len(runs)} of {len(cases)} runs; the finished "
+              "ones are written above", file=sys.stderr)
+        return 130
     return 0
 
 

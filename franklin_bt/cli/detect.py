@@ -7,20 +7,20 @@ import io
 import json
 import re
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import cv2
-import numpy as np
-import PIL.Image
-
-from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
-from franklin_bt.core.input_files import read_bounded, read_npy
-from franklin_bt.skills.perception import Perception
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from franklin_bt.core.config import Config
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     detect = sub.add_parser("detect", help="run perception on one colour frame (and cloud)")
-    detect.add_argument("image", type=Path)
+    detect.add_argument("image", type=Path, help="the colour frame: a 640x480 image file "
+                        "(PNG, JPEG)")
     detect.add_argument("--cloud", type=Path, default=None,
                         help="organised 480x640x3 cloud, optical frame, metres (.npy)")
     detect.add_argument("--json", action="store_true", help="print JSON")
@@ -30,6 +30,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def load_cloud(path: Path, shape: tuple[int, int], max_bytes: int) -> np.ndarray:
     """The cloud, its shape and type checked from the .npy header before the data is
     read: a header may claim any size."""
+    import numpy as np
+
+    from franklin_bt.core.input_files import read_bounded, read_npy
+
     data = read_bounded(path, max_bytes, "--cloud", "input.cloud_bytes")
 
     def check(array_shape: tuple[int, ...], fortran: bool, dtype: np.dtype) -> None:
@@ -50,6 +54,12 @@ def load_cloud(path: Path, shape: tuple[int, int], max_bytes: int) -> np.ndarray
 def load_image(path: Path, width: int, height: int, max_bytes: int) -> np.ndarray:
     """The colour frame, its size read from the file's header before it is decoded: a
     small file may claim 30000x30000 pixels."""
+    import cv2
+    import numpy as np
+    import PIL.Image
+
+    from franklin_bt.core.input_files import read_bounded
+
     data = read_bounded(path, max_bytes, "IMAGE", "input.image_bytes")
     try:
         with PIL.Image.open(io.BytesIO(data)) as header:
@@ -71,6 +81,8 @@ def load_image(path: Path, width: int, height: int, max_bytes: int) -> np.ndarra
 
 
 def run_detect(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.skills.perception import Perception
+
     cam, limits = config.camera, config.input
     image = load_image(args.image, int(cam.width), int(cam.height), int(limits.image_bytes))
     cloud = load_cloud(args.cloud, image.shape[:2], int(limits.cloud_bytes)) \

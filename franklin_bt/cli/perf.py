@@ -7,13 +7,10 @@ import json
 import os
 import statistics
 import time
+from typing import TYPE_CHECKING
 
-import cv2
-
-from franklin_bt.bench.runs import percentile
-from franklin_bt.core.config import Config
-from franklin_bt.robot.sim.generator import WorldGenerator
-from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+if TYPE_CHECKING:
+    from franklin_bt.core.config import Config
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -23,7 +20,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     sim.add_argument("--worlds", type=int, default=10, help="variant-3 worlds to measure on")
     sim.add_argument("--seconds", type=float, default=30.0,
                      help="simulated seconds of driving per world")
-    sim.add_argument("--seed", type=int, default=2024)
+    sim.add_argument("--seed", type=int, default=2024, help="seed of the variant-3 worlds")
     sim.set_defaults(handler=bench_sim)
     skills = psub.add_parser("skills", help="perception time and accuracy, A* time and ratio")
     skills.add_argument("--views", type=int, default=300, help="simulated views to measure on")
@@ -32,11 +29,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     skills.add_argument("--maps", type=int, default=30, help="planning maps")
     skills.add_argument("--reference-maps", type=int, default=5,
                         help="maps also planned by the plain-Python A* (slow)")
-    skills.add_argument("--seed", type=int, default=77)
+    skills.add_argument("--seed", type=int, default=77, help="seed of the generated worlds")
     skills.set_defaults(handler=bench_skills)
     lab = psub.add_parser("lab", help="missions through the lab adapter and a robolab that "
                           "behaves like the real one: tick time, cloud conversion, watchdog")
-    lab.add_argument("--tree", default="park_with_obstacles")
+    lab.add_argument("--tree", default="park_with_obstacles",
+                     help="tree file, or the name of a packaged tree")
     lab.add_argument("--minutes", type=float, default=5.0,
                      help="simulated minutes of missions, one after another")
     lab.add_argument("--seed", type=int, default=21, help="variant-3 worlds of this seed")
@@ -51,18 +49,24 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                          help="simulated seconds of turning (two turns at 1 rad/s)")
     latency.add_argument("--start", type=float, default=-40.0,
                          help="deg from facing the obstacle at the start")
-    latency.add_argument("--json", action="store_true")
+    latency.add_argument("--json", action="store_true", help="the figures as one JSON object")
     latency.set_defaults(handler=bench_latency)
 
 
 def one_core() -> None:
     """Measure on one core, as the targets are stated."""
+    import cv2
+
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     cv2.setNumThreads(1)
 
 
 def bench_sim(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.runs import percentile
+    from franklin_bt.robot.sim.generator import WorldGenerator
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+
     one_core()
     generator = WorldGenerator(3, args.seed, config)
     render_ms: list[float] = []
@@ -93,6 +97,7 @@ def bench_sim(args: argparse.Namespace, config: Config) -> int:
 
 
 def bench_skills(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.runs import percentile
     from franklin_bt.bench.skills import (
         alignment_figures,
         perception_accuracy,

@@ -5,8 +5,10 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from franklin_bt.core.config import Config
+if TYPE_CHECKING:
+    from franklin_bt.core.config import Config
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -17,7 +19,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         help="video (.mp4, .avi) or animated image (.gif)")
     replay.add_argument("--tree", default=None, help="another tree to decide with (default: "
                         "the recorded one)")
-    replay.add_argument("--every", type=int, default=1, help="draw every Nth tick")
+    replay.add_argument("--every", type=int, default=1, metavar="N",
+                        help="draw every Nth tick (default 1: every tick)")
     replay.add_argument("--log", type=Path, default=None,
                         help="write the replayed ticks (ticks.jsonl format) here")
     replay.add_argument("--quiet", action="store_true", help="no status lines")

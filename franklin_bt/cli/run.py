@@ -6,52 +6,75 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from franklin_bt.bt.tree_paths import resolve_tree
-from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
+
+if TYPE_CHECKING:
+    from franklin_bt.core.config import Config
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     run = sub.add_parser("run", help="run a mission tree on the simulated (or lab) robot")
-    run.add_argument("tree", help="tree file, or the name of a packaged tree")
-    run.add_argument("--world", type=Path, help="world file (simulated robot)")
-    run.add_argument("--robot", choices=("sim", "turtlebot"), default="sim")
-    run.add_argument("--seed", type=int, default=None, help="overrides the world's seed")
-    run.add_argument("--out", type=Path, default=None, help="folder for result.json, "
-                     "trajectory.png, map.png and ticks.jsonl")
+    run.add_argument("tree", help="tree file (.yaml), or the name of a packaged tree "
+                     "(park_visible, find_and_park, park_with_obstacles)")
+    run.add_argument("--world", help="world file (.yaml), or the name of a packaged world "
+                     "(obstacle_course, ...); the simulated robot needs one")
+    run.add_argument("--robot", choices=("sim", "turtlebot"), default="sim",
+                     help="sim: the simulated TurtleBot (default); turtlebot: the lab robot "
+                     "through robolab_turtlebot")
+    run.add_argument("--seed", type=int, default=None,
+                     help="seed of the simulator's noise, instead of the world's own")
+    run.add_argument("--out", type=Path, default=None, metavar="DIR",
+                     help="folder for result.json, trajectory.png, map.png and ticks.jsonl")
     run.add_argument("--record", type=Path, default=None, metavar="DIR",
                      help="record frames, clouds, odometry, commands, events and the tree's "
                      "statuses to a new folder (docs/recording-format.md)")
-    run.add_argument("--time-limit", type=float, default=None, help="simulated seconds")
-    run.add_argument("--realtime", action="store_true", help="tick at wall-clock speed")
-    run.add_argument("--show-tree", action="store_true", help="print the tree with statuses "
-                     "at each phase change")
-    run.add_argument("--quiet", action="store_true", help="no status lines")
+    run.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
+                     help="stop the mission after this many seconds (default: "
+                     "runner.time_limit)")
+    run.add_argument("--realtime", action="store_true",
+                     help="tick at wall-clock speed instead of as fast as possible")
+    run.add_argument("--show-tree", action="store_true",
+                     help="show the tree with its statuses (redrawn in place on a terminal)")
+    run.add_argument("--quiet", action="store_true", help="no status lines while it runs")
     run.set_defaults(handler=run_mission)
 
 
+def require_folder(path: Path | None, flag: str) -> None:
+    """An output folder may exist, but not as a file: refused before anything runs."""
+    if path is not None and path.exists() and not path.is_dir():
+        raise InputError(str(path), flag, "expected a folder, found a file")
+
+
 def run_mission(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bt.tree_paths import resolve_tree
+
     if args.time_limit is not None and args.time_limit <= 0:
         raise InputError("franklin run", "--time-limit", "expected more than 0 seconds")
+    require_folder(args.out, "--out")
     if args.record is not None:
         from franklin_bt.robot.recording import require_empty
         require_empty(args.record)
+    tree = resolve_tree(args.tree)
     stream = None if args.quiet else sys.stdout
     if args.robot == "turtlebot":
-        return _on_lab_robot(args, config, stream)
+        return _on_lab_robot(args, tree, config, stream)
     if args.world is None:
         raise InputError("franklin run", "--world", "the simulated robot needs a world file")
+    from franklin_bt.core.packaged import resolve_packaged
     from franklin_bt.missions.mission import run_simulated
 
-    result = run_simulated(resolve_tree(args.tree), args.world, config, seed=args.seed,
-                           time_limit=args.time_limit, realtime=args.realtime,
-                           out_dir=args.out, record_dir=args.record,
+    world = resolve_packaged(args.world, "franklin_bt.worlds", "world", "--world")
+    result = run_simulated(tree, world, config, seed=args.seed, time_limit=args.time_limit,
+                           realtime=args.realtime, out_dir=args.out, record_dir=args.record,
                            show_tree=args.show_tree, stream=stream)
     d = result.data
-    print(f"{d['outcome']}: {d['reason']} after {d['sim_time_s']:.1f} s simulated "
-          f"({d['wall_time_s']:.1f} s wall), {d['distance_m']:.2f} m, "
-          f"{len(d['contacts'])} contacts; garage offset {d['garage_offset']}")
+    lateral, _, heading = d["garage_offset"]
+    said = d["outcome"] if d["reason"] == d["outcome"] else f"{d['outcome']} ({d['reason']})"
+    print(f"{said} after {d['sim_time_s']:.1f} s ({d['wall_time_s']:.1f} s wall), "
+          f"{d['distance_m']:.2f} m, {len(d['contacts'])} contacts; offset "
+          f"{lateral * 100:+.1f} cm, {heading:+.1f} deg")
     if args.out:
         print(f"wrote {args.out / 'result.json'}, {args.out / 'trajectory.png'} (the arena), "
               f"{args.out / 'map.png'} (the robot's map) and {args.out / 'ticks.jsonl'}")
@@ -61,16 +84,15 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
     return 0 if result.parked else 1
 
 
-def _on_lab_robot(args: argparse.Namespace, config: Config, stream) -> int:
+def _on_lab_robot(args: argparse.Namespace, tree: Path, config: Config, stream) -> int:
     from franklin_bt.missions.mission import run_on_lab_robot
 
     for flag, given in (("--world", args.world), ("--seed", args.seed),
                         ("--realtime", args.realtime or None)):
         if given is not None:
             raise InputError("franklin run", flag, "only for the simulated robot (--robot sim)")
-    outcome = run_on_lab_robot(resolve_tree(args.tree), config, time_limit=args.time_limit,
-                               out_dir=args.out, record_dir=args.record,
-                               show_tree=args.show_tree, stream=stream)
+    outcome = run_on_lab_robot(tree, config, time_limit=args.time_limit, out_dir=args.out,
+                               record_dir=args.record, show_tree=args.show_tree, stream=stream)
     print(f"{'parked' if outcome.status == 'success' else 'failed'}: {outcome.reason} after "
           f"{outcome.sim_time_s:.1f} s, {outcome.ticks} ticks")
     return 0 if outcome.status == "success" else 1

@@ -5,30 +5,53 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from franklin_bt.bt.tree_file import load_tree
-from franklin_bt.bt.tree_paths import resolve_tree
-from franklin_bt.bt.tree_render import FORMATS, render
-from franklin_bt.core.config import Config
+from franklin_bt.core.errors import InputError
+
+if TYPE_CHECKING:
+    from franklin_bt.core.config import Config
+
+FORMATS = ("ascii", "dot", "svg", "png")
+SUFFIXES = {".txt": "ascii", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png"}
+_TREE_HELP = "tree file (.yaml), or the name of a packaged tree"
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
     r = sub.add_parser("render", help="draw a tree for documentation")
-    r.add_argument("tree")
+    r.add_argument("tree", help=_TREE_HELP)
     r.add_argument("--format", choices=FORMATS, default=None,
-                   help="default: from the output's suffix, else ascii")
-    r.add_argument("-o", "--output", type=Path, default=None, help="file (default: stdout)")
+                   help="ascii, dot, svg or png (default: from the output's suffix: .txt, "
+                   ".dot/.gv, .svg, .png; ascii on the terminal)")
+    r.add_argument("-o", "--output", type=Path, default=None,
+                   help="file to write (default: the terminal)")
     r.set_defaults(handler=render_tree)
     v = sub.add_parser("validate", help="check a tree file without running it")
-    v.add_argument("tree")
+    v.add_argument("tree", help=_TREE_HELP)
     v.set_defaults(handler=validate_tree)
 
 
+def output_format(given: str | None, output: Path | None) -> str:
+    """The format asked for, else the output's suffix says it; a suffix that names no
+    format, or one that contradicts --format, is refused before anything is drawn."""
+    suffix = output.suffix.lower() if output is not None else ""
+    by_suffix = SUFFIXES.get(suffix)
+    if output is not None and by_suffix is None:
+        raise InputError(str(output), "-o", f"unknown picture type {suffix or '(none)'!r} "
+                         f"(expected {', '.join(SUFFIXES)})")
+    if given is not None and by_suffix is not None and given != by_suffix:
+        raise InputError(str(output), "--format", f"{given} does not fit a {suffix} file")
+    return given or by_suffix or "ascii"
+
+
 def render_tree(args: argparse.Namespace, config: Config) -> int:
-    fmt = args.format or (args.output.suffix.lstrip(".") if args.output and
-                          args.output.suffix.lstrip(".") in FORMATS else "ascii")
+    from franklin_bt.bt.tree_file import load_tree
+    from franklin_bt.bt.tree_paths import resolve_tree
+    from franklin_bt.bt.tree_render import render
+
+    fmt = output_format(args.format, args.output)
     tree = load_tree(resolve_tree(args.tree), config)
-    data = render(tree.root, fmt)
+    data = render(tree.root, fmt, title=tree.name)
     if args.output is None:
         sys.stdout.buffer.write(data)
     else:
@@ -39,6 +62,9 @@ def render_tree(args: argparse.Namespace, config: Config) -> int:
 
 
 def validate_tree(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bt.tree_file import load_tree
+    from franklin_bt.bt.tree_paths import resolve_tree
+
     tree = load_tree(resolve_tree(args.tree), config)
     count = sum(1 for _ in tree.root.iterate())
     print(f"{args.tree}: valid ({count} nodes from {len(tree.files)} file"

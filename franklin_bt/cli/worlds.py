@@ -4,31 +4,31 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import cv2
-
-from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
-from franklin_bt.core.geometry import half_view_angle
-from franklin_bt.robot.sim.generator import WorldGenerator
-from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
-from franklin_bt.robot.sim.world import load_world, write_world
-from franklin_bt.viz.arena_drawing import TopDownCanvas, side_by_side
+
+if TYPE_CHECKING:
+    from franklin_bt.core.config import Config
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     worlds = sub.add_parser("worlds", help="generate and look at world files")
     wsub = worlds.add_subparsers(dest="worlds_command", required=True)
     gen = wsub.add_parser("generate", help="write N solvable worlds of a task variant")
-    gen.add_argument("--variant", type=int, choices=(1, 2, 3), required=True)
-    gen.add_argument("--count", type=_positive_int, required=True)
-    gen.add_argument("--seed", type=int, required=True)
-    gen.add_argument("--out", type=Path, required=True)
+    gen.add_argument("--variant", type=int, choices=(1, 2, 3), required=True,
+                     help="the task's variant: 1 the entrance in view, 2 the garage anywhere, "
+                     "3 with obstacles")
+    gen.add_argument("--count", type=_positive_int, required=True, help="how many worlds")
+    gen.add_argument("--seed", type=int, default=1,
+                     help="generator seed: the same seed gives the same worlds (default 1)")
+    gen.add_argument("--out", type=Path, required=True, metavar="DIR",
+                     help="folder to write the world files into")
     gen.set_defaults(handler=generate)
     show = wsub.add_parser("show", help="the arena from above beside the first camera view")
-    show.add_argument("world", type=Path)
+    show.add_argument("world", help="world file (.yaml), or the name of a packaged world")
     show.add_argument("-o", "--output", type=Path, default=None,
-                      help="PNG to write (default: WORLD with .png)")
+                      help="PNG to write (default: beside the world file, with .png)")
     show.set_defaults(handler=show_world)
 
 
@@ -40,6 +40,11 @@ def _positive_int(text: str) -> int:
 
 
 def generate(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.robot.sim.generator import WorldGenerator
+    from franklin_bt.robot.sim.world import write_world
+
+    if args.out.exists() and not args.out.is_dir():
+        raise InputError(str(args.out), "--out", "expected a folder, found a file")
     args.out.mkdir(parents=True, exist_ok=True)
     generator = WorldGenerator(args.variant, args.seed, config)
     rejected = 0
@@ -56,6 +61,11 @@ def generate(args: argparse.Namespace, config: Config) -> int:
 
 
 def arena_picture(world_path: Path, config: Config):
+    from franklin_bt.core.geometry import half_view_angle
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+    from franklin_bt.robot.sim.world import load_world
+    from franklin_bt.viz.arena_drawing import TopDownCanvas, side_by_side
+
     world = load_world(world_path, config)
     sim = SimulatedTurtlebot(world, config)
     view = sim.wait_for_rgb_image()
@@ -68,10 +78,17 @@ def arena_picture(world_path: Path, config: Config):
 
 
 def show_world(args: argparse.Namespace, config: Config) -> int:
-    out = args.output or args.world.with_suffix(".png")
+    import cv2
+
+    from franklin_bt.core.packaged import resolve_packaged
+
+    world = resolve_packaged(args.world, "franklin_bt.worlds", "world", "WORLD")
+    given = Path(args.world)  # beside the world file; a packaged one's picture comes here
+    out = args.output or (given.with_suffix(".png") if given.exists()
+                          else Path(f"{given.name}.png"))
     if out.suffix.lower() != ".png":
         raise InputError(str(out), "-o", "expected a .png file name")
-    picture = arena_picture(args.world, config)
+    picture = arena_picture(world, config)
     if not cv2.imwrite(str(out), picture):
         raise InputError(str(out), "-o", "could not write the picture there")
     print(out)

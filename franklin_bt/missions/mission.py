@@ -8,7 +8,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
-import cv2
 import numpy as np
 
 from franklin_bt.bt.runner import MissionRunner, RunOutcome
@@ -18,7 +17,7 @@ from franklin_bt.robot.interface import Turtlebot
 from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
-from franklin_bt.viz.arena_drawing import BGR, TopDownCanvas
+from franklin_bt.viz.run_figures import Title, map_figure, trajectory_figure
 
 
 @dataclass
@@ -49,6 +48,7 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
         if not pressed and now >= press_at:
             pressed.append(now)
             sim.press_button(0)
+            runner.say("the simulator presses the robot's button")
 
     if out_dir:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -64,10 +64,8 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
     if out_dir:
         import json
         (out_dir / "result.json").write_text(json.dumps(data, indent=2) + "\n")
-        cv2.imwrite(str(out_dir / "trajectory.png"), trajectory_picture(result, config))
-        picture = map_picture(result)
-        if picture is not None:
-            cv2.imwrite(str(out_dir / "map.png"), picture)
+        trajectory_picture(result, config, out_dir / "trajectory.png")
+        map_picture(result, config, out_dir / "map.png")
     return result
 
 
@@ -136,18 +134,37 @@ def run_on_lab_robot(tree_path: str | Path, config: Config, *,
     return outcome
 
 
-def map_picture(result: MissionResult) -> np.ndarray | None:
-    """The robot's own map at the end (odometry frame): what it believed, not the truth."""
-    from franklin_bt.viz.map_drawing import draw_map
+def _title(result: MissionResult, what: str) -> Title:
+    d = result.data
+    lateral, _, heading = d["garage_offset"]
+    name = result.sim.world.name or Path(d["world"]).stem
+    return Title(f"{name} ({what})", d["outcome"], d["reason"],
+                 f"{d['sim_time_s']:.1f} s simulated, {d['distance_m']:.2f} m driven, "
+                 f"final offset {lateral * 100:+.1f} cm, {heading:+.1f} deg, "
+                 f"{len(d['contacts'])} contacts")
 
+
+def map_picture(result: MissionResult, config: Config, path: Path) -> bool:
+    """The robot's own map at the end (odometry frame): what it believed, not the truth.
+    False when the run ended before there was a map."""
     board = result.outcome.board
     world_map, pose = board.get("map"), board.get("pose")
     if world_map is None or pose is None:
-        return None
+        return False
     garage, goal = board.get("garage"), board.get("goal")
     grid = world_map.grid(pose, garage.pose if garage else None,
                           extra_points=(goal,) if goal else ())
-    return draw_map(world_map, grid, pose, garage, goal, board.get("path"), scale=1)
+    rows, cols = np.indices(grid.free.shape)
+    viewed = world_map.viewed.viewed_at(grid.x0 + cols * grid.resolution,
+                                        grid.y0 + rows * grid.resolution)
+    map_figure(path, _title(result, "the robot's map, odometry frame"),
+               garage_shape=world_map.garage_shape, free=grid.free, viewed=viewed,
+               origin=(grid.x0, grid.y0), resolution=grid.resolution,
+               obstacles=[(lm.x, lm.y, world_map.obstacle_radius, lm.colour)
+                          for lm in world_map.obstacles],
+               garage_pose=garage.pose if garage else None, robot=pose,
+               robot_radius=config.robot.radius, goal=goal, planned=board.get("path"))
+    return True
 
 
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:
@@ -173,24 +190,20 @@ def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: 
     }
 
 
-def trajectory_picture(result: MissionResult, config: Config) -> np.ndarray:
+def trajectory_picture(result: MissionResult, config: Config, path: Path) -> None:
     """The arena from above with the planned paths, the driven trajectory and the end pose.
     Planned paths are in the odometry frame; they are drawn from the start pose."""
     sim = result.sim
     world = sim.world
-    canvas = TopDownCanvas(world, extra_points=[(x, y) for _, x, y, _ in sim.trajectory])
-    canvas.draw_world()
     start = world.robot_pose
-    for path in result.outcome.paths:
-        canvas.polyline([start.transform(x, y) for x, y in path], BGR["path"], 1)
-    canvas.polyline([(x, y) for _, x, y, _ in sim.trajectory], BGR["trajectory"], 2)
-    canvas.draw_robot(start, config.robot.radius, colour=(170, 170, 170))
-    verdict = result.data["outcome"]
-    canvas.draw_robot(sim.pose, config.robot.radius,
-                      colour=(40, 160, 40) if verdict == "parked" else (40, 40, 200))
-    canvas.label(f"{world.name or Path(result.data['world']).stem}: {verdict} "
-                 f"({result.data['reason']})", 0)
-    lat, _, yaw = result.data["garage_offset"]
-    canvas.label(f"{result.data['sim_time_s']:.1f} s simulated, {result.data['distance_m']:.2f} m,"
-                 f" offset {lat * 100:+.1f} cm, {yaw:+.1f} deg", 1)
-    return canvas.image
+    driven = [(x, y) for _, x, y, _ in sim.trajectory]
+    times = [t for t, _, _, _ in sim.trajectory]
+    contacts = []
+    for c in sim.contacts:  # where the robot was when it touched
+        k = min(range(len(times)), key=lambda i: abs(times[i] - c.t))
+        contacts.append((*driven[k], c.object.replace("_", " ")))
+    trajectory_figure(path, world, _title(result, "the arena"), start=start, final=sim.pose,
+                      parked=result.parked, robot_radius=config.robot.radius, driven=driven,
+                      planned=[[start.transform(x, y) for x, y in p]
+                               for p in result.outcome.paths],
+                      contacts=contacts)
