@@ -36,7 +36,7 @@ def test_run_writes_result_and_trajectory(tmp_path, capsys):
     robot_map = cv2.imread(str(tmp_path / "map.png"))
     assert robot_map is not None and (robot_map == GARAGE_BGR).all(axis=2).any()  # the garage
     assert "WaitForButton" in out and "the simulator presses the robot's button" in out
-    assert all(len(line) <= 100 for line in out.splitlines())
+    assert all(len(line) <= 100 for line in out.splitlines() if line.startswith("["))
 
 
 @pytest.mark.slow

@@ -13,6 +13,7 @@ import yaml
 
 from franklin_bt.skills.perception import Perception
 from tests.conftest import FIRST_FRAMES, NOISELESS, world_from
+from tests.scene_sensing import THREE_CYLINDERS
 
 # Real lab frames are third-party data, not in the repository: FRANKLIN_REAL_FRAMES names
 # their folder (.ci/run sets it); without it their tests are skipped and say so.
@@ -198,16 +199,7 @@ def test_two_cylinders_of_one_colour_one_behind_the_other_are_both_placed(config
         assert math.hypot(x - tx, y - ty) < 0.03
 
 
-BESIDE = """
-version: 1
-robot: {pose: [0, 0, 0]}
-garage: {pose: [2.2, 0.9, 180]}
-obstacles:
-  - {position: [1.0, -0.3], colour: red}
-  - {position: [1.6, 0.25], colour: blue}
-  - {position: [0.8, 0.35], colour: green}
-  - {position: [2.0, -0.8], colour: red}
-"""
+BESIDE = THREE_CYLINDERS + "  - {position: [2.0, -0.8], colour: red}\n"
 
 
 @pytest.mark.parametrize("turn_deg", [-6.0, -3.0, 3.0])

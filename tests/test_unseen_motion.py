@@ -14,16 +14,8 @@ from franklin_bt.skills.perception import Perception
 from franklin_bt.skills.pose_history import PoseHistory
 from franklin_bt.skills.unseen_motion import UnseenMotion
 from tests.conftest import NOISELESS, world_from
+from tests.scene_sensing import THREE_CYLINDERS as SCENE
 
-SCENE = """
-version: 1
-robot: {pose: [0, 0, 0]}
-garage: {pose: [2.2, 0.9, 180]}
-obstacles:
-  - {position: [1.0, -0.3], colour: red}
-  - {position: [1.6, 0.25], colour: blue}
-  - {position: [0.8, 0.35], colour: green}
-"""
 EMPTY = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [-2.0, 0.0, 0]}\n"
 
 
@@ -39,20 +31,23 @@ def _history(*poses: tuple[float, Pose2D]) -> PoseHistory:
     return history
 
 
-def _views(config, text: str, first: Pose2D, second: Pose2D):
+def _check_pair(config, text: str, before: Pose2D, after: Pose2D, odometry_after: Pose2D):
+    """The second of two views, from `before` then `after`, checked against odometry
+    that says the robot went from `before` to `odometry_after`."""
     from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(text + NOISELESS), config)
-    return sim.renderer.render(first, 30, 1.0).bgr, sim.renderer.render(second, 33, 1.1).bgr
+    first, second = (sim.renderer.render(before, 30, 1.0).bgr,
+                     sim.renderer.render(after, 33, 1.1).bgr)
+    checker = _checker(config)
+    history = _history((1.0, before), (1.1, odometry_after))
+    assert checker.check(first, 1.0, history) is None  # nothing to compare with yet
+    return checker.check(second, 1.1, history)
 
 
 @pytest.mark.parametrize("turn_deg", [-5.0, 3.0])
 def test_a_turn_the_wheels_did_not_see_is_caught(config, turn_deg):
     before, after = Pose2D(0.0, 0.0, 0.0), Pose2D(0.0, 0.0, math.radians(turn_deg))
-    first, second = _views(config, SCENE, before, after)
-    checker = _checker(config)
-    history = _history((1.0, before), (1.1, before))  # the odometry saw no turn
-    assert checker.check(first, 1.0, history) is None  # nothing to compare with yet
-    assert checker.check(second, 1.1, history) == (1.0, 1.1)
+    assert _check_pair(config, SCENE, before, after, before) == (1.0, 1.1)  # odometry: none
 
 
 @pytest.mark.parametrize("turn_deg", [0.0, 6.0, -15.0])
@@ -60,20 +55,12 @@ def test_a_turn_the_odometry_saw_is_not_caught(config, turn_deg):
     """The earlier view is turned by the odometry's turn before the two are compared:
     columns near the edge move more than those in the middle, and 15 deg is 160 px."""
     before, after = Pose2D(0.0, 0.0, 0.3), Pose2D(0.0, 0.0, 0.3 + math.radians(turn_deg))
-    first, second = _views(config, SCENE, before, after)
-    checker = _checker(config)
-    history = _history((1.0, before), (1.1, after))
-    checker.check(first, 1.0, history)
-    assert checker.check(second, 1.1, history) is None
+    assert _check_pair(config, SCENE, before, after, after) is None
 
 
 def test_nothing_coloured_in_view_tells_nothing(config):
     before, after = Pose2D(0.0, 0.0, 0.0), Pose2D(0.0, 0.0, math.radians(5.0))
-    first, second = _views(config, EMPTY, before, after)
-    checker = _checker(config)
-    history = _history((1.0, before), (1.1, before))
-    checker.check(first, 1.0, history)
-    assert checker.check(second, 1.1, history) is None
+    assert _check_pair(config, EMPTY, before, after, before) is None
 
 
 def test_a_cloud_captured_before_a_push_places_nothing(config):

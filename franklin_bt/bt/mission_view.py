@@ -122,8 +122,8 @@ class LiveView:
         if not self.show_tree:
             return line
         rows = []
-        for depth, label, node in tree_rows(root):
-            text = Text("    " * depth + label, style=_STYLES.get(node.status, ""))
+        for depth, label, node in tree_rows(root, files=False):  # compact: a terminal's rows
+            text = Text("  " * depth + label, style=_STYLES.get(node.status, ""))
             if node.status in (Status.RUNNING, Status.FAILURE) and node.feedback_message:
                 text.append(f"  {node.feedback_message}", style="italic")
             rows.append(text)

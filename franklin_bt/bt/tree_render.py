@@ -50,11 +50,11 @@ def _label(node: py_trees.behaviour.Behaviour) -> str:
     return node.name + (f" ({', '.join(extra)})" if extra else "")
 
 
-def tree_rows(root: py_trees.behaviour.Behaviour):
+def tree_rows(root: py_trees.behaviour.Behaviour, files: bool = True):
     """(depth, line, node) for every node, depth first: the line is the node's symbol,
-    label and, for an included subtree, its file."""
+    label and, for an included subtree, its file (unless `files` is False)."""
     def walk(node, depth: int):
-        group = getattr(node, "included_from", None)
+        group = getattr(node, "included_from", None) if files else None
         note = f"   [{group}]" if group else ""
         yield depth, f"{_ASCII[_kind(node)]} {_label(node)}{note}", node
         for child in node.children:

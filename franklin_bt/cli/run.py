@@ -76,8 +76,8 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
           f"{d['distance_m']:.2f} m, {len(d['contacts'])} contacts; offset "
           f"{lateral * 100:+.1f} cm, {heading:+.1f} deg")
     if args.out:
-        print(f"wrote {args.out / 'result.json'}, {args.out / 'trajectory.png'} (the arena), "
-              f"{args.out / 'map.png'} (the robot's map) and {args.out / 'ticks.jsonl'}")
+        print(f"wrote in {args.out}: result.json, trajectory.png (the arena), map.png (the "
+              "robot's map), ticks.jsonl")
     if args.record:
         print(f"recorded to {args.record}; replay with: franklin replay {args.record} "
               f"-o {args.record / 'replay.mp4'}")

@@ -134,6 +134,15 @@ perception:
   beside_rows: {min: 1, max: 100, value: 4, unit: rows,
       why: "a side of a blob is judged from at least this many rows with depth: fewer are a thin
       blob's noise"}
+  beside_rows_max: {min: 1, max: 480, value: 24, unit: rows,
+      why: "at most this many rows are read on each side of a blob, evenly spaced: plenty for a
+      median, and cheap"}
+  beside_band: {value: [0.15, 0.85], unit: ratio,
+      why: "the share of a blob's height, from its top, whose rows are read beside it: clear of
+      the floor below and of the top edge, as shrink_height keeps the blob's own sample"}
+  beside_gap: {min: 0, max: 20, value: 2, unit: px,
+      why: "what is beside a blob is read this far past the misregistration (edge_bleed): clear
+      of the blurred edge"}
   unseen_turn: {min: 0.1, max: 45.0, value: 2.0, unit: deg,
       why: "a view turned this much more than odometry says between two frames was pushed, or the
       odometry jumped: a fast turn leaves at most 1.5 deg between the two, a push or a glitch 3 deg

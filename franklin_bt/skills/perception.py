@@ -237,19 +237,21 @@ class Perception:
     def _beside(self, contour: np.ndarray, cloud: np.ndarray) -> list[float]:
         """The median range of what the cloud shows just left and just right of the blob
         (outside its colour edge by more than the cloud may be misregistered,
-        `perception.edge_bleed`), row by row over the blob's middle; a side with too few
-        points, or out of the image, is left out."""
+        `perception.edge_bleed`, and `beside_gap` more), row by row over the blob's middle
+        (`beside_band`, at most `beside_rows_max` rows); a side with fewer than
+        `beside_rows` points, or out of the image, is left out."""
         x, y, w, h = cv2.boundingRect(contour)
         mask = np.zeros((h, w), np.uint8)
         cv2.drawContours(mask, [contour - np.array([x, y], dtype=contour.dtype)], -1, 1, -1)
-        rows = np.arange(int(h * 0.15), int(h * 0.85) + 1, max(1, h // 24))
+        low, high = self.p.beside_band
+        rows = np.arange(int(h * low), int(h * high) + 1, max(1, h // int(self.p.beside_rows_max)))
         rows = rows[mask[rows].any(axis=1)]
         if len(rows) == 0:
             return []
         filled = mask[rows].astype(bool)
         first = np.argmax(filled, axis=1)
         last = w - 1 - np.argmax(filled[:, ::-1], axis=1)
-        reach = int(self.p.edge_bleed) + 2
+        reach = int(self.p.edge_bleed) + int(self.p.beside_gap)
         sides = []
         for cols in (x + first - reach, x + last + reach):
             inside = (cols >= 0) & (cols < self.camera.width)
