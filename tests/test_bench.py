@@ -70,10 +70,9 @@ def test_readme_table_is_written_between_its_markers(tmp_path):
     assert "old" not in text and "| parked | 90.0 % |" in text and text.endswith("end\n")
     assert markdown_table([result]).startswith("| | variant 1 |")
     result["summary"]["cpu_stolen_share"] = 0.4
-    assert "| 60 s (other virtual machines on the host took 40 % of the CPU) |" \
-        in markdown_table([result])
-    result["summary"]["cpu_stolen_share"] = 0.004  # rounds to none: not worth a word
-    assert "| 60 s |" in markdown_table([result])
+    table = markdown_table([result])
+    assert "| wall time (2 cores) | 60 s |" in table
+    assert "| CPU time lost to the host's other virtual machines | 40 % |" in table
 
 
 def test_the_hosts_share_of_the_cpu_comes_from_proc_stat(tmp_path, monkeypatch):

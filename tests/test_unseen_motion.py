@@ -58,6 +58,13 @@ def test_a_turn_the_odometry_saw_is_not_caught(config, turn_deg):
     assert _check_pair(config, SCENE, before, after, after) is None
 
 
+def test_a_view_turned_right_round_tells_nothing(config):
+    """Odometry says the robot turned 170 deg between two frames: no column of the first
+    is in the second, and there is nothing to compare."""
+    before, after = Pose2D(0.0, 0.0, 0.0), Pose2D(0.0, 0.0, math.radians(170.0))
+    assert _check_pair(config, SCENE, before, before, after) is None
+
+
 def test_nothing_coloured_in_view_tells_nothing(config):
     before, after = Pose2D(0.0, 0.0, 0.0), Pose2D(0.0, 0.0, math.radians(5.0))
     assert _check_pair(config, EMPTY, before, after, before) is None

@@ -22,6 +22,8 @@ from franklin_bt.skills.goals import staging_point
 from franklin_bt.skills.mapping import Landmark, WorldMap
 from franklin_bt.skills.perception import Perception
 from franklin_bt.skills.planning import HEURISTICS, astar_cells, plan_on_grid, proximity_penalty
+from franklin_bt.skills.pose_history import PoseHistory
+from franklin_bt.skills.unseen_motion import UnseenMotion
 from franklin_bt.skills.viewed_area import ViewedArea
 
 
@@ -33,6 +35,7 @@ class AccuracyFigures:
     stop_check_ms: list[float]  # the emergency stop's corridor check at top speed
     view_mark_ms: list[float]  # the viewed area's update with one frame
     view_check_ms: list[float]  # the navigator's check for unviewed ground ahead
+    motion_check_ms: list[float]  # the unseen-motion check of one frame against the last
 
 
 def random_view(world: World, rng: np.random.Generator, sim: SimulatedTurtlebot) -> Pose2D | None:
@@ -61,6 +64,9 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
     times: list[float] = []
     mark_times: list[float] = []
     check_times: list[float] = []
+    motion_times: list[float] = []
+    unseen = UnseenMotion(config, perception.camera, perception.band_bits)
+    history = PoseHistory(config.estimation.pose_history)
     done = 0
     index = 0
     while done < views:
@@ -91,6 +97,11 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
             t0 = time.perf_counter()
             viewed.first_unviewed(ahead, pose)
             check_times.append(1000 * (time.perf_counter() - t0))
+            captured = 0.1 * (done + 1)  # one view a tick, as Perceive sees them
+            history.add(captured, pose)
+            t0 = time.perf_counter()
+            unseen.check(frame.bgr, captured, history)
+            motion_times.append(1000 * (time.perf_counter() - t0))
             done += 1
             found = [("violet", p) for p in detections.pillars] + \
                 [(p.colour, p) for p in detections.obstacles]
@@ -112,7 +123,8 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
                     errors["2-3.5 m"].append(err)
             if done >= views:
                 break
-    return AccuracyFigures(done, errors, times, stop_times, mark_times, check_times)
+    return AccuracyFigures(done, errors, times, stop_times, mark_times, check_times,
+                           motion_times)
 
 
 @dataclass

@@ -193,7 +193,9 @@ def markdown_table(results: list[dict]) -> str:
         ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
         ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
          else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),
-        ("wall time (2 cores)", _wall),
+        ("wall time (2 cores)", lambda s: f"{s['wall_time_s']:.0f} s" if s["wall_time_s"]
+         else "-"),
+        ("CPU time lost to the host's other virtual machines", _stolen),
     ]
     if any(r["summary"].get("faults_fired") for r in results):  # a fault suite
         rows.insert(1, ("runs in which the fault fired", lambda s: str(s.get("faults_fired", 0))))
@@ -203,11 +205,9 @@ def markdown_table(results: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _wall(summary: dict) -> str:
-    from franklin_bt.bench.runs import stolen_note
-
-    return f"{summary['wall_time_s']:.0f} s" + stolen_note(summary) if summary["wall_time_s"] \
-        else "-"
+def _stolen(summary: dict) -> str:
+    stolen = summary.get("cpu_stolen_share")
+    return "-" if stolen is None or not summary["wall_time_s"] else f"{100 * stolen:.0f} %"
 
 
 def bench_table(args: argparse.Namespace, config: Config) -> int:

@@ -112,6 +112,8 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
     stop = acc.stop_check_ms
     print(f"emergency stop check:       median {statistics.median(stop):.2f} ms, 90th pct "
           f"{percentile(stop, 0.9):.2f} ms per frame at top speed  (target <= 2)")
+    print(f"unseen-motion check:        {statistics.median(acc.motion_check_ms):.2f} ms per "
+          "frame, median")
     print(f"viewed area:                {statistics.median(acc.view_mark_ms):.2f} ms per frame "
           f"to mark, {statistics.median(acc.view_check_ms):.2f} ms per tick to check 1.5 m "
           "of path")

@@ -78,6 +78,8 @@ class UnseenMotion:
         # The angle right of the optical axis grows by the left turn (-back).
         angle = np.arctan((self._columns - cam.cx) / cam.fx) - back
         seen = np.abs(angle) < math.pi / 2 - 0.05  # rad: a column turned behind the camera is lost
+        if not seen.any():  # turned right round: nothing of the earlier view is in this one
+            return np.full(len(self._columns), np.nan)
         moved = cam.cx + cam.fx * np.tan(angle[seen])
         order = np.argsort(moved)
         return np.interp(self._columns, moved[order], profile[seen][order],
