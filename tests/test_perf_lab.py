@@ -36,3 +36,20 @@ def test_perf_latency_json_reports_the_map_error_with_and_without_compensation()
     assert set(figures) == {"compensated", "uncompensated", "uncompensated_paired"}
     assert figures["compensated"]["error_m"] <= 0.03
     assert figures["uncompensated_paired"]["error_m"] > 0.15
+
+
+@pytest.mark.slow
+def test_perf_mission_says_where_the_time_goes():
+    result = franklin("perf", "mission", "--json", "--count", "1")
+    assert result.returncode == 0, result.stderr
+    figures = json.loads(result.stdout)
+    assert figures["missions"] == 1 and figures["outcomes"] == {"parked": 1}
+    assert figures["median_sim_per_wall"] > 1.0
+    assert 0.0 < figures["start_to_first_tick_s"] < 30.0
+    shares = figures["time_shares"]
+    assert {"render", "perception", "map", "planning", "viewed area", "emergency stop",
+            "cloud carry", "garage estimate", "odometry filter", "unseen-motion check",
+            "the tree itself", "recording", "physics and sensors", "the runner"} == set(shares)
+    assert shares["recording"] == 0.0  # not recorded
+    assert shares["render"] > 0.05 and shares["perception"] > 0.05
+    assert 0.9 < sum(shares.values()) < 1.1  # the components cover the wall time once

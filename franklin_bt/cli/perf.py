@@ -51,6 +51,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                          help="deg from facing the obstacle at the start")
     latency.add_argument("--json", action="store_true", help="the figures as one JSON object")
     latency.set_defaults(handler=bench_latency)
+    mission = psub.add_parser("mission", help="whole variant-3 missions on one core: "
+                              "simulated/wall time, where the time goes, start to first tick")
+    mission.add_argument("--tree", default="park_with_obstacles",
+                         help="tree file, or the name of a packaged tree")
+    mission.add_argument("--count", type=int, default=20, help="variant-3 worlds, one "
+                         "mission each (each runs twice: plain, then profiled)")
+    mission.add_argument("--seed", type=int, default=3, help="seed of the variant-3 worlds")
+    mission.add_argument("--record", action="store_true",
+                         help="record every mission (to a scratch folder), and time that too")
+    mission.add_argument("--json", action="store_true", help="the figures as one JSON object")
+    mission.set_defaults(handler=bench_mission)
 
 
 def one_core() -> None:
@@ -198,3 +209,42 @@ def bench_latency(args: argparse.Namespace, config: Config) -> int:
         print(f"  {labels[name]:38s} map error {error}; placed in {r.placed} of {r.views} "
               f"views, {r.landmarks} red landmark(s)")
     return 0
+
+
+def bench_mission(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.mission_speed import measure
+    from franklin_bt.core.errors import InputError
+
+    if args.count < 1:
+        raise InputError("franklin perf mission", "--count", f"expected 1 or more, got "
+                         f"{args.count}")
+    one_core()
+    figures = measure(config, args.tree, args.count, args.seed, args.record)
+    figures.start_to_first_tick_s = start_to_first_tick(args.tree)
+    out = figures.to_json()
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    ratios = figures.sim_per_wall
+    print(f"missions:                   {out['missions']} ({_outcomes(figures.outcomes)}), "
+          "one at a time on one core")
+    print(f"simulated / wall time:      median {out['median_sim_per_wall']:.1f}x (from "
+          f"{min(ratios):.1f}x to {max(ratios):.1f}x)  (target >= 20x)")
+    print(f"start to first tick:        {out['start_to_first_tick_s']:.2f} s  "
+          "(target <= 0.5 s)")
+    print("where the wall time goes (under cProfile):")
+    for name, share in sorted(figures.shares.items(), key=lambda kv: -kv[1]):
+        print(f"  {name:<26}{100 * share:5.1f} %")
+    return 0
+
+
+def start_to_first_tick(tree: str) -> float:
+    """Seconds from launching a fresh interpreter to the first tick of `tree`
+    (`franklin_bt/cli/first_tick.py`, started by module name)."""
+    import subprocess
+    import sys
+
+    launched = time.time()
+    done = subprocess.run([sys.executable, "-m", "franklin_bt.cli.first_tick", tree],
+                          capture_output=True, text=True, timeout=120, check=True)
+    return float(done.stdout.strip().splitlines()[-1]) - launched
