@@ -102,8 +102,11 @@ class Perceive(FranklinBehaviour):
             return Status.SUCCESS
         self._last_sample = sample.copy()
         captured = self.now() if stamp is None else stamp.time
-        self._note_unseen_motion(image, captured)
-        view_pose, cloud = self._view(pose, captured)
+        history = read_or(self.bb, "pose_history")
+        if history is not None and not len(history):
+            history = None
+        self._note_unseen_motion(image, captured, history)
+        view_pose, cloud = self._view(pose, captured, history)
         detections = self.perception.detect(image, cloud)
         known = read_or(self.bb, "garage")  # the garage hides what stands behind it
         self.map.add_view(detections, view_pose, known.pose if known is not None else None)
@@ -123,9 +126,9 @@ class Perceive(FranklinBehaviour):
         self._last_image, self._last_stamp = image, stamp
         return not seen
 
-    def _note_unseen_motion(self, image: np.ndarray, captured: float) -> None:
-        history = read_or(self.bb, "pose_history")
-        if history is None or not len(history):
+    def _note_unseen_motion(self, image: np.ndarray, captured: float,
+                            history: PoseHistory | None) -> None:
+        if history is None:
             return
         between = self.unseen.check(image, captured, history)
         if between is not None:
@@ -138,7 +141,7 @@ class Perceive(FranklinBehaviour):
         low, high = min(cloud_time, captured), max(cloud_time, captured)
         return any(low < end and high > start for start, end in self._unseen_between)
 
-    def _view(self, pose, captured: float):
+    def _view(self, pose, captured: float, history: PoseHistory | None):
         """The pose the frame was seen from, and the cloud as at that moment: a cloud older
         than `safety.camera_timeout`, or captured across an unseen motion, is no cloud
         (seen, not placed)."""
@@ -147,8 +150,7 @@ class Perceive(FranklinBehaviour):
                 captured - cloud_stamp.time > self.cloud_timeout
                 or self._straddles(cloud_stamp.time, captured)):
             cloud = None
-        history = read_or(self.bb, "pose_history")
-        if not self.compensate or history is None or not len(history):
+        if not self.compensate or history is None:
             return pose, cloud
         view_pose = history.at(captured)
         if cloud is not None and cloud_stamp is not None and cloud_stamp.time != captured:

@@ -42,9 +42,13 @@ def phase_and_leaf(root: py_trees.behaviour.Behaviour) -> tuple[str, str, str]:
     return phase, tip.name, tip.feedback_message or ""
 
 
+def _where(phase: str, leaf: str) -> str:
+    return f"{phase} > {leaf}" if phase and phase != leaf else leaf
+
+
 def status_line(now: float, root, board: dict[str, Any]) -> str:
     phase, leaf, message = phase_and_leaf(root)
-    parts = [f"{now:6.1f} s", f"{phase} > {leaf}" if phase else leaf]
+    parts = [f"{now:6.1f} s", _where(phase, leaf)]
     linear, angular = board.get("cmd_sent") or (0.0, 0.0)
     parts.append(f"{linear:+.2f} m/s {math.degrees(angular):+4.0f} deg/s")
     goal, pose = board.get("goal"), board.get("pose")
@@ -74,8 +78,7 @@ class PlainView:
         phase, leaf, message = phase_and_leaf(root)
         if (phase, leaf) != self._last and leaf:
             self._last = (phase, leaf)
-            where = f"{phase} > {leaf}" if phase and phase != leaf else leaf
-            self.say(now, where + (f" - {message}" if message else ""))
+            self.say(now, _where(phase, leaf) + (f" - {message}" if message else ""))
 
     def finish(self, root) -> None:
         if self.show_tree:

@@ -8,7 +8,7 @@ from franklin_bt.core.packaged import packaged_names, resolve_packaged
 
 
 def packaged_trees() -> list[str]:
-    return [n for n in packaged_names("franklin_bt.trees") if "/" not in n]
+    return packaged_names("franklin_bt.trees")
 
 
 def resolve_tree(name: str) -> Path:

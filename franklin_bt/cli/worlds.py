@@ -40,11 +40,11 @@ def _positive_int(text: str) -> int:
 
 
 def generate(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.cli.run import require_folder
     from franklin_bt.robot.sim.generator import WorldGenerator
     from franklin_bt.robot.sim.world import write_world
 
-    if args.out.exists() and not args.out.is_dir():
-        raise InputError(str(args.out), "--out", "expected a folder, found a file")
+    require_folder(args.out, "--out")
     args.out.mkdir(parents=True, exist_ok=True)
     generator = WorldGenerator(args.variant, args.seed, config)
     rejected = 0

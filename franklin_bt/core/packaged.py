@@ -10,16 +10,10 @@ from franklin_bt.core.errors import InputError
 
 
 def packaged_names(package: str) -> list[str]:
-    """The YAML files of `package` by name, sub-folders included (`hard/hard-01`)."""
-    root = resources.files(package)
-    names = []
-    for entry in root.iterdir():
-        if entry.name.endswith(".yaml"):
-            names.append(entry.name[:-5])
-        elif entry.is_dir() and not entry.name.startswith("__"):
-            names += [f"{entry.name}/{p.name[:-5]}" for p in entry.iterdir()
-                      if p.name.endswith(".yaml")]
-    return sorted(names)
+    """The YAML files at the top of `package`, by name (a sub-folder's, such as
+    `hard/hard-01`, resolve by that path but are not listed)."""
+    return sorted(p.name[:-5] for p in resources.files(package).iterdir()
+                  if p.name.endswith(".yaml"))
 
 
 def resolve_packaged(name: str, package: str, what: str, argument: str) -> Path:
@@ -34,6 +28,5 @@ def resolve_packaged(name: str, package: str, what: str, argument: str) -> Path:
         packaged = resources.files(package).joinpath(*parts[:-1], f"{parts[-1]}.yaml")
         if packaged.is_file():
             return Path(str(packaged))
-    top = [n for n in packaged_names(package) if "/" not in n]
     raise InputError(name, argument, f"no such {what} file (packaged {what}s: "
-                     f"{', '.join(top)})")
+                     f"{', '.join(packaged_names(package))})")

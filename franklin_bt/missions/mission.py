@@ -8,8 +8,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
-import numpy as np
-
 from franklin_bt.bt.runner import MissionRunner, RunOutcome
 from franklin_bt.bt.tree_file import load_tree
 from franklin_bt.core.config import Config, robot_only
@@ -154,11 +152,9 @@ def map_picture(result: MissionResult, config: Config, path: Path) -> bool:
     garage, goal = board.get("garage"), board.get("goal")
     grid = world_map.grid(pose, garage.pose if garage else None,
                           extra_points=(goal,) if goal else ())
-    rows, cols = np.indices(grid.free.shape)
-    viewed = world_map.viewed.viewed_at(grid.x0 + cols * grid.resolution,
-                                        grid.y0 + rows * grid.resolution)
     map_figure(path, _title(result, "the robot's map, odometry frame"),
-               garage_shape=world_map.garage_shape, free=grid.free, viewed=viewed,
+               garage_shape=world_map.garage_shape, free=grid.free,
+               viewed=world_map.viewed_cells(grid),
                origin=(grid.x0, grid.y0), resolution=grid.resolution,
                obstacles=[(lm.x, lm.y, world_map.obstacle_radius, lm.colour)
                           for lm in world_map.obstacles],

@@ -281,6 +281,13 @@ class WorldMap:
                 return True
         return False
 
+    def viewed_cells(self, grid: Grid) -> np.ndarray:
+        """Which of the grid's cells the camera has looked at (the map pictures tint the
+        rest)."""
+        rows, cols = np.indices(grid.free.shape)
+        return self.viewed.viewed_at(grid.x0 + cols * grid.resolution,
+                                     grid.y0 + rows * grid.resolution)
+
     def grid(self, pose: Pose2D, garage_pose: Pose2D | None,
              extra_points: tuple[tuple[float, float], ...] = (),
              garage_margin: float | None = None) -> Grid:

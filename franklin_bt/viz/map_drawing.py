@@ -22,10 +22,7 @@ def draw_map(world_map: WorldMap, grid: Grid, robot: Pose2D,
     """The grid (forbidden cells grey, ground the camera has not looked at tinted) with
     obstacles, garage, robot, goal and path; world y points up in the picture."""
     image = np.full((*grid.free.shape, 3), 255, dtype=np.uint8)
-    rows, cols = np.indices(grid.free.shape)
-    viewed = world_map.viewed.viewed_at(grid.x0 + cols * grid.resolution,
-                                        grid.y0 + rows * grid.resolution)
-    image[~viewed] = BGR["unviewed"]
+    image[~world_map.viewed_cells(grid)] = BGR["unviewed"]
     image[~grid.free] = (215, 215, 215)
 
     def px(x: float, y: float) -> tuple[int, int]:
