@@ -159,8 +159,8 @@ def pillars_in_view(pose: Pose2D, world_points: list[tuple[float, float]],
 
 def node(name: str, params: dict | None = None):
     """A behaviour by its registered name, with its parameter defaults from the config."""
+    from franklin_bt.bt.node_spec import parameter_default
     from franklin_bt.bt.registry import lookup
-    from franklin_bt.bt.tree_file import parameter_default
     from franklin_bt.core.config import load_config
 
     spec = lookup(name)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from franklin_bt.core.config import Config
 from franklin_bt.core.schema import FLAG, NUMBER, TEXT, WHOLE, Field
 
 
@@ -38,3 +39,20 @@ class NodeSpec:
     doc: str
     reads: tuple[str, ...] = ()
     writes: tuple[str, ...] = ()
+
+
+def parameter_default(p: Param, config: Config) -> Any:
+    """A parameter's default: its value, or the config parameter it names."""
+    if isinstance(p.default, str) and p.default.startswith("config:"):
+        return config_value(p.default, config)
+    return p.default
+
+
+def config_value(reference: str, config: Config) -> Any:
+    """The value of "config:section.name"; AttributeError when there is none."""
+    node: Any = config
+    for part in reference[len("config:"):].split("."):
+        node = getattr(node, part)
+    if isinstance(node, Config):
+        raise AttributeError(reference)
+    return node

@@ -16,6 +16,7 @@ import py_trees
 from py_trees.common import Status
 
 from franklin_bt.bt import blackboard
+from franklin_bt.bt.groot_mirror import GrootMirror
 from franklin_bt.bt.mission_view import make_view
 from franklin_bt.bt.tick_log import TickLog, node_paths
 from franklin_bt.bt.tree_file import Tree
@@ -37,13 +38,15 @@ class RunOutcome:
 class MissionRunner:
     def __init__(self, tree: Tree, robot: Turtlebot, config: Config, *,
                  time_limit: float | None = None, realtime: bool = False,
-                 log_paths: tuple[Path, ...] = (), show_tree: bool = False,
+                 log_paths: tuple[Path, ...] = (), log_sinks: tuple[IO[str], ...] = (),
+                 show_tree: bool = False,
                  out: IO[str] | None = sys.stdout,
                  before_tick: Callable[[float], None] | None = None,
-                 after_tick: Callable[[int, float, str, dict[str, Any]], None] | None = None
-                 ) -> None:
+                 after_tick: Callable[[int, float, str, dict[str, Any]], None] | None = None,
+                 mirror: GrootMirror | None = None) -> None:
         """`before_tick(now)` and `after_tick(tick, now, active_path, board)` are hooks for
-        the simulator's button and for drawing a replay (`board`: every key's value)."""
+        the simulator's button and for drawing a replay (`board`: every key's value).
+        `mirror` is ticked after the tree: Groot2 and BT.CPP's log (groot_mirror)."""
         self.tree = tree
         self.robot = robot
         self.config = config
@@ -51,12 +54,14 @@ class MissionRunner:
         self.time_limit = config.runner.time_limit if time_limit is None else time_limit
         self.realtime = realtime
         self.log_paths = tuple(log_paths)
+        self.log_sinks = tuple(log_sinks)
         self.show_tree = show_tree
         self.out = out
         self.before_tick = before_tick
         self.after_tick = after_tick
         limits = config.robot
         self.max_linear, self.max_angular = limits.max_linear_speed, limits.max_angular_speed
+        self.mirror = mirror
         self._start = 0.0
         self._view = None
 
@@ -71,7 +76,9 @@ class MissionRunner:
         self.robot.register_bumper_event_cb(lambda m: board.bumper.event(m.bumper, m.state))
         self.robot.register_button_event_cb(lambda m: board.button.event(m.button, m.state))
         bt = py_trees.trees.BehaviourTree(self.tree.root)
-        log = TickLog(self.log_paths, self.tree.root)
+        if self.mirror is not None:
+            bt.visitors.append(self.mirror.visitor)
+        log = TickLog(self.log_paths, self.tree.root, self.log_sinks)
         names = node_paths(self.tree.root)
         period = 1.0 / self.config.runner.tick_rate
         ticks, reason, status = 0, "", "failure"
@@ -88,6 +95,8 @@ class MissionRunner:
                 bt.tick()
                 ticks += 1
                 command = self._send(board.cmd_vel)
+                if self.mirror is not None:
+                    self.mirror.after_tick()
                 board.cmd_sent = command
                 log.record(ticks, now, command)
                 path = blackboard.read_or(board, "path")
@@ -122,6 +131,8 @@ class MissionRunner:
                 self._view.finish(bt.root)
             self._stop(bt)
             log.close()
+            if self.mirror is not None:
+                self.mirror.close()
             self.say(f"mission {'succeeded' if status == 'success' else 'failed'}: {reason}")
             if self._view is not None:
                 self._view.close()

@@ -61,8 +61,11 @@ def node_paths(root: py_trees.behaviour.Behaviour) -> dict[Any, str]:
 
 
 class TickLog:
-    def __init__(self, paths: tuple[Path, ...], root: py_trees.behaviour.Behaviour) -> None:
+    def __init__(self, paths: tuple[Path, ...], root: py_trees.behaviour.Behaviour,
+                 sinks: tuple[IO[str], ...] = ()) -> None:
+        """`sinks`: open line writers besides the files (a bag's ticks topic)."""
         self.files: list[IO[str]] = [path.open("w", encoding="utf-8") for path in paths]
+        self.files.extend(sinks)
         if self.files:  # blackboard writes are recorded only when logged
             py_trees.blackboard.Blackboard.enable_activity_stream(maximum_size=100000)
         self.paths = node_paths(root)

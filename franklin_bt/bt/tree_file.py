@@ -32,8 +32,10 @@ from typing import Any
 import py_trees
 
 from franklin_bt.bt.blackboard import KEYS
-from franklin_bt.bt.node_spec import NodeSpec, Param
+from franklin_bt.bt.node_spec import NodeSpec, Param, config_value, parameter_default
 from franklin_bt.bt.registry import closest, lookup
+from franklin_bt.bt.tree_sources import Definitions, read_yaml_definitions
+from franklin_bt.bt.tree_xml import read_xml_definitions
 from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.schema import check
@@ -58,6 +60,7 @@ class _Scope:
     parameters: dict[str, Any]
     remap: dict[str, str]
     stack: tuple[str, ...]
+    xml: Definitions | None = None  # an XML file's BehaviorTrees, which includes name
 
 
 class TreeLoader:
@@ -72,16 +75,20 @@ class TreeLoader:
         path = Path(path)
         self.roots = (path.resolve().parent,
                       Path(str(resources.files("franklin_bt.trees"))).resolve())
-        doc = load_yaml_file(path, self.limits)
+        xml = read_xml_definitions(path, self.limits) if path.suffix.lower() == ".xml" \
+            else None
+        doc = xml.docs[xml.main] if xml else load_yaml_file(path, self.limits)
         top = self._top(doc)
-        scope = _Scope(doc, self._parameters(doc, top, {}), {}, (str(path.resolve()),))
+        key = f"{path.resolve()}#{xml.main}" if xml else str(path.resolve())
+        scope = _Scope(doc, self._parameters(doc, top, {}), {}, (key,), xml)
         root = self._node(top["root"], ("root",), scope, path.parent)
         return Tree(root, top.get("name", path.stem), top.get("description", ""), self.files)
 
     # -- file level ----------------------------------------------------------------
 
     def _top(self, doc: YamlDocument) -> dict[str, Any]:
-        self.files.append(doc.source)
+        if doc.source not in self.files:
+            self.files.append(doc.source)
         data = doc.data
         if not isinstance(data, dict):
             raise doc.error((), "expected a tree file: a mapping with version and root")
@@ -243,22 +250,12 @@ class TreeLoader:
         target = value["include"]
         if not isinstance(target, str):
             raise doc.error((*path, "include"), "expected the path of a tree file")
-        if Path(target).is_absolute():
-            raise doc.error((*path, "include"), f"{target!r} is an absolute path: include "
-                            "a tree file by its path relative to this one")
-        file = (here / target).resolve()  # symlinks followed: where the file really is
-        if not any(file.is_relative_to(root) for root in self.roots):
-            raise doc.error((*path, "include"), f"{target!r} lies outside the tree's folder "
-                            f"({self.roots[0]}) and the packaged trees")
-        if not file.is_file():
-            raise doc.error((*path, "include"), f"no such tree file {target!r} "
-                            f"(paths are relative to {here})")
-        if str(file) in scope.stack:
+        sub_doc, stack_key, sub_here = self._include_target(target, path, scope, here)
+        if stack_key in scope.stack:
             raise doc.error((*path, "include"), f"{target!r} includes itself")
         if len(scope.stack) > self.config.input.include_depth:
             raise doc.error((*path, "include"), f"includes nest deeper than "
                             f"{int(self.config.input.include_depth)} (input.include_depth)")
-        sub_doc = load_yaml_file(file, self.limits)
         top = self._top(sub_doc)
         overrides = value.get("with", {}) or {}
         if not isinstance(overrides, dict):
@@ -283,8 +280,8 @@ class TreeLoader:
         merged = {k: scope.remap.get(v, v) for k, v in remap.items()}
         merged = {**scope.remap, **merged}
         sub = _Scope(sub_doc, self._parameters(sub_doc, top, resolved), merged,
-                     (*scope.stack, str(file)))
-        node = self._node(top["root"], ("root",), sub, file.parent)
+                     (*scope.stack, stack_key), scope.xml)
+        node = self._node(top["root"], ("root",), sub, sub_here)
         node.included_from = target  # drawn as a labelled group (tree_render)
         if "name" in value:
             if not isinstance(value["name"], str):
@@ -293,25 +290,43 @@ class TreeLoader:
         return node
 
 
-def parameter_default(p: Param, config: Config) -> Any:
-    """A parameter's default: its value, or the config parameter it names."""
-    if isinstance(p.default, str) and p.default.startswith("config:"):
-        return config_value(p.default, config)
-    return p.default
-
-
-def config_value(reference: str, config: Config) -> Any:
-    """The value of "config:section.name"; AttributeError when there is none."""
-    node: Any = config
-    for part in reference[len("config:"):].split("."):
-        node = getattr(node, part)
-    if isinstance(node, Config):
-        raise AttributeError(reference)
-    return node
+    def _include_target(self, target: str, path: KeyPath, scope: _Scope, here: Path
+                        ) -> tuple[YamlDocument, str, Path]:
+        """The included definition, its key against include loops, and the folder its own
+        includes are relative to: a file beside this one, or a BehaviorTree of this XML."""
+        doc = scope.doc
+        if scope.xml is not None:
+            if target not in scope.xml.docs:
+                raise doc.error((*path, "include"), f"no BehaviorTree with ID {target!r} in "
+                                f"this file (IDs: {', '.join(scope.xml.docs)})")
+            return scope.xml.docs[target], f"{doc.source}#{target}", here
+        if Path(target).is_absolute():
+            raise doc.error((*path, "include"), f"{target!r} is an absolute path: include "
+                            "a tree file by its path relative to this one")
+        file = (here / target).resolve()  # symlinks followed: where the file really is
+        if not any(file.is_relative_to(root) for root in self.roots):
+            raise doc.error((*path, "include"), f"{target!r} lies outside the tree's folder "
+                            f"({self.roots[0]}) and the packaged trees")
+        if not file.is_file():
+            raise doc.error((*path, "include"), f"no such tree file {target!r} "
+                            f"(paths are relative to {here})")
+        if file.suffix.lower() == ".xml":
+            raise doc.error((*path, "include"), "a YAML tree includes YAML files: export "
+                            "the XML tree as YAML (franklin export)")
+        return load_yaml_file(file, self.limits), str(file), file.parent
 
 
 def _describe(p: Param) -> str:
     return "a node" if p.type is dict else p.field.describe()
+
+
+def read_definitions(path: str | Path, config: Config) -> Definitions:
+    """The files of a tree that loads (else InputError), as data: what export converts."""
+    load_tree(path, config)
+    limits = ReadLimits.from_config(config.input)
+    if Path(path).suffix.lower() == ".xml":
+        return read_xml_definitions(path, limits)
+    return read_yaml_definitions(Path(path), limits)
 
 
 def load_tree(path: str | Path, config: Config) -> Tree:

@@ -14,7 +14,8 @@ if TYPE_CHECKING:
 def add_parser(sub: argparse._SubParsersAction) -> None:
     replay = sub.add_parser("replay", help="re-run a recording (franklin run --record) "
                             "through the tree and draw it as a video or animated image")
-    replay.add_argument("recording", type=Path, help="the recording's folder")
+    replay.add_argument("recording", type=Path, help="a ROS 1 bag (franklin run --record "
+                        "FILE.bag, or rosbag record on the lab robot) or a recording folder")
     replay.add_argument("-o", "--output", type=Path, required=True,
                         help="video (.mp4, .avi) or animated image (.gif)")
     replay.add_argument("--tree", default=None, help="another tree to decide with (default: "

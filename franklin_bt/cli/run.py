@@ -27,9 +27,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="seed of the simulator's noise, instead of the world's own")
     run.add_argument("--out", type=Path, default=None, metavar="DIR",
                      help="folder for result.json, trajectory.png, map.png and ticks.jsonl")
-    run.add_argument("--record", type=Path, default=None, metavar="DIR",
-                     help="record frames, clouds, odometry, commands, events and the tree's "
-                     "statuses to a new folder (docs/recording-format.md)")
+    run.add_argument("--record", type=Path, default=None, metavar="FILE.bag|DIR",
+                     help="record what the tree read and did: FILE.bag, a ROS 1 bag of "
+                     "standard messages (JPEG colour, PNG depth), or DIR, a new folder keeping "
+                     "every frame exactly (docs/recording-format.md)")
+    run.add_argument("--groot", type=int, nargs="?", const=1667, default=None, metavar="PORT",
+                     help="publish the running tree to Groot2 (BT.CPP's Groot2Publisher; "
+                     "default port 1667; needs the groot extra)")
+    run.add_argument("--btlog", type=Path, default=None, metavar="FILE",
+                     help="write BT.CPP's FileLogger2 log, which Groot2 replays (groot extra)")
     run.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
                      help="stop the mission after this many seconds (default: "
                      "runner.time_limit)")
@@ -53,9 +59,18 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
     if args.time_limit is not None and args.time_limit <= 0:
         raise InputError("franklin run", "--time-limit", "expected more than 0 seconds")
     require_folder(args.out, "--out")
-    if args.record is not None:
+    if args.record is not None and args.record.suffix.lower() == ".bag":
+        from franklin_bt.robot.bag_recording import require_new_bag
+        require_new_bag(args.record)
+    elif args.record is not None:
         from franklin_bt.robot.recording import require_empty
         require_empty(args.record)
+    if args.groot is not None or args.btlog is not None:
+        from franklin_bt.bt.groot_mirror import require_bindings
+        require_bindings()
+    if args.groot is not None and not 1 <= args.groot <= 65534:
+        raise InputError("franklin run", "--groot", f"expected a port 1-65534 (it takes the "
+                         f"next one too), got {args.groot}")
     tree = resolve_tree(args.tree)
     stream = None if args.quiet else sys.stdout
     if args.robot == "turtlebot":
@@ -68,7 +83,8 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
     world = resolve_packaged(args.world, "franklin_bt.worlds", "world", "--world")
     result = run_simulated(tree, world, config, seed=args.seed, time_limit=args.time_limit,
                            realtime=args.realtime, out_dir=args.out, record_dir=args.record,
-                           show_tree=args.show_tree, stream=stream)
+                           show_tree=args.show_tree, stream=stream, groot_port=args.groot,
+                           btlog=args.btlog)
     d = result.data
     lateral, _, heading = d["garage_offset"]
     said = d["outcome"] if d["reason"] == d["outcome"] else f"{d['outcome']} ({d['reason']})"
@@ -92,7 +108,8 @@ def _on_lab_robot(args: argparse.Namespace, tree: Path, config: Config, stream) 
         if given is not None:
             raise InputError("franklin run", flag, "only for the simulated robot (--robot sim)")
     outcome = run_on_lab_robot(tree, config, time_limit=args.time_limit, out_dir=args.out,
-                               record_dir=args.record, show_tree=args.show_tree, stream=stream)
+                               record_dir=args.record, show_tree=args.show_tree, stream=stream,
+                               groot_port=args.groot, btlog=args.btlog)
     print(f"{'parked' if outcome.status == 'success' else 'failed'}: {outcome.reason} after "
           f"{outcome.sim_time_s:.1f} s, {outcome.ticks} ticks")
     return 0 if outcome.status == "success" else 1

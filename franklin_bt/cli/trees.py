@@ -1,4 +1,4 @@
-"""`franklin render TREE` and `franklin validate TREE`."""
+"""`franklin render TREE`, `franklin validate TREE` and `franklin export TREE`."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ if TYPE_CHECKING:
 
 FORMATS = ("ascii", "dot", "svg", "png")
 SUFFIXES = {".txt": "ascii", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png"}
-_TREE_HELP = "tree file (.yaml), or the name of a packaged tree"
+_TREE_HELP = "tree file (.yaml or BT.CPP .xml), or the name of a packaged tree"
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
@@ -29,6 +29,13 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     v = sub.add_parser("validate", help="check a tree file without running it")
     v.add_argument("tree", help=_TREE_HELP)
     v.set_defaults(handler=validate_tree)
+    e = sub.add_parser("export", help="write a tree as BehaviorTree.CPP v4 XML (Groot2 opens "
+                       "it), or an XML tree as YAML")
+    e.add_argument("tree", help=_TREE_HELP)
+    e.add_argument("-o", "--output", type=Path, required=True,
+                   help="FILE.xml: one BT.CPP file with every subtree and a TreeNodesModel; "
+                   "FILE.yaml: the main tree, each subtree beside it as ID.yaml")
+    e.set_defaults(handler=export_tree)
 
 
 def output_format(given: str | None, output: Path | None) -> str:
@@ -69,4 +76,28 @@ def validate_tree(args: argparse.Namespace, config: Config) -> int:
     count = sum(1 for _ in tree.root.iterate())
     print(f"{args.tree}: valid ({count} nodes from {len(tree.files)} file"
           f"{'s' if len(tree.files) != 1 else ''})")
+    return 0
+
+
+def export_tree(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bt.tree_file import read_definitions
+    from franklin_bt.bt.tree_paths import resolve_tree
+    from franklin_bt.bt.tree_sources import write_yaml_definitions
+    from franklin_bt.bt.tree_xml import write_xml
+
+    suffix = args.output.suffix.lower()
+    if suffix not in (".xml", ".yaml"):
+        raise InputError(str(args.output), "-o", f"expected a .xml or .yaml file, got "
+                         f"{suffix or '(no suffix)'!r}")
+    if args.output.is_dir():
+        raise InputError(str(args.output), "-o", "is a folder: expected a file name")
+    definitions = read_definitions(resolve_tree(args.tree), config)
+    args.output.parent.mkdir(parents=True, exist_ok=True)
+    if suffix == ".xml":
+        args.output.write_text(write_xml(definitions, config), encoding="utf-8")
+        written = [args.output]
+    else:
+        written = write_yaml_definitions(definitions, args.output)
+    for path in written:
+        print(path)
     return 0

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any
 
+from franklin_bt.bt.groot_mirror import open_mirror
 from franklin_bt.bt.runner import MissionRunner, RunOutcome
 from franklin_bt.bt.tree_file import load_tree
 from franklin_bt.core.config import Config, robot_only
@@ -34,10 +35,12 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
                   realtime: bool = False, out_dir: Path | None = None,
                   record_dir: Path | None = None,
                   show_tree: bool = False, stream: IO[str] | None = None,
-                  world: World | None = None) -> MissionResult:
+                  world: World | None = None, groot_port: int | None = None,
+                  btlog: Path | None = None) -> MissionResult:
     """Load (and so validate) tree and world first; only then start the robot."""
     tree = load_tree(tree_path, config)
     world = world or load_world(world_path, config)
+    mirror = open_mirror(tree, groot_port, btlog)
     sim = SimulatedTurtlebot(world, config, seed=seed)
     press_at = config.simulator.button_delay
     pressed = []
@@ -54,7 +57,8 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
                   seed=sim.seed) as recorder:
         runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
                                realtime=realtime, log_paths=_logs(out_dir, record_dir),
-                               show_tree=show_tree, out=stream, before_tick=press_button)
+                               log_sinks=recorder.tick_sinks, show_tree=show_tree,
+                               out=stream, before_tick=press_button, mirror=mirror)
         outcome = recorder.outcome = runner.run()
     sim.advance(0.5)  # let the base come to rest before judging "stopped"
     data = result_json(sim, outcome, str(tree_path), str(world_path))
@@ -67,8 +71,14 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
     return result
 
 
+def is_bag(path: Path) -> bool:
+    return path.suffix.lower() == ".bag"
+
+
 def _logs(*folders: Path | None) -> tuple[Path, ...]:
-    return tuple(folder / "ticks.jsonl" for folder in folders if folder)
+    """The tick logs: one in the output folder, one in a record folder (a bag has its
+    own topic for them)."""
+    return tuple(folder / "ticks.jsonl" for folder in folders if folder and not is_bag(folder))
 
 
 class Recorder:
@@ -81,11 +91,18 @@ class Recorder:
         self.robot = robot
         self.outcome: RunOutcome | None = None
         self.writer = None
+        self.tick_sinks: tuple = ()  # where the tick log goes besides files: a bag's topic
         if record_dir is not None:
-            self.writer = RecordingWriter(record_dir, config, {
-                "robot": kind, "tree": str(tree_path), "start_time": robot.clock.now(),
-                "tick_rate": config.runner.tick_rate, **intrinsics(robot), **meta},
-                drop_when_behind=kind != "sim")
+            meta = {"robot": kind, "tree": str(tree_path), "start_time": robot.clock.now(),
+                    "tick_rate": config.runner.tick_rate, **intrinsics(robot), **meta}
+            if is_bag(record_dir):
+                from franklin_bt.robot.bag_recording import BagWriter
+                self.writer = BagWriter(record_dir, config, meta,
+                                        drop_when_behind=kind != "sim")
+                self.tick_sinks = (self.writer.tick_sink(),)
+            else:
+                self.writer = RecordingWriter(record_dir, config, meta,
+                                              drop_when_behind=kind != "sim")
             self.robot = RecordingTurtlebot(robot, self.writer)
 
     def __enter__(self) -> Recorder:
@@ -95,19 +112,22 @@ class Recorder:
         if self.writer is not None:
             o = self.outcome
             self.writer.close(outcome=o.status if o else "interrupted",
-                              reason=o.reason if o else "", ticks=o.ticks if o else 0)
+                              reason=o.reason if o else "", ticks=o.ticks if o else 0,
+                              end_time=self.robot.clock.now())
 
 
 def run_on_lab_robot(tree_path: str | Path, config: Config, *,
                      time_limit: float | None = None, out_dir: Path | None = None,
                      record_dir: Path | None = None, show_tree: bool = False,
-                     stream: IO[str] | None = None) -> RunOutcome:
+                     stream: IO[str] | None = None, groot_port: int | None = None,
+                     btlog: Path | None = None) -> RunOutcome:
     """The tree on the real TurtleBot: the adapter is built only after the tree loaded,
     and closed (watchdog off, base stopped) whatever happens."""
     from franklin_bt.robot.lab import LabTurtlebot
 
     config = robot_only(config)  # nothing of the simulator on the robot
     tree = load_tree(tree_path, config)
+    mirror = open_mirror(tree, groot_port, btlog)
     lab = LabTurtlebot(config)
     try:
         if out_dir:
@@ -115,7 +135,8 @@ def run_on_lab_robot(tree_path: str | Path, config: Config, *,
         with Recorder(lab, record_dir, config, tree_path, "turtlebot") as recorder:
             runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
                                    log_paths=_logs(out_dir, record_dir),
-                                   show_tree=show_tree, out=stream)
+                                   log_sinks=recorder.tick_sinks, show_tree=show_tree,
+                                   out=stream, mirror=mirror)
             outcome = recorder.outcome = runner.run()
             robot_summary = {"outcome": "parked" if outcome.status == "success" else "failed",
                              "reason": outcome.reason, "ticks": outcome.ticks,

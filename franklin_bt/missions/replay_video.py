@@ -82,7 +82,10 @@ def replay(folder: Path, out_file: Path, config: Config, *, tree: str | None = N
         raise InputError(str(out_file), "-o", f"expected a file ending in {', '.join(FORMATS)}")
     if every < 1:
         raise InputError("franklin replay", "--every", "expected 1 or more ticks")
-    recording = Recording(folder)
+    recording = open_recording(folder, config)
+    if tree is None and "tree" not in recording.manifest:
+        raise InputError(str(folder), "--tree", "the recording names no tree (a bag from "
+                         "`rosbag record`): give the tree to decide with")
     tree_path = resolve_tree(tree or recording.manifest["tree"])
     loaded = load_tree(tree_path, config)
     robot = ReplayTurtlebot(recording)
@@ -94,7 +97,8 @@ def replay(folder: Path, out_file: Path, config: Config, *, tree: str | None = N
         pose = board.get("pose")
         if pose is not None:
             trail.append((pose.x, pose.y))
-        if (tick - 1) % every == 0:
+        # From the first camera frame on: a replay opens on what the robot saw.
+        if (tick - 1) % every == 0 and robot.get_rgb_image() is not None:
             sink.add(tick_picture(robot, board, trail, tick, now - recording.start, active))
 
     # Not a tick past the recording's last: there is nothing to see there.
@@ -106,6 +110,14 @@ def replay(folder: Path, out_file: Path, config: Config, *, tree: str | None = N
     finally:
         sink.close()
     return ReplayResult(outcome, sink.count, str(recording.manifest.get("outcome", "?")), robot)
+
+
+def open_recording(path: Path, config: Config):
+    """A ROS 1 bag (FILE.bag) or a recording folder, read and checked."""
+    if path.suffix.lower() == ".bag":
+        from franklin_bt.robot.bag_replay import BagRecording
+        return BagRecording(path, config)
+    return Recording(path)
 
 
 def tick_picture(robot: ReplayTurtlebot, board: dict, trail: list[tuple[float, float]],

@@ -549,6 +549,54 @@ recording:
   video_width: {min: 64, max: 7680, value: 1280, unit: px,
       why: "camera view (640 px) beside the map, each 640 px wide"}
 
+# ROS 1 bags (franklin run --record FILE.bag, franklin replay FILE.bag): the lab robot's
+# topic names (D435 configuration), so a bag from `rosbag record` there replays as it is.
+# A bag from this project writes colour as `<colour>/compressed` (JPEG) and depth as
+# `<depth>/compressedDepth` (PNG), as image_transport names them; replay reads those, or
+# the raw Image topics, or the point cloud.
+bag:
+  colour: {value: /camera/color/image_raw, unit: topic,
+      why: "the D435 colour stream (sensor_msgs/Image bgr8) as robolab_turtlebot subscribes it"}
+  colour_info: {value: /camera/color/camera_info, unit: topic,
+      why: "the colour camera's intrinsics beside its stream"}
+  depth: {value: /camera/depth_registered/image_raw, unit: topic,
+      why: "depth registered to colour, 16UC1 mm: the organised cloud the tree reads, one value
+      a pixel"}
+  depth_info: {value: /camera/depth_registered/camera_info, unit: topic,
+      why: "the registered depth's intrinsics: each pixel's ray, so the cloud is rebuilt from
+      depth"}
+  cloud: {value: /camera/depth_registered/points, unit: topic,
+      why: "the organised cloud robolab_turtlebot subscribes (read from lab bags; this project
+      records depth instead, at a tenth of the size)"}
+  odometry: {value: /odom, unit: topic, why: "the Kobuki's odometry (nav_msgs/Odometry)"}
+  bumper: {value: /mobile_base/events/bumper, unit: topic,
+      why: "the Kobuki's bumper presses and releases (kobuki_msgs/BumperEvent)"}
+  button: {value: /mobile_base/events/button, unit: topic,
+      why: "the Kobuki's button presses and releases (kobuki_msgs/ButtonEvent)"}
+  velocity: {value: /mobile_base/commands/velocity, unit: topic,
+      why: "geometry_msgs/Twist commands to the base"}
+  sound: {value: /mobile_base/commands/sound, unit: topic,
+      why: "the sounds the tree plays (kobuki_msgs/Sound commands)"}
+  reset_odometry: {value: /mobile_base/commands/reset_odometry, unit: topic,
+      why: "std_msgs/Empty: the odometry is reset"}
+  tf: {value: /tf, unit: topic, why: "the camera's mount on the base (tf2_msgs/TFMessage)"}
+  ticks: {value: /franklin/ticks, unit: topic,
+      why: "the tree's statuses and blackboard writes per tick (std_msgs/String, JSON)"}
+  run: {value: /franklin/run, unit: topic,
+      why: "what ran and how it ended (std_msgs/String, JSON): tree, robot, world, outcome"}
+  base_frame: {value: base_footprint, unit: name, why: "the Kobuki's frame on the floor"}
+  camera_frame: {value: camera_color_optical_frame, unit: name,
+      why: "the realsense driver's colour optical frame: x right, y down, z forward"}
+  colour_format: {value: jpeg, unit: name,
+      why: "jpeg: a tenth of the size, perception finds the same objects to a millimetre or
+      two; png: every colour exact, for a replay that must decide exactly as the run did"}
+  jpeg_quality: {min: 50, max: 100, value: 90, unit: percent,
+      why: "colour frames as JPEG at this quality: at 90 a frame is about 110 kB; above it the
+      size grows fast and perception still differs from the raw frame on a frame in a hundred"}
+  png_level: {min: 0, max: 9, value: 1, unit: zlib level,
+      why: "depth PNG compression: level 1 takes about 11 ms a frame off the control loop;
+      the sensor noise leaves level 9 only 5 % smaller at twenty times the cost"}
+
 # Limits on the files the tools read (franklin_bt/core/yamlfile.py and the readers on it).
 # Files travel between users: one built to be expensive is refused in one line before it
 # is walked. Each limit is far beyond any real arena, tree or recording.
