@@ -63,9 +63,9 @@ def typestore():
     return store
 
 
-def msg(name: str, **fields):
-    """A message of type `name` ("sensor_msgs/msg/Image")."""
-    return typestore().types[name](**fields)
+def msg(msgtype: str, /, **fields):
+    """A message of its type's name ("sensor_msgs/msg/Image")."""
+    return typestore().types[msgtype](**fields)
 
 
 def time_msg(t: float):
