@@ -157,7 +157,10 @@ class BagWriter:
     def frame(self, t: float, kind: str, array: np.ndarray, stamp: Stamp | None) -> None:
         with self._lock:
             self.counts[kind + "s"] += 1
-        item = ("frame", t, kind, np.array(array, copy=True), stamp)
+        # A robot's frames are read-only (simulated and lab alike): they are kept as they
+        # are; anything writable is copied, as the tree may not be done with it.
+        kept = array if not array.flags.writeable else np.array(array, copy=True)
+        item = ("frame", t, kind, kept, stamp)
         if not self.drop_when_behind:
             self._queue.put(item)
             return
@@ -260,8 +263,9 @@ class BagWriter:
                 continue
             if self.depth_model is None:
                 self.depth_model = fit_pinhole(array)
-            _, png = cv2.imencode(".png", depth_mm(array),
-                                   [cv2.IMWRITE_PNG_COMPRESSION, self.png_level])
+            _, png = cv2.imencode(".png", depth_mm(array), [
+                cv2.IMWRITE_PNG_COMPRESSION, self.png_level,
+                cv2.IMWRITE_PNG_STRATEGY, cv2.IMWRITE_PNG_STRATEGY_RLE])
             data = np.frombuffer(COMPRESSED_DEPTH_HEADER + png.tobytes(), np.uint8)
             self._write(t, "depth", msg("sensor_msgs/msg/CompressedImage",
                                         header=header(stamped, seq, frame_id),

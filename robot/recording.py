@@ -102,7 +102,8 @@ class RecordingWriter:
             self.counts[kind + "s"] += 1
         name = f"{kind}s/{index:06d}.npz"
         self.event(t, kind, file=name, **stamp_fields(stamp))
-        item = (name, kind, np.array(array, copy=True))
+        # A robot's frames are read-only: kept as they are; anything writable is copied.
+        item = (name, kind, array if not array.flags.writeable else np.array(array, copy=True))
         if not self.drop_when_behind:
             self._queue.put(item)
             return

@@ -231,3 +231,17 @@ def test_the_readme_mission_parks_at_the_same_pose_from_xml(config, tmp_path):
     a, b = from_yaml.data["final_pose"], from_xml.data["final_pose"]
     assert abs(a[0] - b[0]) < 0.001 and abs(a[1] - b[1]) < 0.001
     assert from_xml.data["ticks"] == from_yaml.data["ticks"]
+
+
+def test_franklin_export_writes_xml_and_back_and_refuses_other_suffixes(tmp_path, capsys):
+    from franklin_bt.cli import main
+
+    xml_file = tmp_path / "mission.xml"
+    assert main(["export", "park_visible", "-o", str(xml_file)]) == 0
+    assert main(["validate", str(xml_file)]) == 0
+    assert "valid (38 nodes from 1 file)" in capsys.readouterr().out
+    yaml_file = tmp_path / "back" / "mission.yaml"
+    assert main(["export", str(xml_file), "-o", str(yaml_file)]) == 0
+    assert (yaml_file.parent / "reach_entrance.yaml").is_file()
+    assert main(["export", "park_visible", "-o", str(tmp_path / "mission.txt")]) == 2
+    assert "expected a .xml or .yaml file" in capsys.readouterr().err

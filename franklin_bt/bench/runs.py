@@ -144,7 +144,13 @@ def _run_on_pool(cases: list[Case], indices: list[int], jobs: int, config_path: 
     from concurrent.futures import ProcessPoolExecutor, as_completed
     from concurrent.futures.process import BrokenProcessPool
 
+    import cv2
+
     ctx = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    # OpenCV's worker threads do not survive a fork, and a forked child waits for them
+    # forever: while the pool forks, this process keeps OpenCV to its own thread.
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(1)
     pool = ProcessPoolExecutor(min(jobs, len(indices)), mp_context=ctx,
                                initializer=_worker_init, initargs=(config_path,))
     futures = {pool.submit(run_case, cases[i]): i for i in indices}
@@ -158,6 +164,8 @@ def _run_on_pool(cases: list[Case], indices: list[int], jobs: int, config_path: 
     except KeyboardInterrupt:
         _stop_workers(pool)
         raise
+    finally:
+        cv2.setNumThreads(threads)
     pool.shutdown(wait=True)
     return sorted(lost)
 

@@ -1,4 +1,5 @@
-"""`franklin perf sim|skills|lab|latency`: speed and accuracy figures, printed."""
+"""`franklin perf sim|skills|lab|latency|mission|recording`: speed, accuracy and cost
+figures, printed."""
 
 from __future__ import annotations
 
@@ -62,6 +63,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                          help="record every mission (to a scratch folder), and time that too")
     mission.add_argument("--json", action="store_true", help="the figures as one JSON object")
     mission.set_defaults(handler=bench_mission)
+    recording = psub.add_parser("recording", help="size of a recorded variant-3 mission per "
+                                "minute (bag and folder) and its wall time against unrecorded")
+    recording.add_argument("--tree", default="park_with_obstacles",
+                           help="tree file, or the name of a packaged tree")
+    recording.add_argument("--count", type=int, default=5, help="variant-3 worlds, each run "
+                           "three times: unrecorded, to a bag, to a folder")
+    recording.add_argument("--seed", type=int, default=3, help="seed of the variant-3 worlds")
+    recording.add_argument("--json", action="store_true",
+                           help="the figures as one JSON object")
+    recording.set_defaults(handler=bench_recording)
 
 
 def one_core() -> None:
@@ -248,3 +259,20 @@ def start_to_first_tick(tree: str) -> float:
     done = subprocess.run([sys.executable, "-m", "franklin_bt.cli.first_tick", tree],
                           capture_output=True, text=True, timeout=120, check=True)
     return float(done.stdout.strip().splitlines()[-1]) - launched
+
+
+def bench_recording(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.recording_cost import measure
+
+    figures = measure(config, args.tree, args.count, args.seed).to_json()
+    if args.json:
+        print(json.dumps(figures))
+        return 0
+    print(f"missions:                   {figures['missions']} ({figures['outcomes']})")
+    for form in ("bag", "folder"):
+        size, ratio = figures[f"{form}_mb_per_minute"], figures[f"{form}_wall_ratio"]
+        print(f"{form + ' size:':28s}{size['median']:.0f} MB per minute of mission (median; "
+              f"max {size['max']:.0f})")
+        print(f"{form + ' wall time:':28s}{ratio['median']:.2f}x unrecorded (median; max "
+              f"{ratio['max']:.2f})")
+    return 0

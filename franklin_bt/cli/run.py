@@ -95,8 +95,10 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
         print(f"wrote in {args.out}: result.json, trajectory.png (the arena), map.png (the "
               "robot's map), ticks.jsonl")
     if args.record:
+        video = args.record.with_suffix(".mp4") if args.record.suffix.lower() == ".bag" \
+            else args.record / "replay.mp4"
         print(f"recorded to {args.record}; replay with: franklin replay {args.record} "
-              f"-o {args.record / 'replay.mp4'}")
+              f"-o {video}")
     return 0 if result.parked else 1
 
 
