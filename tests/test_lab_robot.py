@@ -159,7 +159,7 @@ def test_no_driver_is_a_clear_error_after_the_startup_timeout(ros, config):
 
 # -- whole missions on the fake robot: always stopped at the end ---------------------
 
-def run_on_fake(ros, config, tmp_path, script=None, time_limit=5.0):
+def run_on_fake(ros, config, tmp_path, script=None, time_limit=5.0, record_dir=None):
     from franklin_bt.bt.tree_paths import resolve_tree
     from franklin_bt.missions.mission import run_on_lab_robot
 
@@ -173,7 +173,7 @@ def run_on_fake(ros, config, tmp_path, script=None, time_limit=5.0):
     ros.Turtlebot.__init__ = scripted
     try:
         outcome = run_on_lab_robot(resolve_tree("park_visible"), config, time_limit=time_limit,
-                                   out_dir=tmp_path, stream=None)
+                                   out_dir=tmp_path, stream=None, record_dir=record_dir)
     finally:
         ros.Turtlebot.__init__ = original
     return outcome, fake(ros)
@@ -188,6 +188,25 @@ def test_runner_ticks_on_ros_time_and_resends_the_velocity_every_tick(ros, confi
     assert np.all(gaps <= 1.0 / config.runner.tick_rate + 1e-6)
     assert bot.commands[-1][1:] == (0.0, 0.0)
     assert math.isclose(outcome.sim_time_s, 2.0, abs_tol=0.11)  # relative to the start
+
+
+def test_a_lab_run_records_a_bag_on_ros_time(ros, config, tmp_path):
+    import json
+
+    from rosbags.rosbag1 import Reader
+
+    bag = tmp_path / "lab.bag"
+    outcome, _ = run_on_fake(ros, config, tmp_path, time_limit=2.0, record_dir=bag)
+    with Reader(bag) as reader:
+        counts = {c.topic: c.msgcount for c in reader.connections}
+        start = reader.start_time * 1e-9
+        runs = [json.loads(bytes(raw[4:]).decode()) for c, _, raw in reader.messages()
+                if c.topic == "/franklin/run"]
+    assert runs[0]["robot"] == "turtlebot" and runs[-1]["ticks"] == outcome.ticks
+    assert start == pytest.approx(runs[0]["start_time"], abs=0.5) and start > 1e9  # ROS time
+    assert counts["/franklin/ticks"] == outcome.ticks
+    assert counts["/mobile_base/commands/velocity"] >= outcome.ticks
+    assert counts["/camera/color/image_raw/compressed"] > 5  # (this fake sends no cloud)
 
 
 def test_ros_shutdown_ends_the_mission_stopped(ros, config, tmp_path):

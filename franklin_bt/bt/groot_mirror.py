@@ -138,6 +138,7 @@ class GrootMirror:
                 factory.register_simple_stateful_action(tag, self._status, self._status,
                                                         lambda _n: None)
         self.xml = mirror_xml(root, tree_id)
+        self._factory = factory  # its callbacks stay alive as long as the tree
         self.tree = factory.create_tree_from_text(self.xml)
         self._first_uid = self.tree.root_node().uid()
         try:

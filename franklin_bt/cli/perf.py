@@ -54,25 +54,25 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     latency.set_defaults(handler=bench_latency)
     mission = psub.add_parser("mission", help="whole variant-3 missions on one core: "
                               "simulated/wall time, where the time goes, start to first tick")
-    mission.add_argument("--tree", default="park_with_obstacles",
-                         help="tree file, or the name of a packaged tree")
-    mission.add_argument("--count", type=int, default=20, help="variant-3 worlds, one "
-                         "mission each (each runs twice: plain, then profiled)")
-    mission.add_argument("--seed", type=int, default=3, help="seed of the variant-3 worlds")
+    _mission_options(mission, 20, "variant-3 worlds, one mission each (each runs twice: "
+                     "plain, then profiled)")
     mission.add_argument("--record", action="store_true",
                          help="record every mission (to a scratch folder), and time that too")
-    mission.add_argument("--json", action="store_true", help="the figures as one JSON object")
     mission.set_defaults(handler=bench_mission)
     recording = psub.add_parser("recording", help="size of a recorded variant-3 mission per "
                                 "minute (bag and folder) and its wall time against unrecorded")
-    recording.add_argument("--tree", default="park_with_obstacles",
-                           help="tree file, or the name of a packaged tree")
-    recording.add_argument("--count", type=int, default=5, help="variant-3 worlds, each run "
-                           "three times: unrecorded, to a bag, to a folder")
-    recording.add_argument("--seed", type=int, default=3, help="seed of the variant-3 worlds")
-    recording.add_argument("--json", action="store_true",
-                           help="the figures as one JSON object")
+    _mission_options(recording, 5, "variant-3 worlds, each run three times: unrecorded, "
+                     "to a bag, to a folder")
     recording.set_defaults(handler=bench_recording)
+
+
+def _mission_options(parser: argparse.ArgumentParser, count: int, count_help: str) -> None:
+    """--tree, --count, --seed and --json of a benchmark of whole variant-3 missions."""
+    parser.add_argument("--tree", default="park_with_obstacles",
+                        help="tree file, or the name of a packaged tree")
+    parser.add_argument("--count", type=int, default=count, help=count_help)
+    parser.add_argument("--seed", type=int, default=3, help="seed of the variant-3 worlds")
+    parser.add_argument("--json", action="store_true", help="the figures as one JSON object")
 
 
 def one_core() -> None:
