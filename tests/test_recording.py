@@ -96,7 +96,8 @@ def test_replay_gives_the_same_detections_map_and_decisions(recorded, tmp_path, 
     cmd_errors = np.array(cmd_errors)
     assert np.mean(cmd_errors < 0.01) >= 0.95, np.sort(cmd_errors)[-10:]
     assert np.count_nonzero(cmd_errors >= 0.05) <= 3, np.sort(cmd_errors)[-10:]
-    assert result.pictures == len(live) // 10 + (len(live) % 10 > 0)
+    # Every 10th tick is drawn, from the first with a camera frame: tick 1, at 0 s, has none.
+    assert result.pictures == len(live) // 10 + (len(live) % 10 > 0) - 1
     assert (tmp_path / "replay.gif").stat().st_size > 10_000
 
 

@@ -104,12 +104,13 @@ class Batch:
 
 
 def run_cases(cases: list[Case], jobs: int, config_path: str | None = None,
-              progress: bool = True) -> Batch:
+              progress: bool = True, scheduler: str | None = None) -> Batch:
     """Every case on a pool of `jobs` worker processes. A worker that dies (killed, out of
     memory, a crash in compiled code) takes down the pool: the runs it held are tried
     again one at a time, each in a pool of its own, and the one that dies again is a
     failed run saying so; the rest go on. Ctrl-C stops the workers at once and returns
-    what had finished."""
+    what had finished. With `scheduler`, the cases run on that Dask cluster instead
+    (bench/cluster.py)."""
     start = time.perf_counter()
     results: list[dict | None] = [None] * len(cases)
     counts = {"done": 0, "parked": 0}
@@ -123,11 +124,17 @@ def run_cases(cases: list[Case], jobs: int, config_path: str | None = None,
 
     interrupted = False
     try:
-        lost = _run_on_pool(cases, list(range(len(cases))), jobs, config_path, finished)
+        if scheduler is not None:
+            from franklin_bt.bench.cluster import run_on_cluster
+
+            run_on_cluster(cases, scheduler, config_path, finished)
+            lost = []
+        else:
+            lost = _run_on_pool(cases, list(range(len(cases))), jobs, config_path, finished)
         while lost:
             i, *rest = lost
             if _run_on_pool(cases, [i], 1, config_path, finished):
-                finished(i, _died(cases[i]))
+                finished(i, died_run(cases[i]))
             lost = _run_on_pool(cases, rest, jobs, config_path, finished) if rest else []
     except KeyboardInterrupt:
         interrupted = True
@@ -179,7 +186,13 @@ def _stop_workers(pool) -> None:
         process.terminate()
 
 
-def _died(case: Case) -> dict[str, Any]:
+def use_config(config: Config) -> None:
+    """The config this worker's missions run with."""
+    global _CONFIG
+    _CONFIG = config
+
+
+def died_run(case: Case) -> dict[str, Any]:
     return _failed_run(case, "internal error: the worker process running it died")
 
 

@@ -83,14 +83,20 @@ def read_yaml_definitions(path: Path, limits: ReadLimits) -> Definitions:
     return out
 
 
+def yaml_texts(definitions: Definitions) -> dict[str, str]:
+    """Each definition as the text of `<id>.yaml`, its includes naming those files; the
+    main definition first."""
+    return {f"{name}.yaml": yaml.safe_dump(
+        _with_targets(definitions.docs[name].data, definitions.targets[name]),
+        sort_keys=False, allow_unicode=True, width=92) for name in definitions.order()}
+
+
 def write_yaml_definitions(definitions: Definitions, output: Path) -> list[Path]:
     """The main definition to `output`, each subtree beside it as `<id>.yaml`."""
     written = []
-    for name in definitions.order():
-        data = _with_targets(definitions.docs[name].data, definitions.targets[name])
-        path = output if name == definitions.main else output.parent / f"{name}.yaml"
-        path.write_text(yaml.safe_dump(data, sort_keys=False, allow_unicode=True,
-                                       width=92), encoding="utf-8")
+    for k, (name, text) in enumerate(yaml_texts(definitions).items()):
+        path = output if k == 0 else output.parent / name
+        path.write_text(text, encoding="utf-8")
         written.append(path)
     return written
 

@@ -1,4 +1,4 @@
-"""`franklin bench` and `franklin bench-table`."""
+"""`franklin bench`, `franklin sweep` and `franklin bench-table`."""
 
 from __future__ import annotations
 
@@ -19,7 +19,36 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     b = sub.add_parser("bench", help="run many missions in parallel and summarise them",
                        description="Either --worlds FILES, or --variant V --count N "
                        "[--seed S]: N generated worlds of the task's variant V.")
-    b.add_argument("tree", help="tree file (.yaml), or the name of a packaged tree")
+    _suite_options(b)
+    b.add_argument("--out", type=Path, default=None, help="JSON of every run and the summary")
+    b.add_argument("--plots", type=Path, default=None, help="folder for the PNG plots "
+                   "(default: beside --out)")
+    b.add_argument("--compare", type=Path, default=None,
+                   help="an earlier bench JSON: print what changed")
+    b.add_argument("--title", default=None, help="the suite's name in the summary and plots")
+    b.set_defaults(handler=bench)
+    w = sub.add_parser("sweep", help="the same suite under several config files: one summary "
+                       "row per config", description="Each --configs file is laid over the "
+                       "defaults in turn (as --config is), and the suite runs under each.")
+    _suite_options(w)
+    w.add_argument("--configs", nargs="+", type=Path, required=True, metavar="CONFIG",
+                   help="config files of parameter values, one suite run each")
+    w.add_argument("--out", type=Path, default=None,
+                   help="JSON of every config's summary (and runs)")
+    w.set_defaults(handler=sweep)
+    t = sub.add_parser("bench-table", help="a markdown table of bench results, optionally "
+                       "written into a marked section of a README")
+    t.add_argument("results", nargs="+", type=Path, help="bench JSON files, one column each")
+    t.add_argument("--readme", type=Path, default=None,
+                   help="markdown file whose marked section receives the table")
+    t.add_argument("--section", default=None, help="fill <!-- bench-table SECTION --> "
+                   "instead of <!-- bench-table -->")
+    t.set_defaults(handler=bench_table)
+
+
+def _suite_options(b: argparse.ArgumentParser) -> None:
+    """Which missions, and where they run: shared by bench and sweep."""
+    b.add_argument("tree", help="tree file (.yaml or .xml), or the name of a packaged tree")
     src = b.add_mutually_exclusive_group(required=True)
     src.add_argument("--worlds", nargs="+", type=Path, help="world files or folders of them")
     src.add_argument("--variant", type=int, choices=(1, 2, 3),
@@ -30,23 +59,14 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                    help="with --variant: generator seed (default 1)")
     b.add_argument("--fault", default=None, help="with --variant: add one fault of this kind "
                    "to every world (docs/world-faults.md), or `all`: each kind in turn")
-    b.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
-    b.add_argument("--out", type=Path, default=None, help="JSON of every run and the summary")
-    b.add_argument("--plots", type=Path, default=None, help="folder for the PNG plots "
-                   "(default: beside --out)")
-    b.add_argument("--compare", type=Path, default=None,
-                   help="an earlier bench JSON: print what changed")
-    b.add_argument("--title", default=None, help="the suite's name in the summary and plots")
+    where = b.add_mutually_exclusive_group()
+    where.add_argument("--jobs", type=int, default=None,
+                       help="local processes (default: all cores)")
+    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="run on this Dask distributed cluster instead, e.g. "
+                       "tcp://lab-pc:8786 (the dask extra; results/README.md says how to "
+                       "start one)")
     b.add_argument("--no-progress", action="store_true", help="no progress bar")
-    b.set_defaults(handler=bench)
-    t = sub.add_parser("bench-table", help="a markdown table of bench results, optionally "
-                       "written into a marked section of a README")
-    t.add_argument("results", nargs="+", type=Path, help="bench JSON files, one column each")
-    t.add_argument("--readme", type=Path, default=None,
-                   help="markdown file whose marked section receives the table")
-    t.add_argument("--section", default=None, help="fill <!-- bench-table SECTION --> "
-                   "instead of <!-- bench-table -->")
-    t.set_defaults(handler=bench_table)
 
 
 def _fault_kinds(name: str | None) -> list[str | None]:
@@ -78,41 +98,11 @@ def _world_files(paths: list[Path]) -> list[str]:
 
 def bench(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.bench.host_cpu import cpu_ticks, stolen_share
-    from franklin_bt.bench.runs import (
-        Case,
-        compare,
-        default_jobs,
-        run_cases,
-        summarise,
-        table,
-        write,
-    )
-    from franklin_bt.bt.tree_file import load_tree
-    from franklin_bt.bt.tree_paths import resolve_tree
-    from franklin_bt.robot.sim.world import load_world
+    from franklin_bt.bench.runs import compare, default_jobs, run_cases, summarise, table, write
 
     if args.out is not None and args.out.is_dir():
         raise InputError(str(args.out), "--out", "expected a JSON file name, found a folder")
-    tree = str(resolve_tree(args.tree))
-    load_tree(tree, config)  # validate before starting any worker
-    if args.variant is not None:
-        if args.count is None or args.count < 1:
-            raise InputError("franklin bench", "--count", "--variant needs --count N, "
-                             "1 or more")
-        faults = _fault_kinds(args.fault)
-        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind)
-                 for kind in faults for i in range(args.count)]
-        title = args.title or f"variant {args.variant}" + (f" + {args.fault}" if args.fault
-                                                             else "")
-    else:
-        if args.fault is not None:
-            raise InputError("franklin bench", "--fault", "only with --variant: a world file "
-                             "says its own faults")
-        files = _world_files(args.worlds)
-        for f in files:
-            load_world(f, config)  # every world checked before anything runs
-        cases = [Case(tree, world_file=f) for f in files]
-        title = args.title or "worlds"
+    tree, cases, title = _suite(args, config)
     old = None
     if args.compare is not None:
         try:
@@ -123,7 +113,7 @@ def bench(args: argparse.Namespace, config: Config) -> int:
     jobs = args.jobs or default_jobs()
     ticks_before = cpu_ticks()
     batch = run_cases(cases, jobs, str(args.config) if args.config else None,
-                      progress=not args.no_progress)
+                      progress=not args.no_progress, scheduler=args.scheduler)
     runs = batch.runs
     for run in runs:  # results name files as the user did, not by this machine's paths
         run["tree"] = args.tree
@@ -135,7 +125,8 @@ def bench(args: argparse.Namespace, config: Config) -> int:
     summary["cpu_stolen_share"] = None if stolen is None else round(stolen, 3)
     summary["title"] = title
     summary["tree"] = args.tree
-    print(table(summary, f"{title} ({tree}, {jobs} jobs)"))
+    where = args.scheduler if args.scheduler else f"{jobs} jobs"
+    print(table(summary, f"{title} ({tree}, {where})"))
     kinds = sorted({r["fault"] for r in runs if r.get("fault")})
     if len(kinds) > 1:
         summary["by_fault"] = {}
@@ -158,6 +149,87 @@ def bench(args: argparse.Namespace, config: Config) -> int:
               "ones are written above", file=sys.stderr)
         return 130
     return 0
+
+
+def _suite(args: argparse.Namespace, config: Config):
+    """The tree, the cases and the suite's title; everything checked before anything runs."""
+    from franklin_bt.bench.runs import Case
+    from franklin_bt.bt.tree_file import load_tree
+    from franklin_bt.bt.tree_paths import resolve_tree
+    from franklin_bt.robot.sim.world import load_world
+
+    if args.scheduler is not None:
+        try:
+            import distributed  # noqa: F401
+        except ImportError:
+            raise InputError("franklin bench", "--scheduler", "needs Dask: pip install "
+                             "'franklin_bt[dask]'") from None
+    tree = str(resolve_tree(args.tree))
+    load_tree(tree, config)  # validate before starting any worker
+    if args.variant is not None:
+        if args.count is None or args.count < 1:
+            raise InputError("franklin bench", "--count", "--variant needs --count N, "
+                             "1 or more")
+        faults = _fault_kinds(args.fault)
+        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind)
+                 for kind in faults for i in range(args.count)]
+        title = getattr(args, "title", None) or f"variant {args.variant}" + (
+            f" + {args.fault}" if args.fault else "")
+    else:
+        if args.fault is not None:
+            raise InputError("franklin bench", "--fault", "only with --variant: a world file "
+                             "says its own faults")
+        files = _world_files(args.worlds)
+        for f in files:
+            load_world(f, config)  # every world checked before anything runs
+        cases = [Case(tree, world_file=f) for f in files]
+        title = getattr(args, "title", None) or "worlds"
+    return tree, cases, title
+
+
+def sweep(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.runs import default_jobs, run_cases, summarise
+    from franklin_bt.bt.tree_file import load_tree
+    from franklin_bt.core.config import load_config
+
+    if args.out is not None and args.out.is_dir():
+        raise InputError(str(args.out), "--out", "expected a JSON file name, found a folder")
+    configs = {path: load_config(path) for path in args.configs}  # all checked first
+    tree, cases, title = _suite(args, next(iter(configs.values())))
+    for swept in configs.values():
+        load_tree(tree, swept)
+    jobs = args.jobs or default_jobs()
+    rows, interrupted = [], False
+    for path, swept in configs.items():
+        batch = run_cases(cases, jobs, str(path), progress=not args.no_progress,
+                          scheduler=args.scheduler)
+        summary = summarise(batch.runs, batch.wall_time_s, swept)
+        summary["config"] = str(path)
+        rows.append({"summary": summary, "runs": batch.runs})
+        if batch.interrupted:
+            interrupted = True
+            break
+    print(sweep_table(rows, f"{title} ({tree}, {len(cases)} runs a config)"))
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps({"title": title, "tree": args.tree, "configs": rows},
+                                       indent=1) + "\n")
+        print(f"wrote {args.out}")
+    return 130 if interrupted else 0
+
+
+def sweep_table(rows: list[dict], title: str) -> str:
+    """One markdown row per config."""
+    lines = [f"{title}", "", "| config | parked | median time | within 3 cm, 5 deg | "
+             "touching | failures |", "|---|---|---|---|---|---|"]
+    for row in rows:
+        s = row["summary"]
+        median = "-" if s["median_sim_time_s"] is None else f"{s['median_sim_time_s']:.1f} s"
+        reasons = ", ".join(f"{k} {v}" for k, v in s["failure_reasons"].items()) or "-"
+        lines.append(f"| {s['config']} | {s['parked']}/{s['count']} | {median} | "
+                     f"{100 * s['well_placed_rate']:.0f} % | {s['forbidden_contact_runs']} | "
+                     f"{reasons} |")
+    return "\n".join(lines)
 
 
 def _marks(section: str | None) -> re.Pattern:
