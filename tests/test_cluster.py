@@ -12,7 +12,7 @@ distributed = pytest.importorskip("distributed", reason="the dask extra (dask[di
                                   "is not installed: pip install -e '.[dask]'")
 
 from franklin_bt.bench import runs  # noqa: E402
-from franklin_bt.bench.cluster import run_on_cluster  # noqa: E402
+from franklin_bt.bench.cluster import on_cluster, run_on_cluster  # noqa: E402
 from franklin_bt.bt.tree_paths import resolve_tree  # noqa: E402
 
 pytestmark = pytest.mark.slow
@@ -37,7 +37,7 @@ def without_wall_time(run: dict) -> dict:
 
 def test_the_cluster_gives_the_process_pool_s_results(cluster):
     local = runs.run_cases(cases(), jobs=2, progress=False)
-    remote = runs.run_cases(cases(), jobs=2, progress=False, scheduler=cluster)
+    remote = runs.run_cases(cases(), jobs=2, progress=False, elsewhere=on_cluster(cluster))
     assert [without_wall_time(r) for r in remote.runs] == \
         [without_wall_time(r) for r in local.runs]
     assert sum(r["outcome"] == "parked" for r in remote.runs) >= 3

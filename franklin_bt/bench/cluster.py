@@ -60,6 +60,9 @@ def _unpack(shipment: Shipment):
     from franklin_bt.core.config import load_config
 
     if shipment.digest not in _UNPACKED:
+        import cv2
+
+        cv2.setNumThreads(1)  # one mission per worker thread, as in the local pool
         folder = Path(tempfile.mkdtemp(prefix=f"franklin-{shipment.digest}-"))
         for name, text in shipment.tree_files:
             (folder / name).write_text(text, encoding="utf-8")
@@ -124,3 +127,11 @@ def run_on_cluster(cases: list[Case], address: str, config_path: str | None,
             raise
     finally:
         client.close()
+
+
+def on_cluster(address: str) -> Callable:
+    """`run_cases`'s `elsewhere`: the cases on the Dask cluster at `address`."""
+    def run(cases: list[Case], config_path: str | None, finished) -> None:
+        run_on_cluster(cases, address, config_path, finished)
+
+    return run

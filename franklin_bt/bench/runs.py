@@ -14,6 +14,7 @@ import os
 import statistics
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -104,13 +105,13 @@ class Batch:
 
 
 def run_cases(cases: list[Case], jobs: int, config_path: str | None = None,
-              progress: bool = True, scheduler: str | None = None) -> Batch:
+              progress: bool = True, elsewhere: Callable | None = None) -> Batch:
     """Every case on a pool of `jobs` worker processes. A worker that dies (killed, out of
     memory, a crash in compiled code) takes down the pool: the runs it held are tried
     again one at a time, each in a pool of its own, and the one that dies again is a
     failed run saying so; the rest go on. Ctrl-C stops the workers at once and returns
-    what had finished. With `scheduler`, the cases run on that Dask cluster instead
-    (bench/cluster.py)."""
+    what had finished. `elsewhere(cases, config_path, finished)` runs them instead, on a
+    Dask cluster (bench/cluster.py's `on_cluster`)."""
     start = time.perf_counter()
     results: list[dict | None] = [None] * len(cases)
     counts = {"done": 0, "parked": 0}
@@ -124,10 +125,8 @@ def run_cases(cases: list[Case], jobs: int, config_path: str | None = None,
 
     interrupted = False
     try:
-        if scheduler is not None:
-            from franklin_bt.bench.cluster import run_on_cluster
-
-            run_on_cluster(cases, scheduler, config_path, finished)
+        if elsewhere is not None:
+            elsewhere(cases, config_path, finished)
             lost = []
         else:
             lost = _run_on_pool(cases, list(range(len(cases))), jobs, config_path, finished)

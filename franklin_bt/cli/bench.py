@@ -113,7 +113,7 @@ def bench(args: argparse.Namespace, config: Config) -> int:
     jobs = args.jobs or default_jobs()
     ticks_before = cpu_ticks()
     batch = run_cases(cases, jobs, str(args.config) if args.config else None,
-                      progress=not args.no_progress, scheduler=args.scheduler)
+                      progress=not args.no_progress, elsewhere=_elsewhere(args))
     runs = batch.runs
     for run in runs:  # results name files as the user did, not by this machine's paths
         run["tree"] = args.tree
@@ -187,6 +187,15 @@ def _suite(args: argparse.Namespace, config: Config):
     return tree, cases, title
 
 
+def _elsewhere(args: argparse.Namespace):
+    """The Dask cluster the missions run on, if --scheduler names one."""
+    if args.scheduler is None:
+        return None
+    from franklin_bt.bench.cluster import on_cluster
+
+    return on_cluster(args.scheduler)
+
+
 def sweep(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.bench.runs import default_jobs, run_cases, summarise
     from franklin_bt.bt.tree_file import load_tree
@@ -202,7 +211,7 @@ def sweep(args: argparse.Namespace, config: Config) -> int:
     rows, interrupted = [], False
     for path, swept in configs.items():
         batch = run_cases(cases, jobs, str(path), progress=not args.no_progress,
-                          scheduler=args.scheduler)
+                          elsewhere=_elsewhere(args))
         summary = summarise(batch.runs, batch.wall_time_s, swept)
         summary["config"] = str(path)
         rows.append({"summary": summary, "runs": batch.runs})
