@@ -1,4 +1,5 @@
-"""Tree files: YAML that describes a py_trees tree, checked whole before anything runs.
+"""Tree files: YAML (or BehaviorTree.CPP XML, read into the same data by tree_xml) that
+describes a py_trees tree, checked whole before anything runs.
 
     version: 1
     name: park_visible
