@@ -99,16 +99,24 @@ def run_on_cluster(cases: list[Case], address: str, config_path: str | None,
     from distributed import Client, as_completed
     from distributed.scheduler import KilledWorker
 
+    from franklin_bt.core.config import load_config
+
     shipment = pack(cases, config_path)
+    limits = load_config(config_path).bench
     try:
-        client = Client(address, timeout="10s")
+        client = Client(address, timeout=f"{float(limits.scheduler_timeout)}s")
     except (OSError, TimeoutError) as exc:
         raise InputError(address, "--scheduler", f"no Dask scheduler answers there "
                          f"({exc.__class__.__name__}); start one with `dask scheduler`") \
             from None
     try:
         if not client.scheduler_info().get("workers"):
-            client.wait_for_workers(1, timeout=60)
+            try:
+                client.wait_for_workers(1, timeout=float(limits.worker_wait))
+            except TimeoutError:
+                raise InputError(address, "--scheduler", "the scheduler has no worker after "
+                                 f"{float(limits.worker_wait):g} s (bench.worker_wait); start "
+                                 "some with `dask worker ADDRESS`") from None
         # The shipment goes with each task (a few kB), not scattered: scattered data is lost
         # with the workers that hold it, and then every task waiting on it with it.
         run = uuid.uuid4().hex[:12]  # a bench's own keys: one task, one result, per case

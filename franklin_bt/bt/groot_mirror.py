@@ -29,8 +29,6 @@ from franklin_bt.bt.registry import lookup
 from franklin_bt.bt.tree_nodes import ClockTimeout, RecoveryNode
 from franklin_bt.core.errors import InputError
 
-DEFAULT_PORT = 1667  # BT.CPP's Groot2Publisher default; it also takes the next port
-
 # Decorators whose BT.CPP node maps statuses as py_trees' does.
 _STATUS_MAPS = {
     py_trees.decorators.Inverter: "Inverter",

@@ -14,6 +14,9 @@ if TYPE_CHECKING:
     from franklin_bt.core.config import Config
 
 
+GROOT_PORT = 1667  # BT.CPP's Groot2Publisher default, which Groot2 connects to; and 1668
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     run = sub.add_parser("run", help="run a mission tree on the simulated (or lab) robot")
     run.add_argument("tree", help="tree file (.yaml), or the name of a packaged tree "
@@ -31,7 +34,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="record what the tree read and did: FILE.bag, a ROS 1 bag of "
                      "standard messages (JPEG colour, PNG depth), or DIR, a new folder keeping "
                      "every frame exactly (docs/recording-format.md)")
-    run.add_argument("--groot", type=int, nargs="?", const=1667, default=None, metavar="PORT",
+    run.add_argument("--groot", type=int, nargs="?", const=GROOT_PORT, default=None,
+                     metavar="PORT",
                      help="publish the running tree to Groot2 (BT.CPP's Groot2Publisher; "
                      "default port 1667; needs the groot extra)")
     run.add_argument("--btlog", type=Path, default=None, metavar="FILE",

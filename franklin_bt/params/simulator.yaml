@@ -127,6 +127,12 @@ generator:
 
 # The benchmark (franklin bench).
 bench:
+  scheduler_timeout: {min: 1.0, max: 600.0, value: 10.0, unit: s,
+      why: "a Dask scheduler on the lab's network answers within a second; after this long
+      --scheduler names an address where none is running"}
+  worker_wait: {min: 1.0, max: 3600.0, value: 60.0, unit: s,
+      why: "workers started beside the scheduler join within seconds; a scheduler with none
+      after this long is refused rather than waited on forever"}
   lateral_tolerance: {value: 0.03, unit: m,
       why: "a parked run counts as well placed within this of the garage axis: a third of the room
       left on each side"}
