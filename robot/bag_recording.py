@@ -106,6 +106,9 @@ class BagWriter:
                  drop_when_behind: bool) -> None:
         self.path = Path(path)
         require_new_bag(self.path)
+        if str(config.bag.colour_format) not in ("jpeg", "png"):
+            raise InputError("config", "bag.colour_format", f"expected jpeg or png, got "
+                             f"{config.bag.colour_format!r}")
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.config = config
         self.topics = config.bag

@@ -239,3 +239,12 @@ def test_recording_to_an_existing_bag_is_refused_before_anything_runs(tmp_path, 
     with pytest.raises(InputError, match=r"new \.bag"):
         run_simulated(resolve_tree("park_visible"), WORLD, config, record_dir=bag)
     assert bag.read_bytes() == b""
+
+
+def test_a_colour_format_other_than_jpeg_or_png_is_refused(tmp_path):
+    overrides = tmp_path / "webp.yaml"
+    overrides.write_text("bag:\n  colour_format: webp\n")
+    with pytest.raises(InputError, match=r"bag\.colour_format: expected jpeg or png"):
+        run_simulated(resolve_tree("park_visible"), WORLD, load_config(overrides),
+                      record_dir=tmp_path / "run.bag")
+    assert not (tmp_path / "run.bag").exists()
