@@ -47,6 +47,7 @@ from franklin_bt.robot.bag_types import (
     typestore,
 )
 from franklin_bt.robot.interface import Stamp
+from franklin_bt.robot.recording import kept
 
 _TYPES = {
     "colour": ("/compressed", "sensor_msgs/msg/CompressedImage"),
@@ -160,10 +161,7 @@ class BagWriter:
     def frame(self, t: float, kind: str, array: np.ndarray, stamp: Stamp | None) -> None:
         with self._lock:
             self.counts[kind + "s"] += 1
-        # A robot's frames are read-only (simulated and lab alike): they are kept as they
-        # are; anything writable is copied, as the tree may not be done with it.
-        kept = array if not array.flags.writeable else np.array(array, copy=True)
-        item = ("frame", t, kind, kept, stamp)
+        item = (t, kind, kept(array), stamp)
         if not self.drop_when_behind:
             self._queue.put(item)
             return
@@ -244,7 +242,7 @@ class BagWriter:
 
     def _write_frames(self) -> None:
         while (item := self._queue.get()) is not None:
-            _, t, kind, array, stamp = item
+            t, kind, array, stamp = item
             seq = stamp.seq if stamp is not None else 0
             stamped = stamp.time if stamp is not None else t
             frame_id = self.topics.camera_frame

@@ -61,6 +61,13 @@ def write_npz(path: Path, level: int, **arrays: np.ndarray) -> None:
                                           np.ascontiguousarray(array), allow_pickle=False)
 
 
+def kept(array: np.ndarray) -> np.ndarray:
+    """A frame for the writer thread: a robot's frames are read-only (simulated and lab
+    alike) and kept as they are; anything writable is copied, as the tree may not be done
+    with it."""
+    return array if not array.flags.writeable else np.array(array, copy=True)
+
+
 def require_empty(folder: Path) -> None:
     """A recording never mixes with another: checked before the robot is touched."""
     if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
@@ -102,8 +109,7 @@ class RecordingWriter:
             self.counts[kind + "s"] += 1
         name = f"{kind}s/{index:06d}.npz"
         self.event(t, kind, file=name, **stamp_fields(stamp))
-        # A robot's frames are read-only: kept as they are; anything writable is copied.
-        item = (name, kind, array if not array.flags.writeable else np.array(array, copy=True))
+        item = (name, kind, kept(array))
         if not self.drop_when_behind:
             self._queue.put(item)
             return

@@ -36,12 +36,11 @@ class Shipment:
         return hashlib.sha256(repr(self).encode()).hexdigest()[:16]
 
 
-def pack(cases: list[Case], config_path: str | None) -> Shipment:
+def pack(cases: list[Case], config_path: str | None, config) -> Shipment:
+    """`config`: the one `config_path` gives (read once by the caller)."""
     from franklin_bt.bt.tree_file import read_definitions
     from franklin_bt.bt.tree_sources import yaml_texts
-    from franklin_bt.core.config import load_config
 
-    config = load_config(config_path)
     trees = {case.tree for case in cases}
     if len(trees) != 1:
         raise ValueError("a bench runs one tree")
@@ -101,8 +100,9 @@ def run_on_cluster(cases: list[Case], address: str, config_path: str | None,
 
     from franklin_bt.core.config import load_config
 
-    shipment = pack(cases, config_path)
-    limits = load_config(config_path).bench
+    config = load_config(config_path)
+    shipment = pack(cases, config_path, config)
+    limits = config.bench
     try:
         client = Client(address, timeout=f"{float(limits.scheduler_timeout)}s")
     except (OSError, TimeoutError) as exc:

@@ -34,8 +34,9 @@ class Builtin:
 
     btcpp: str
     kind: str  # franklin node type
-    fixed: dict[str, Any] = field(default_factory=dict)
+    fixed: dict[str, Any] = field(default_factory=dict)  # franklin parameters it has fixed
     ports: tuple[Port, ...] = ()
+    fixed_ports: dict[str, str] = field(default_factory=dict)  # BT.CPP ports at those values
 
 
 def _count(text: str) -> int:
@@ -62,9 +63,9 @@ BUILTINS = (
     Builtin("ReactiveFallback", "Selector", {"memory": False}),
     # success_count -1: every child must succeed; a failure fails the parallel at once.
     Builtin("Parallel", "Parallel", {"policy": "success_on_all", "synchronise": True},
-            (Port("success_count", "", type="int"), Port("failure_count", "", type="int"))),
+            fixed_ports={"success_count": "-1", "failure_count": "1"}),
     Builtin("Parallel", "Parallel", {"policy": "success_on_one"},
-            (Port("success_count", "", type="int"), Port("failure_count", "", type="int"))),
+            fixed_ports={"success_count": "1", "failure_count": "1"}),
     Builtin("RetryUntilSuccessful", "Retry", {},
             (Port("num_attempts", "num_failures", **_COUNT, doc="attempts before failing"),)),
     Builtin("Timeout", "Timeout", {},
@@ -77,15 +78,8 @@ BUILTINS = (
     Builtin("ForceFailure", "SuccessIsFailure"),
     Builtin("KeepRunningUntilFailure", "SuccessIsRunning"),
     Builtin("RunOnce", "OneShot", {"policy": "on_completion"},
-            (Port("then_skip", "", type="bool"),)),
+            fixed_ports={"then_skip": "false"}),
 )
-
-# The fixed ports of the two parallels and of RunOnce, as BT.CPP reads them.
-FIXED_PORTS = {
-    ("Parallel", "success_on_all"): {"success_count": "-1", "failure_count": "1"},
-    ("Parallel", "success_on_one"): {"success_count": "1", "failure_count": "1"},
-    ("RunOnce", "on_completion"): {"then_skip": "false"},
-}
 
 BTCPP_IDS = frozenset(b.btcpp for b in BUILTINS)
 # Franklin's own names for nodes that BT.CPP always names otherwise: an XML file uses
@@ -109,11 +103,6 @@ def builtin_named(btcpp: str, attributes: dict[str, str]) -> Builtin | None:
     """The BT.CPP node of this name, its fixed ports told apart by their values."""
     candidates = [b for b in BUILTINS if b.btcpp == btcpp]
     for builtin in candidates:
-        fixed = FIXED_PORTS.get((builtin.btcpp, builtin.fixed.get("policy", "")), {})
-        if all(attributes.get(k, v) == v for k, v in fixed.items()):
+        if all(attributes.get(k, v) == v for k, v in builtin.fixed_ports.items()):
             return builtin
     return candidates[0] if candidates else None
-
-
-def fixed_ports(builtin: Builtin) -> dict[str, str]:
-    return FIXED_PORTS.get((builtin.btcpp, builtin.fixed.get("policy", "")), {})

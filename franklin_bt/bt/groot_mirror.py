@@ -24,18 +24,14 @@ from typing import Any
 import py_trees
 from py_trees.common import ParallelPolicy, Status
 
-from franklin_bt.bt.btcpp_nodes import BTCPP_IDS
+from franklin_bt.bt.btcpp_nodes import BTCPP_IDS, BUILTINS, builtin_for
 from franklin_bt.bt.registry import lookup
 from franklin_bt.bt.tree_nodes import ClockTimeout, RecoveryNode
 from franklin_bt.core.errors import InputError
 
-# Decorators whose BT.CPP node maps statuses as py_trees' does.
-_STATUS_MAPS = {
-    py_trees.decorators.Inverter: "Inverter",
-    py_trees.decorators.FailureIsSuccess: "ForceSuccess",
-    py_trees.decorators.SuccessIsFailure: "ForceFailure",
-    py_trees.decorators.SuccessIsRunning: "KeepRunningUntilFailure",
-}
+# Decorators whose BT.CPP node only maps statuses, as franklin's does: BT.CPP's own stands
+# for them in the mirror (the others, which keep state, report their twins' statuses).
+_STATUS_MAPS = {b.kind: b.btcpp for b in BUILTINS if not b.fixed and not b.ports}
 
 
 def require_bindings():
@@ -58,10 +54,8 @@ def preorder(root: py_trees.behaviour.Behaviour) -> list[py_trees.behaviour.Beha
 
 def mirror_element(node: py_trees.behaviour.Behaviour) -> tuple[str, dict[str, str]]:
     """The BT.CPP node standing for `node`: its ID and ports."""
-    if isinstance(node, py_trees.composites.Sequence):
-        return ("Sequence" if node.memory else "ReactiveSequence"), {}
-    if isinstance(node, py_trees.composites.Selector):
-        return ("Fallback" if node.memory else "ReactiveFallback"), {}
+    if isinstance(node, py_trees.composites.Sequence | py_trees.composites.Selector):
+        return builtin_for(_own_id(node), {"memory": node.memory}).btcpp, {}
     if isinstance(node, py_trees.composites.Parallel):
         one = isinstance(node.policy, ParallelPolicy.SuccessOnOne)
         return "Parallel", {"success_count": "1" if one else "-1", "failure_count": "1"}
@@ -69,10 +63,7 @@ def mirror_element(node: py_trees.behaviour.Behaviour) -> tuple[str, dict[str, s
         return "Fallback", {}
     if isinstance(node, ClockTimeout):
         return "Timeout", {"msec": str(round(node.duration * 1000.0))}
-    for cls, name in _STATUS_MAPS.items():
-        if type(node) is cls:
-            return name, {}
-    return _own_id(node), {}
+    return _STATUS_MAPS.get(_own_id(node), _own_id(node)), {}
 
 
 def _own_id(node: py_trees.behaviour.Behaviour) -> str:

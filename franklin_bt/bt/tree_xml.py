@@ -34,7 +34,6 @@ from franklin_bt.bt.btcpp_nodes import (
     Builtin,
     builtin_for,
     builtin_named,
-    fixed_ports,
 )
 from franklin_bt.bt.node_spec import NodeSpec, Param, config_value, parameter_default
 from franklin_bt.bt.registry import lookup
@@ -243,7 +242,7 @@ class _ReadNode:
         return {kind: body} if body else kind
 
     def _port(self, builtin: Builtin, attr: str, text: str, path: KeyPath) -> dict[str, Any]:
-        fixed = fixed_ports(builtin)
+        fixed = builtin.fixed_ports
         if attr in fixed:
             if text != fixed[attr]:
                 raise self.doc.error(path, f"franklin runs {builtin.btcpp} with "
@@ -252,7 +251,7 @@ class _ReadNode:
             return {}
         port = next((p for p in builtin.ports if p.name == attr), None)
         if port is None:
-            known = ", ".join(p.name for p in builtin.ports) or "none"
+            known = ", ".join([*fixed, *(p.name for p in builtin.ports)]) or "none"
             raise self.doc.error(path, f"unknown port of {builtin.btcpp} (its ports: {known})")
         if _REFERENCE.match(text):
             if port.converts:
@@ -401,9 +400,9 @@ class _WriteNode:
                              "literal values BT.CPP has a name for (docs/tree-format.md)")
         attrs = {"name": body["name"]} if "name" in body else {}
         if builtin is not None:
-            attrs.update(fixed_ports(builtin))
+            attrs.update(builtin.fixed_ports)
             for port in builtin.ports:
-                if port.param and port.param in params:
+                if port.param in params:
                     attrs[port.name] = self._port(port, params[port.param],
                                                   (*npath, port.param))
             element = ET.Element(builtin.btcpp, attrs)
