@@ -25,17 +25,17 @@ from franklin_bt.core.geometry import Pose2D
 def carried_to(cloud: np.ndarray, camera: CameraModel, motion: Pose2D,
                fill_gap: float) -> np.ndarray:
     """`cloud` (h, w, 3, optical frame) as seen after the robot moved by `motion` (the
-    pose the cloud was taken from, in the robot frame at the colour capture)."""
+    pose the cloud was taken from, in the robot frame at the colour capture). Returned
+    channel-planar and viewed as (h, w, 3), read-only, like the simulator's clouds."""
     if motion == Pose2D(0.0, 0.0, 0.0) or cloud.shape[:2] != (camera.height, camera.width):
         return cloud
     rotation, translation = _optical_motion(camera, motion)
-    out = np.empty(cloud.shape, dtype=np.float32)
-    nearest = np.empty(cloud.shape[:2], dtype=np.float32)
-    _carry(np.asarray(cloud, dtype=np.float32), rotation, translation, camera.fx,
-           camera.fy, camera.cx, camera.cy, out, nearest)
-    filled = out.copy()
-    _fill_pinholes(out, np.float32(fill_gap), filled)
-    out = filled
+    source = np.asarray(cloud, dtype=np.float32)
+    planes = np.empty((3, *cloud.shape[:2]), dtype=np.float32)
+    _carry(source[..., 0], source[..., 1], source[..., 2], rotation, translation,
+           camera.fx, camera.fy, camera.cx, camera.cy, planes)
+    _fill_pinholes(planes, np.float32(fill_gap))
+    out = np.moveaxis(planes, 0, -1)
     out.flags.writeable = False
     return out
 
@@ -52,46 +52,66 @@ def _optical_motion(camera: CameraModel, motion: Pose2D) -> tuple[np.ndarray, np
     return rotation.astype(np.float32), translation.astype(np.float32)
 
 
-@numba.njit(cache=True, nogil=True)
-def _carry(cloud, rotation, translation, fx, fy, cx, cy, out, nearest):  # pragma: no cover
-    h, w = nearest.shape
-    out[:] = np.nan
-    nearest[:] = np.inf
-    r = rotation
+@numba.njit(cache=True, nogil=True, error_model="numpy", boundscheck=False)
+def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out):  # pragma: no cover - compiled
+    """Row by row: first every point's new position and target pixel (a loop without
+    stores to unknown places, which the compiler vectorises), then the z-buffered stores.
+    `out` (3, h, w) holds the z-buffer in its z plane until the end."""
+    h, w = zs.shape
+    ox, oy, oz = out[0], out[1], out[2]
+    oz[:] = np.inf
+    target = np.empty(w, dtype=np.int64)
+    new_x = np.empty(w, dtype=np.float32)
+    new_y = np.empty(w, dtype=np.float32)
+    new_z = np.empty(w, dtype=np.float32)
+    for v in range(h):
+        x_row, y_row, z_row = xs[v], ys[v], zs[v]
+        for u in range(w):
+            x, y, z = x_row[u], y_row[u], z_row[u]
+            X = r[0, 0] * x + r[0, 1] * y + r[0, 2] * z + t[0]
+            Y = r[1, 0] * x + r[1, 1] * y + r[1, 2] * z + t[1]
+            Z = r[2, 0] * x + r[2, 1] * y + r[2, 2] * z + t[2]
+            pu = np.floor(cx + fx * X / Z + 0.5)
+            pv = np.floor(cy + fy * Y / Z + 0.5)
+            # A NaN depth (no point here) fails every comparison, as it should.
+            inside = (Z > 1e-6) & (pu >= 0.0) & (pu < w) & (pv >= 0.0) & (pv < h)
+            target[u] = int(pv) * w + int(pu) if inside else -1
+            new_x[u], new_y[u], new_z[u] = X, Y, Z
+        for u in range(w):
+            k = target[u]
+            if k >= 0:
+                vv, uu = k // w, k % w
+                if oz[vv, uu] > new_z[u]:  # nearest point first
+                    oz[vv, uu] = new_z[u]
+                    ox[vv, uu] = new_x[u]
+                    oy[vv, uu] = new_y[u]
     for v in range(h):
         for u in range(w):
-            x, y, z = cloud[v, u, 0], cloud[v, u, 1], cloud[v, u, 2]
-            if np.isnan(z):  # no depth here
-                continue
-            X = r[0, 0] * x + r[0, 1] * y + r[0, 2] * z + translation[0]
-            Y = r[1, 0] * x + r[1, 1] * y + r[1, 2] * z + translation[1]
-            Z = r[2, 0] * x + r[2, 1] * y + r[2, 2] * z + translation[2]
-            if Z <= 1e-6:
-                continue
-            uu = int(np.floor(cx + fx * X / Z + 0.5))
-            vv = int(np.floor(cy + fy * Y / Z + 0.5))
-            if 0 <= uu < w and 0 <= vv < h and nearest[vv, uu] > Z:
-                nearest[vv, uu] = Z
-                out[vv, uu, 0] = X
-                out[vv, uu, 1] = Y
-                out[vv, uu, 2] = Z
+            if oz[v, u] == np.inf:
+                ox[v, u] = oy[v, u] = oz[v, u] = np.nan
 
 
 @numba.njit(cache=True, nogil=True)
-def _fill_pinholes(cloud, gap, out):  # pragma: no cover - compiled
-    h, w = cloud.shape[:2]
+def _fill_pinholes(planes, gap):  # pragma: no cover - compiled
+    """In place; each pixel is judged from its neighbours as carried, before any fill: the
+    rows above and at the pixel are read from copies taken before their fills."""
+    h, w = planes.shape[1:]
+    above = planes[:, 0].copy()
     for v in range(1, h - 1):
+        here = planes[:, v].copy()
+        below = planes[:, v + 1]
         for u in range(1, w - 1):
-            if not np.isnan(cloud[v, u, 2]):
+            if not np.isnan(here[2, u]):
                 continue
             best = np.inf
-            for dv, du in ((0, 1), (1, 0)):
-                za, zb = cloud[v - dv, u - du, 2], cloud[v + dv, u + du, 2]
-                if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap:
-                    near = min(za, zb)
-                    if near < best:
-                        best = near
-                        src_v, src_u = (v - dv, u - du) if za <= zb else (v + dv, u + du)
-                        out[v, u, 0] = cloud[src_v, src_u, 0]
-                        out[v, u, 1] = cloud[src_v, src_u, 1]
-                        out[v, u, 2] = cloud[src_v, src_u, 2]
+            # left and right, then above and below: the nearer of two on one surface
+            za, zb = here[2, u - 1], here[2, u + 1]
+            if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap:
+                best = min(za, zb)
+                src = here[:, u - 1] if za <= zb else here[:, u + 1]
+                planes[0, v, u], planes[1, v, u], planes[2, v, u] = src[0], src[1], src[2]
+            za, zb = above[2, u], below[2, u]
+            if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap and min(za, zb) < best:
+                src = above[:, u] if za <= zb else below[:, u]
+                planes[0, v, u], planes[1, v, u], planes[2, v, u] = src[0], src[1], src[2]
+        above = here

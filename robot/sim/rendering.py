@@ -11,7 +11,7 @@ pixel): it gives the real paint's colour statistics without costing a frame's bu
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from statistics import NormalDist
 
 import cv2
@@ -30,17 +30,38 @@ _FLOAT = np.float32
 _PRISM_EDGES = tuple((i, i | bit) for i in range(8) for bit in (1, 2, 4) if not i & bit)
 
 
-@dataclass
 class Frame:
-    """One camera frame: colour, and the depth it came with (before registration shift)."""
+    """One camera frame: colour, and the depth it came with (before registration shift).
 
-    index: int
-    time: float
-    bgr: np.ndarray
-    depth: np.ndarray  # float32 metres, NaN where the sensor gives none
-    camera: CameraModel
-    shift: tuple[int, int]
-    _cloud: np.ndarray | None = field(default=None, repr=False)
+    A rendered frame is developed on first read: its colour when `bgr` is read, its depth
+    and cloud when `depth` or `cloud()` is (`_Shot`), so a capture that only the colour
+    topic carries never pays for depth noise and its cloud, nor a cloud for paint.
+    """
+
+    def __init__(self, index: int, time: float, bgr: np.ndarray | None,
+                 depth: np.ndarray | None, camera: CameraModel, shift: tuple[int, int],
+                 cloud: np.ndarray | None = None, shot: _Shot | None = None) -> None:
+        self.index, self.time, self.camera, self.shift = index, time, camera, shift
+        self._bgr, self._depth, self._cloud, self._shot = bgr, depth, cloud, shot
+
+    @property
+    def bgr(self) -> np.ndarray:
+        if self._bgr is None:
+            self._bgr = self._shot.colour()
+            self._release_shot()
+        return self._bgr
+
+    @property
+    def depth(self) -> np.ndarray:
+        """float32 metres, NaN where the sensor gives none."""
+        if self._depth is None:
+            self._depth, self._cloud = self._shot.depth_and_cloud()
+            self._release_shot()
+        return self._depth
+
+    def _release_shot(self) -> None:
+        if self._bgr is not None and self._depth is not None:
+            self._shot = None
 
     def cloud(self) -> np.ndarray:
         """Organised cloud in the optical frame, offset from colour by the registration shift:
@@ -50,38 +71,26 @@ class Frame:
         contiguous writes instead of interleaved ones. Read-only, like every frame array.
         """
         if self._cloud is None:
-            h, w = self.depth.shape
-            du, dv = self.shift
-            src_v, dst_v = _overlap(h, dv)
-            src_u, dst_u = _overlap(w, du)
-            planes = np.empty((3, h, w), dtype=_FLOAT)
-            for plane in planes:
-                _fill_border(plane, dst_v, dst_u)
-            z = self.depth[src_v, src_u]
-            cam = self.camera
-            np.multiply(z, cam.normalised_columns()[None, src_u], out=planes[0, dst_v, dst_u])
-            np.multiply(z, cam.normalised_rows()[src_v, None], out=planes[1, dst_v, dst_u])
-            planes[2, dst_v, dst_u] = z
-            cloud = np.moveaxis(planes, 0, -1)
-            cloud.flags.writeable = False
-            self._cloud = cloud
+            self._cloud = _cloud_of(self.depth, self.camera, self.shift)
         return self._cloud
 
     def repeated(self, index: int, time: float) -> Frame:
         """A later frame carrying this one's picture and depth (a frozen camera): new array
         objects over the same data, as a driver republishing a stale image would give."""
         return Frame(index, time, self.bgr.view(), self.depth.view(), self.camera, self.shift,
-                     None if self._cloud is None else self._cloud.view())
+                     self.cloud().view())
 
     def with_brightness(self, factor: float) -> Frame:
         bgr = cv2.convertScaleAbs(self.bgr, alpha=factor)
         bgr.flags.writeable = False
-        return Frame(self.index, self.time, bgr, self.depth, self.camera, self.shift)
+        return Frame(self.index, self.time, bgr, self._depth, self.camera, self.shift,
+                     self._cloud, self._shot)
 
     def with_holes(self, holes: np.ndarray) -> Frame:
         depth = np.where(holes, np.float32(np.nan), self.depth)
         depth.flags.writeable = False
-        return Frame(self.index, self.time, self.bgr, depth, self.camera, self.shift)
+        return Frame(self.index, self.time, self._bgr, depth, self.camera, self.shift,
+                     shot=self._shot)
 
     def depth_image(self) -> np.ndarray:
         mm = np.nan_to_num(self.depth * 1000.0, nan=0.0, posinf=0.0)
@@ -108,6 +117,50 @@ def _fill_border(image: np.ndarray, rows: slice, cols: slice) -> None:
     image[rows.stop:] = np.nan
     image[:, :cols.start] = np.nan
     image[:, cols.stop:] = np.nan
+
+
+def _cloud_of(depth: np.ndarray, camera: CameraModel, shift: tuple[int, int]) -> np.ndarray:
+    """The organised cloud (h, w, 3 over x, y, z planes) of a depth image, read-only."""
+    h, w = depth.shape
+    planes = np.empty((3, h, w), dtype=_FLOAT)
+    for plane in planes:
+        _fill_border(plane, _overlap(h, shift[1])[1], _overlap(w, shift[0])[1])
+    _cloud_planes(depth, camera.normalised_columns(), camera.normalised_rows(), shift[0],
+                  shift[1], planes)
+    cloud = np.moveaxis(planes, 0, -1)
+    cloud.flags.writeable = False
+    return cloud
+
+
+@dataclass
+class _Shot:
+    """A capture's ray-cast scene (what each pixel sees, how far, how lit) and its noise
+    draws, developed into colour or depth when a reader first asks for one."""
+
+    material: np.ndarray
+    gain: np.ndarray
+    distance: np.ndarray  # noise-free depth along the optical axis (m), inf: nothing
+    textures: np.ndarray
+    grain: tuple[np.ndarray, np.ndarray, int]  # brighter, darker, first row
+    depth_noise: np.ndarray
+    depth_max: float
+    camera: CameraModel
+    shift: tuple[int, int]
+
+    def colour(self) -> np.ndarray:
+        bgr = np.empty((*self.material.shape, 3), dtype=np.uint8)
+        _paint_pixels(self.material, self.gain, self.textures, bgr)
+        # The sensor's grain, saturating as its counts do, from a random row of the bank's
+        # entry on: two frames of a robot standing still never get the same grain.
+        _add_grain(bgr, *self.grain)
+        bgr.flags.writeable = False
+        return bgr
+
+    def depth_and_cloud(self) -> tuple[np.ndarray, np.ndarray]:
+        depth = np.empty_like(self.distance)
+        _measured_depth(self.distance, self.depth_noise, self.depth_max, depth)
+        depth.flags.writeable = False
+        return depth, _cloud_of(depth, self.camera, self.shift)
 
 
 def _texture(config: Config, material: str, shape: tuple[int, int], scale: float,
@@ -191,18 +244,21 @@ class Renderer:
     def set_world(self, world: World) -> None:
         """The objects to draw (a fault may add one mid-run); textures and noise stay."""
         self.world = world
-        used = {"floor", "background", "yellow", "violet", *(o.colour for o in world.obstacles)}
-        if world.room is not None:
-            used.add("room_wall")
-        for material in used - self._painted:
-            k = MATERIALS.index(material)
-            self.textures[k] = _texture(self._config, material, self.textures.shape[1:3],
-                                        self._texture_scale, world.sensors.brightness,
-                                        np.random.default_rng([self.seed, 1, k]))
-            self._painted.add(material)
         self._prisms = self._build_prisms()
         self._face_gains = {id(p): self._box_face_gains(p[1]) for p in self._prisms
                             if p[0] == "box"}
+        self._corners = np.array([self._prism_corners(p) for p in self._prisms],
+                                 dtype=np.float64).reshape(-1, 8, 3)
+
+    def _paint(self, materials) -> None:
+        """Each material's texture on its first sight, from its own random stream: which
+        are painted, and when, does not change any of them."""
+        for material in set(materials) - self._painted:
+            k = MATERIALS.index(material)
+            self.textures[k] = _texture(self._config, material, self.textures.shape[1:3],
+                                        self._texture_scale, self.world.sensors.brightness,
+                                        np.random.default_rng([self.seed, 1, k]))
+            self._painted.add(material)
 
     # -- setup ---------------------------------------------------------------------
 
@@ -242,28 +298,23 @@ class Renderer:
         cam = self.camera
         ox, oy = pose.transform(cam.mount_x, cam.mount_y)
         boxes, cylinders = self._scene_rows(ox, oy, cam.mount_z, pose.yaw)
-        bgr = np.empty((cam.height, cam.width, 3), dtype=np.uint8)
-        depth = np.empty((cam.height, cam.width), dtype=_FLOAT)
-        shift = self.world.sensors.registration_shift
-        planes = np.empty((3, cam.height, cam.width), dtype=_FLOAT)  # the cloud, x y z
-        for plane in planes:
-            _fill_border(plane, _overlap(cam.height, shift[1])[1], _overlap(cam.width, shift[0])[1])
+        self._paint(self._materials_in_view(boxes, cylinders))
+        shape = (cam.height, cam.width)
+        distance = np.empty(shape, dtype=_FLOAT)
+        material = np.empty(shape, dtype=np.uint8)
+        gain = np.empty(shape, dtype=np.uint8)
         rng = np.random.default_rng([self.seed, 2, index])
         pick = rng.integers(len(self.noise_bank), size=2)
-        noise, (brighter, darker) = self.noise_bank[pick[0]], self.colour_noise_bank[pick[1]]
+        brighter, darker = self.colour_noise_bank[pick[1]]
         grain_row = int(rng.integers(cam.height))
-        _raycast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
-                 self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
-                 boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
-                 self.textures, noise, float(self.world.sensors.depth_max), bgr, depth)
-        _cloud_planes(depth, self.xn, self.yn, shift[0], shift[1], planes)
-        # The sensor's grain, saturating as its counts do, from a random row of the bank's
-        # entry on: two frames of a robot standing still never get the same grain.
-        _add_grain(bgr, brighter, darker, grain_row)
-        cloud = np.moveaxis(planes, 0, -1)
-        for array in (bgr, depth, cloud):
-            array.flags.writeable = False
-        return Frame(index, time, bgr, depth, cam, shift, cloud)
+        _cast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
+              self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
+              boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
+              distance, material, gain)
+        shot = _Shot(material, gain, distance, self.textures, (brighter, darker, grain_row),
+                     self.noise_bank[pick[0]], float(self.world.sensors.depth_max), cam,
+                     self.world.sensors.registration_shift)
+        return Frame(index, time, None, None, cam, shot.shift, shot=shot)
 
     def _room_planes(self, ox: float, oy: float, yaw: float) -> np.ndarray:
         """Each room wall as (a, b): its inverse depth along a ray is a*fwd + b*left, since
@@ -279,62 +330,90 @@ class Renderer:
         return np.array([((nx * c + ny * s) / d, (-nx * s + ny * c) / d)
                          for nx, ny, d in walls])
 
+    @staticmethod
+    def _prism_corners(prism: tuple) -> list[tuple[float, float, float]]:
+        """The 8 world corners of a prism's bounding box, x-major, then y, then z."""
+        if prism[0] == "box":
+            _, frame, (x0, x1, y0, y1), height, _ = prism
+            return [(*frame.transform(x, y), z) for x in (x0, x1) for y in (y0, y1)
+                    for z in (0.0, height)]
+        _, cx, cy, radius, height, _ = prism
+        return [(cx + sx * radius, cy + sy * radius, z) for sx in (-1, 1) for sy in (-1, 1)
+                for z in (0.0, height)]
+
+    def _materials_in_view(self, boxes: np.ndarray, cylinders: np.ndarray) -> set[str]:
+        used = {"floor", "background"}
+        if self.world.room is not None:
+            used.add("room_wall")
+        if len(boxes):
+            used.update(("yellow", "violet"))
+        used.update(MATERIALS[int(m)] for m in cylinders[:, 10])
+        return used
+
     def _scene_rows(self, ox, oy, oz, yaw) -> tuple[np.ndarray, np.ndarray]:
         """The objects in view as kernel rows: pixel box, then the object in its own frame."""
         boxes, cylinders = [], []
-        for prism in self._prisms:
+        pixel_boxes = self._pixel_boxes(self._corners, ox, oy, oz, yaw)
+        for prism, box in zip(self._prisms, pixel_boxes, strict=True):
+            if box is None:
+                continue
             if prism[0] == "box":
                 _, frame, (x0, x1, y0, y1), height, pillar_from = prism
-                corners = np.array([(*frame.transform(x, y), z) for x in (x0, x1)
-                                    for y in (y0, y1) for z in (0.0, height)])
-                box = self._pixel_box(corners, ox, oy, oz, yaw)
-                if box is None:
-                    continue
                 lx, ly = frame.inverse_transform(ox, oy)
                 rel = yaw - frame.yaw
-                boxes.append((box[0].start, box[0].stop, box[1].start, box[1].stop, lx, ly,
-                              math.cos(rel), math.sin(rel), x0, x1, y0, y1, height,
-                              math.inf if pillar_from is None else pillar_from - 1e-6,
+                boxes.append((*box, lx, ly, math.cos(rel), math.sin(rel), x0, x1, y0, y1,
+                              height, math.inf if pillar_from is None else pillar_from - 1e-6,
                               *self._face_gains[id(prism)]))
             else:
                 _, cx, cy, radius, height, colour = prism
-                corners = np.array([(cx + sx * radius, cy + sy * radius, z) for sx in (-1, 1)
-                                    for sy in (-1, 1) for z in (0.0, height)])
-                box = self._pixel_box(corners, ox, oy, oz, yaw)
-                if box is None:
-                    continue
-                cylinders.append((box[0].start, box[0].stop, box[1].start, box[1].stop,
-                                  ox - cx, oy - cy, math.cos(yaw), math.sin(yaw), radius,
-                                  height, MATERIALS.index(colour)))
+                cylinders.append((*box, ox - cx, oy - cy, math.cos(yaw), math.sin(yaw),
+                                  radius, height, MATERIALS.index(colour)))
         return (np.array(boxes, dtype=np.float64).reshape(-1, 18),
                 np.array(cylinders, dtype=np.float64).reshape(-1, 11))
 
-    def _pixel_box(self, corners_world: np.ndarray, ox, oy, oz, yaw) -> tuple[slice, slice] | None:
+    def _pixel_boxes(self, corners_world: np.ndarray, ox, oy, oz, yaw) -> list:
+        """Each prism's pixel box (v0, v1, u0, u1) from its 8 corners (P, 8, 3), or None out
+        of view: all prisms projected at once, clipped at the near plane where a prism
+        reaches behind the camera, as a GPU would."""
         cam = self.camera
         c, s = math.cos(yaw), math.sin(yaw)
-        dx, dy = corners_world[:, 0] - ox, corners_world[:, 1] - oy
-        level = np.stack((c * dx + s * dy, -s * dx + c * dy, corners_world[:, 2] - oz), axis=1)
+        dx, dy = corners_world[..., 0] - ox, corners_world[..., 1] - oy
+        forward, left, up = c * dx + s * dy, -s * dx + c * dy, corners_world[..., 2] - oz
         sp, cp = math.sin(cam.pitch), math.cos(cam.pitch)
-        xo = -level[:, 1]
-        yo = -(sp * level[:, 0] + cp * level[:, 2])
-        zo = cp * level[:, 0] - sp * level[:, 2]
+        xo = -left
+        yo = -(sp * forward + cp * up)
+        zo = cp * forward - sp * up
         near = 1e-3
         behind = zo <= near
-        if np.all(behind):
-            return None
-        if np.any(behind):  # clip the prism's edges at the near plane, as a GPU would
-            xo, yo, zo = (np.concatenate((q[~behind], q[i] + (q[j] - q[i]) * (near - zo[i])
-                                          / (zo[j] - zo[i])))
-                          for q in (xo, yo, zo)
-                          for i, j in [np.array([(i, j) for i, j in _PRISM_EDGES
-                                                 if behind[i] != behind[j]]).T])
-        u = cam.cx + cam.fx * xo / zo
-        v = cam.cy + cam.fy * yo / zo
-        u0, u1 = max(0, math.floor(u.min()) - 1), min(cam.width, math.ceil(u.max()) + 2)
-        v0, v1 = max(0, math.floor(v.min()) - 1), min(cam.height, math.ceil(v.max()) + 2)
-        if u0 >= u1 or v0 >= v1:
-            return None
-        return slice(v0, v1), slice(u0, u1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u, v = cam.cx + cam.fx * xo / zo, cam.cy + cam.fy * yo / zo
+        lows, highs = np.stack((v.min(axis=1), u.min(axis=1)), axis=1), \
+            np.stack((v.max(axis=1), u.max(axis=1)), axis=1)
+        out = []
+        for k in range(len(corners_world)):
+            if behind[k].all():
+                out.append(None)
+                continue
+            if behind[k].any():
+                x, y, z = _clipped_at(near, xo[k], yo[k], zo[k])
+                uk, vk = cam.cx + cam.fx * x / z, cam.cy + cam.fy * y / z
+                (v_low, u_low), (v_high, u_high) = (vk.min(), uk.min()), (vk.max(), uk.max())
+            else:
+                (v_low, u_low), (v_high, u_high) = lows[k], highs[k]
+            u0, u1 = max(0, math.floor(u_low) - 1), min(cam.width, math.ceil(u_high) + 2)
+            v0, v1 = max(0, math.floor(v_low) - 1), min(cam.height, math.ceil(v_high) + 2)
+            out.append(None if u0 >= u1 or v0 >= v1 else (v0, v1, u0, u1))
+        return out
+
+
+def _clipped_at(near: float, x: np.ndarray, y: np.ndarray, z: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A prism's corners in front of the plane z = near, and where its edges cross it."""
+    behind = z <= near
+    i, j = np.array([(i, j) for i, j in _PRISM_EDGES if behind[i] != behind[j]]).T
+    crossing = (near - z[i]) / (z[j] - z[i])
+    return tuple(np.concatenate((q[~behind], q[i] + (q[j] - q[i]) * crossing))
+                 for q in (x, y, z))
 
 
 # -- the kernel ----------------------------------------------------------------------
@@ -350,12 +429,10 @@ _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
 
 @numba.njit(**_JIT)
-def _raycast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_floor_row,
-             walls, boxes, cylinders, oz, light_x, light_y, ambient, textures, noise,
-             depth_max, bgr, depth):  # pragma: no cover - compiled; covered by its callers
-    h, w = depth.shape
-    material = np.empty((h, w), dtype=np.uint8)
-    gain = np.empty((h, w), dtype=np.uint8)
+def _cast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_floor_row,
+          walls, boxes, cylinders, oz, light_x, light_y, ambient, depth, material,
+          gain):  # pragma: no cover - compiled; covered by its callers
+    """What each pixel's ray meets first: its distance, material and lighting gain."""
     _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_floor_row,
                     walls, depth, material, gain)
     for k in range(boxes.shape[0]):
@@ -363,6 +440,11 @@ def _raycast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_
     for k in range(cylinders.shape[0]):
         _cylinder(cylinders[k], ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient,
                   depth, material, gain)
+
+
+@numba.njit(**_JIT)
+def _paint_pixels(material, gain, textures, bgr):  # pragma: no cover - compiled
+    h, w = material.shape
     for v in range(h):
         for u in range(w):
             m, g = material[v, u], gain[v, u]
@@ -372,8 +454,16 @@ def _raycast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_
             else:
                 for ch in range(3):
                     bgr[v, u, ch] = (np.uint32(textures[m, v, u, ch]) * np.uint32(g) + 127) // 255
+
+
+@numba.njit(**_JIT)
+def _measured_depth(distance, noise, depth_max, depth):  # pragma: no cover - compiled
+    """The sensor's depth: noise growing with the square of the distance, none beyond
+    its range."""
+    h, w = distance.shape
+    for v in range(h):
         for u in range(w):
-            d = depth[v, u]
+            d = distance[v, u]
             depth[v, u] = d + d * d * noise[v, u] if d <= depth_max else np.nan
 
 
