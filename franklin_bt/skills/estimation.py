@@ -1,9 +1,13 @@
-"""The filtered pose and velocity: a Kalman filter (filterpy) over wheel odometry.
+"""The filtered pose and velocity: an extended Kalman filter over wheel odometry.
 
 State [x, y, yaw, v, w] in the odometry frame the map lives in. Predicted from the
 commanded velocities (the base follows them with a lag), corrected by each odometry
 reading. The reading's own frame restarts at every odometry reset; the filter keeps its
 frame and absorbs the reset as a change of offset, so the estimate does not jump.
+
+The filter is the textbook EKF (the equations filterpy's `ExtendedKalmanFilter` uses,
+Joseph-form covariance update included) in a few lines of numpy: filterpy's import
+pulls in scipy.stats and costs a process most of a second before its first tick.
 """
 
 from __future__ import annotations
@@ -11,46 +15,47 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from filterpy.kalman import ExtendedKalmanFilter
 
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D, wrap_angle
 
 
-class _MotionEKF(ExtendedKalmanFilter):
-    """filterpy's EKF with the unicycle motion as its state prediction."""
+class _MotionEKF:
+    """x (5, 1) and P (5, 5); predicted by the unicycle with a first-order velocity lag,
+    corrected by a measurement of the pose, the first three states."""
 
     def __init__(self, lag: float) -> None:
-        super().__init__(dim_x=5, dim_z=3)
         self.lag = lag
-        self.dt = 0.0
+        self.x = np.zeros((5, 1))
+        self.P = np.eye(5)
+        self.R = np.eye(3)
 
-    def predict_x(self, u: np.ndarray = 0) -> None:
+    def predict(self, dt: float, u: np.ndarray, F: np.ndarray, Q: np.ndarray) -> None:
+        """x = f(x, u); P = F P F' + Q, with F the Jacobian of f at the prior."""
         x, y, yaw, v, w = self.x[:, 0]
-        dt = self.dt
         alpha = min(1.0, dt / self.lag)
         v_new = v + alpha * (u[0] - v)
         w_new = w + alpha * (u[1] - w)
         mid = yaw + 0.5 * w_new * dt
         self.x = np.array([[x + v_new * dt * math.cos(mid)], [y + v_new * dt * math.sin(mid)],
                            [wrap_angle(yaw + w_new * dt)], [v_new], [w_new]])
+        self.P = F @ self.P @ F.T + Q
 
-
-def _h(state: np.ndarray) -> np.ndarray:
-    return state[:3]
+    def update(self, z: np.ndarray) -> None:
+        """K = P H' (H P H' + R)^-1; x += K (z - H x), the yaw residual wrapped;
+        P = (I - K H) P (I - K H)' + K R K' (Joseph form: stays symmetric and positive).
+        H = [I 0] picks the pose, so H P H' and P H' are slices of P."""
+        S = self.P[:3, :3] + self.R
+        K = self.P[:, :3] @ np.linalg.inv(S)
+        residual = z - self.x[:3]
+        residual[2, 0] = wrap_angle(float(residual[2, 0]))
+        self.x = self.x + K @ residual
+        I_KH = _IDENTITY - K @ _H
+        self.P = I_KH @ self.P @ I_KH.T + K @ self.R @ K.T
 
 
 _H = np.hstack((np.eye(3), np.zeros((3, 2))))
-
-
-def _h_jacobian(_state: np.ndarray) -> np.ndarray:
-    return _H
-
-
-def _residual(z: np.ndarray, predicted: np.ndarray) -> np.ndarray:
-    r = z - predicted
-    r[2, 0] = wrap_angle(float(r[2, 0]))
-    return r
+_IDENTITY = np.eye(5)
 
 
 class OdometryFilter:
@@ -115,7 +120,7 @@ class OdometryFilter:
             measured = self._offset.compose(reading)
         self.measured = measured
         z = np.array([[measured.x], [measured.y], [measured.yaw]])
-        self.ekf.update(z, _h_jacobian, _h, residual=_residual)
+        self.ekf.update(z)
         self.ekf.x[2, 0] = wrap_angle(float(self.ekf.x[2, 0]))
         return self.pose
 
@@ -129,7 +134,6 @@ class OdometryFilter:
         self._time = time
         e = self.e
         ekf = self.ekf
-        ekf.dt = dt
         _, _, yaw, v, _ = ekf.x[:, 0]
         alpha = min(1.0, dt / e.velocity_lag)
         c, s = math.cos(yaw), math.sin(yaw)
@@ -138,10 +142,9 @@ class OdometryFilter:
         F[0, 3], F[1, 3] = dt * c * (1 - alpha), dt * s * (1 - alpha)
         F[2, 4] = dt * (1 - alpha)
         F[3, 3] = F[4, 4] = 1 - alpha
-        ekf.F = F
-        ekf.Q = np.diag([e.process_position ** 2 * dt] * 2 + [e.process_yaw ** 2 * dt,
-                        e.process_speed ** 2 * dt, e.process_turn ** 2 * dt])
-        ekf.predict(u=self._command)
+        Q = np.diag([e.process_position ** 2 * dt] * 2 + [e.process_yaw ** 2 * dt,
+                     e.process_speed ** 2 * dt, e.process_turn ** 2 * dt])
+        ekf.predict(dt, self._command, F, Q)
 
 
 def _inverse(pose: Pose2D) -> Pose2D:
