@@ -58,7 +58,8 @@ def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out):  # pragma: no cover - compile
     stores to unknown places, which the compiler vectorises), then the z-buffered stores.
     `out` (3, h, w) holds the z-buffer in its z plane until the end."""
     h, w = zs.shape
-    ox, oy, oz = out[0], out[1], out[2]
+    flat = out.reshape(3, h * w)  # a pixel by one index: no division per point
+    ox, oy, oz = flat[0], flat[1], flat[2]
     oz[:] = np.inf
     target = np.empty(w, dtype=np.int64)
     new_x = np.empty(w, dtype=np.float32)
@@ -79,16 +80,13 @@ def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out):  # pragma: no cover - compile
             new_x[u], new_y[u], new_z[u] = X, Y, Z
         for u in range(w):
             k = target[u]
-            if k >= 0:
-                vv, uu = k // w, k % w
-                if oz[vv, uu] > new_z[u]:  # nearest point first
-                    oz[vv, uu] = new_z[u]
-                    ox[vv, uu] = new_x[u]
-                    oy[vv, uu] = new_y[u]
-    for v in range(h):
-        for u in range(w):
-            if oz[v, u] == np.inf:
-                ox[v, u] = oy[v, u] = oz[v, u] = np.nan
+            if k >= 0 and oz[k] > new_z[u]:  # nearest point first
+                oz[k] = new_z[u]
+                ox[k] = new_x[u]
+                oy[k] = new_y[u]
+    for k in range(h * w):
+        if oz[k] == np.inf:
+            ox[k] = oy[k] = oz[k] = np.nan
 
 
 @numba.njit(cache=True, nogil=True)
@@ -96,10 +94,12 @@ def _fill_pinholes(planes, gap):  # pragma: no cover - compiled
     """In place; each pixel is judged from its neighbours as carried, before any fill: the
     rows above and at the pixel are read from copies taken before their fills."""
     h, w = planes.shape[1:]
-    above = planes[:, 0].copy()
+    above = np.empty((3, w), dtype=planes.dtype)
+    here = np.empty((3, w), dtype=planes.dtype)
+    for c in range(3):
+        above[c] = planes[c, 0]
+        here[c] = planes[c, 1]
     for v in range(1, h - 1):
-        here = planes[:, v].copy()
-        below = planes[:, v + 1]
         for u in range(1, w - 1):
             if not np.isnan(here[2, u]):
                 continue
@@ -108,10 +108,13 @@ def _fill_pinholes(planes, gap):  # pragma: no cover - compiled
             za, zb = here[2, u - 1], here[2, u + 1]
             if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap:
                 best = min(za, zb)
-                src = here[:, u - 1] if za <= zb else here[:, u + 1]
-                planes[0, v, u], planes[1, v, u], planes[2, v, u] = src[0], src[1], src[2]
-            za, zb = above[2, u], below[2, u]
+                src = u - 1 if za <= zb else u + 1
+                for c in range(3):
+                    planes[c, v, u] = here[c, src]
+            za, zb = above[2, u], planes[2, v + 1, u]
             if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap and min(za, zb) < best:
-                src = above[:, u] if za <= zb else below[:, u]
-                planes[0, v, u], planes[1, v, u], planes[2, v, u] = src[0], src[1], src[2]
-        above = here
+                for c in range(3):
+                    planes[c, v, u] = above[c, u] if za <= zb else planes[c, v + 1, u]
+        above, here = here, above
+        for c in range(3):
+            here[c] = planes[c, v + 1]

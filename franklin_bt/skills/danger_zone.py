@@ -66,11 +66,17 @@ class DangerZone:
             up = cam.mount_z - sp * zo - cp * yo
             if moved is not None:
                 forward, left = moved.transform(forward, left)
-            along, across = _on_arc(forward, left, curvature, self.radius)
             half_width = self.radius + self.s.side_margin
+            # An arc is no shorter than its chord, so a point in the corridor lies within
+            # its length plus its half width of the robot: only those are put on the arc.
+            # (The centimetre covers rounding at that bound.)
+            bound = self.radius + reach + half_width + 0.01
+            height_ok = (up > self.s.floor_clearance) & (up < self.s.top)
+            candidates = height_ok & (forward * forward + left * left < bound * bound)
+            forward, left = forward[candidates], left[candidates]
+            along, across = _on_arc(forward, left, curvature, self.radius)
             # Nearest possible candidates first: a cheap box before the disc's front edge.
-            near = (along > 0.0) & (along < self.radius + reach) & \
-                (np.abs(across) < half_width) & (up > self.s.floor_clearance) & (up < self.s.top)
+            near = (along > 0.0) & (along < self.radius + reach) & (np.abs(across) < half_width)
         if np.count_nonzero(near) < self.s.min_points:
             return None
         fx, lx = forward[near].astype(float), left[near].astype(float)

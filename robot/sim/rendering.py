@@ -70,8 +70,9 @@ class Frame:
         Stored channel-planar (each of x, y, z contiguous) and viewed as (h, w, 3): three
         contiguous writes instead of interleaved ones. Read-only, like every frame array.
         """
+        depth = self.depth  # a shot develops its cloud with its depth
         if self._cloud is None:
-            self._cloud = _cloud_of(self.depth, self.camera, self.shift)
+            self._cloud = _cloud_of(depth, self.camera, self.shift)
         return self._cloud
 
     def repeated(self, index: int, time: float) -> Frame:
@@ -459,12 +460,14 @@ def _paint_pixels(material, gain, textures, bgr):  # pragma: no cover - compiled
 @numba.njit(**_JIT)
 def _measured_depth(distance, noise, depth_max, depth):  # pragma: no cover - compiled
     """The sensor's depth: noise growing with the square of the distance, none beyond
-    its range."""
+    its range. Row views and a select, so the compiler vectorises the row."""
     h, w = distance.shape
     for v in range(h):
+        distance_row, noise_row, depth_row = distance[v], noise[v], depth[v]
         for u in range(w):
-            d = distance[v, u]
-            depth[v, u] = d + d * d * noise[v, u] if d <= depth_max else np.nan
+            d = distance_row[u]
+            noisy = d + d * d * noise_row[u]
+            depth_row[u] = noisy if d <= depth_max else np.float32(np.nan)
 
 
 @numba.njit(**_JIT)
@@ -571,11 +574,14 @@ def _cloud_planes(depth, xn, yn, du, dv, planes):  # pragma: no cover - compiled
     at (u + du, v + dv), offset by the registration shift."""
     h, w = depth.shape
     u0, u1 = max(0, -du), min(w, w - du)
+    columns = xn[u0:u1]
     for v in range(max(0, -dv), min(h, h - dv)):
-        x_row, y_row, z_row = planes[0, v + dv], planes[1, v + dv], planes[2, v + dv]
-        d_row, y_factor = depth[v], yn[v]
-        for u in range(u0, u1):
-            z = d_row[u]
-            x_row[u + du] = z * xn[u]
-            y_row[u + du] = z * y_factor
-            z_row[u + du] = z
+        x_row = planes[0, v + dv, u0 + du:u1 + du]
+        y_row = planes[1, v + dv, u0 + du:u1 + du]
+        z_row = planes[2, v + dv, u0 + du:u1 + du]
+        d_row, y_factor = depth[v, u0:u1], yn[v]
+        for i in range(u1 - u0):
+            z = d_row[i]
+            x_row[i] = z * columns[i]
+            y_row[i] = z * y_factor
+            z_row[i] = z
