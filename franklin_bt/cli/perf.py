@@ -231,7 +231,8 @@ def bench_mission(args: argparse.Namespace, config: Config) -> int:
                          f"{args.count}")
     one_core()
     figures = measure(config, args.tree, args.count, args.seed, args.record)
-    figures.start_to_first_tick_s = start_to_first_tick(args.tree)
+    figures.start_to_first_tick_s = start_to_first_tick(
+        args.tree, int(config.bench.start_launches))
     out = figures.to_json()
     if args.json:
         print(json.dumps(out))
@@ -249,16 +250,27 @@ def bench_mission(args: argparse.Namespace, config: Config) -> int:
     return 0
 
 
-def start_to_first_tick(tree: str) -> float:
-    """Seconds from launching a fresh interpreter to the first tick of `tree`
-    (`franklin_bt/cli/first_tick.py`, started by module name)."""
+def start_to_first_tick(tree: str, launches: int) -> float:
+    """Median seconds from launching a fresh interpreter to the first tick of `tree`
+    (`franklin_bt/cli/first_tick.py`, started by module name), over `launches` launches
+    after one that fills the bytecode cache. The launches write and read that cache as a
+    user's Python does, whatever PYTHONDONTWRITEBYTECODE says here."""
+    import os
+    import statistics
     import subprocess
     import sys
 
-    launched = time.time()
-    done = subprocess.run([sys.executable, "-m", "franklin_bt.cli.first_tick", tree],
-                          capture_output=True, text=True, timeout=120, check=True)
-    return float(done.stdout.strip().splitlines()[-1]) - launched
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+    def launch() -> float:
+        launched = time.time()
+        done = subprocess.run([sys.executable, "-m", "franklin_bt.cli.first_tick", tree],
+                              capture_output=True, text=True, timeout=120, check=True,
+                              env=env)
+        return float(done.stdout.strip().splitlines()[-1]) - launched
+
+    launch()
+    return statistics.median(launch() for _ in range(launches))
 
 
 def bench_recording(args: argparse.Namespace, config: Config) -> int:

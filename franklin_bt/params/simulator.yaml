@@ -146,5 +146,8 @@ bench:
   fault_obstacle_trigger: {value: 0.9, unit: m,
       why: "fault suite: it appears when the robot comes this close, inside the 1.2 m the camera
       sees it from"}
+  start_launches: {min: 1, max: 50, value: 5, unit: count,
+      why: "perf mission times this many fresh interpreters to the first tick and keeps the
+      median: one launch swings by a tenth of a second with the disk cache and the other core"}
   trajectory_step: {value: 0.2, unit: s,
       why: "failed runs keep their trajectory at this spacing for the failure plot"}
