@@ -120,7 +120,8 @@ def test_the_equations_are_filterpys_extended_kalman_filter(config):
         alpha = min(1.0, ref.dt / e.velocity_lag)
         F = np.eye(5)
         F[0, 2], F[1, 2] = -v * ref.dt * math.sin(yaw), v * ref.dt * math.cos(yaw)
-        F[0, 3], F[1, 3] = ref.dt * math.cos(yaw) * (1 - alpha), ref.dt * math.sin(yaw) * (1 - alpha)
+        F[0, 3] = ref.dt * math.cos(yaw) * (1 - alpha)
+        F[1, 3] = ref.dt * math.sin(yaw) * (1 - alpha)
         F[2, 4] = ref.dt * (1 - alpha)
         F[3, 3] = F[4, 4] = 1 - alpha
         ref.F = F

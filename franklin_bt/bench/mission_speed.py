@@ -16,7 +16,7 @@ never a speed. A component is the cumulative time of the functions that do its w
 | emergency stop | `EmergencyStop.update` |
 | cloud carry | `cloud_alignment.carried_to` (the cloud moved to the colour frame's capture) |
 | garage estimate | `GarageEstimator.add_view` (gate, walls, alignment) |
-| odometry filter | `OdometryFilter.update` (filterpy's EKF) |
+| odometry filter | `OdometryFilter.update` (the EKF) |
 | unseen-motion check | `UnseenMotion.check` |
 | the tree itself | the rest of `BehaviourTree.tick` (py_trees, blackboard, leaves' own work) |
 | recording | `RecordingWriter.event`, `frame`, `close` (with `--record`) |
