@@ -14,6 +14,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.robot.interface import Stamp
 from franklin_bt.skills.cloud_alignment import carried_to
 from franklin_bt.skills.estimation import OdometryFilter
+from franklin_bt.skills.frozen_camera import FRESH, FROZEN, FrozenCamera
 from franklin_bt.skills.garage_estimation import GarageEstimator
 from franklin_bt.skills.mapping import WorldMap
 from franklin_bt.skills.perception import Detections, Perception
@@ -63,7 +64,7 @@ class Perceive(FranklinBehaviour):
     a frame has arrived."""
 
     READS = ("pose", "pose_history", "hazards", "looks")
-    WRITES = ("detections", "detections_time", "map", "garage", "garage_heading")
+    WRITES = ("detections", "detections_time", "map", "garage", "garage_heading", "frames")
 
     def setup(self, **kwargs) -> None:
         super().setup(**kwargs)
@@ -80,9 +81,10 @@ class Perceive(FranklinBehaviour):
         self.cloud_timeout = float(self.config.safety.camera_timeout)
         self.unseen = UnseenMotion(self.config, camera, self.perception.band_bits)
         self._unseen_between: list[tuple[float, float]] = []  # captures a push came between
+        self.frozen_camera = FrozenCamera(self.config)
+        self.bb.frames = self.frozen_camera.counts
         self._last_image = None
         self._last_stamp: Stamp | None = None
-        self._last_sample = None
 
     def update(self) -> Status:
         self.map.take_reports(read_or(self.bb, "hazards", ()), read_or(self.bb, "looks", ()))
@@ -93,15 +95,15 @@ class Perceive(FranklinBehaviour):
             return Status.RUNNING
         if not self._is_new(image, stamp):  # the message of last tick again: nothing new
             return Status.SUCCESS
-        k = int(self.config.safety.freeze_stride)
-        sample = np.asarray(image)[::k, ::k]
-        if self._last_sample is not None and np.array_equal(sample, self._last_sample):
-            # A new message with the very same pixels: a frozen camera (sensor noise makes
-            # two real frames differ). It is not a fresh view: detections_time stays old.
-            self.feedback_message = "camera frozen"
-            return Status.SUCCESS
-        self._last_sample = sample.copy()
         captured = self.now() if stamp is None else stamp.time
+        verdict = self.frozen_camera.judge(image, captured)
+        self.bb.frames = self.frozen_camera.counts
+        if verdict != FRESH:
+            # The picture of the frame before again: not a fresh view, detections_time stays
+            # old; for longer than freeze_window, a frozen camera (frozen_camera).
+            self.feedback_message = "camera frozen" if verdict == FROZEN else ""
+            return Status.SUCCESS
+        self.feedback_message = ""
         history = read_or(self.bb, "pose_history")
         if history is not None and not len(history):
             history = None

@@ -13,7 +13,8 @@ from franklin_bt.cli import main
 
 GARAGE_BGR = (0x27, 0xc2, 0xe9)  # run_figures' garage yellow, #e9c227
 RESULT_KEYS = {"outcome", "reason", "parked", "contacts", "faults", "sim_time_s", "wall_time_s",
-               "distance_m", "ticks", "final_pose", "garage_offset", "world", "tree", "seed"}
+               "distance_m", "ticks", "frames", "final_pose", "garage_offset", "world", "tree",
+               "seed"}
 
 
 def franklin(*args):

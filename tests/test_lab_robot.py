@@ -270,7 +270,7 @@ def test_a_whole_mission_through_the_adapter_parks_and_processes_each_frame_once
     assert lab.watchdog.trips == 0
 
 
-def test_a_frame_seen_again_is_not_new_and_new_messages_with_old_pixels_are_frozen(
+def test_a_frame_seen_again_is_not_new_and_old_pixels_for_long_are_frozen(
         lab, ros, config):
     import py_trees
 
@@ -279,6 +279,8 @@ def test_a_frame_seen_again_is_not_new_and_new_messages_with_old_pixels_are_froz
     tree, root, _ = sensing_tree(config, lab)
     perceive = root.children[1]
     storage = py_trees.blackboard.Blackboard.storage
+    # a picture with structure: the scripted camera's default, all black, proves nothing
+    fake(ros).image = np.random.default_rng(0).integers(0, 256, (480, 640, 3), np.uint8)
     ros.sleep(0.3)
     tree.tick()
     first = storage["/detections_time"]
@@ -287,6 +289,11 @@ def test_a_frame_seen_again_is_not_new_and_new_messages_with_old_pixels_are_froz
     tree.tick()  # no new message since: the same frame, neither processed nor frozen
     assert perceive.feedback_message != "camera frozen"
     ros.sleep(1.0 / config.camera.frame_rate)
-    tree.tick()  # a new message with the same picture: the scripted camera is frozen
+    tree.tick()  # a new message with the same picture: not used, not yet judged frozen
+    assert perceive.feedback_message != "camera frozen"
+    assert storage["/detections_time"] == first
+    ros.sleep(config.safety.freeze_window)
+    tree.tick()  # the same picture for longer than the window: the camera is frozen
     assert perceive.feedback_message == "camera frozen"
     assert storage["/detections_time"] == first
+    assert storage["/frames"].to_json() == {"fresh": 1, "repeated": 1, "frozen": 1}

@@ -25,6 +25,8 @@ def test_tree_parks_on_a_generated_world(config, variant, index):
     assert d["parked"] and not any(c["object"] in ("obstacle", "side_wall", "pillar")
                                    for c in d["contacts"])
     assert result.sim.sounds and result.sim.sounds[-1][1] == 6  # beeped at the end
+    frames = d["frames"]  # no fault: every new picture is fresh, none taken for frozen
+    assert frames["frozen"] == frames["repeated"] == 0 and frames["fresh"] > 100
     assert result.sim.commands[-1][1:] == (0.0, 0.0)
     lateral, _, yaw = d["garage_offset"]
     assert abs(lateral) < 0.05 and abs(yaw) < 8
@@ -40,11 +42,11 @@ def test_same_world_and_seed_same_mission(config):
 
 @pytest.mark.parametrize(("kind", "seed", "index"), [
     ("odometry_slip", 11, 2), ("push", 11, 2), ("push", 12, 3), ("odometry_slip", 11, 17),
-    ("push", 11, 4), ("bumper_glitch", 11, 23)])
+    ("push", 11, 4), ("bumper_glitch", 11, 23), ("camera_freeze", 11, 5)])
 def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, seed, index):
-    """Fault-suite worlds where the wheels slip, the robot is pushed or its bumper
-    glitches while it drives: the map, the garage estimate and the inner walls must put
-    it right, and nothing may be touched on the way."""
+    """Fault-suite worlds where the wheels slip, the robot is pushed, its bumper glitches
+    or its camera freezes while it drives: the map, the garage estimate and the inner walls
+    must put it right, and nothing may be touched on the way."""
     import numpy as np
 
     from franklin_bt.bench.fault_suite import with_fault
@@ -57,5 +59,7 @@ def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, seed
     assert d["outcome"] == "parked", (d["reason"], d["garage_offset"])
     assert not d["contacts"]
     assert [f["fault"].split()[0] for f in d["faults"]] == [kind]
+    # a frozen camera is told from a live one: its frames are judged frozen, no others are
+    assert (d["frames"]["frozen"] > 0) == (kind == "camera_freeze")
     lateral, depth, yaw = d["garage_offset"]
     assert abs(lateral) < 0.03 and abs(depth) < 0.03 and abs(yaw) < 5

@@ -44,6 +44,8 @@ KEYS: dict[str, Key] = {
                    "Perceive puts them in the map"),
     "looks": Key("tuple[Pose2D, ...]", "the active leaf (GoToGoal, DriveAroundGarage)",
                  "poses at rest after a turn to look: Perceive marks them in the viewed area"),
+    "frames": Key("FrameCounts", "Perceive", "new colour frames so far: fresh, repeated, and "
+                  "judged frozen (frozen_camera), for result.json"),
     "garage": Key("GarageEstimate | None", "Perceive", "fused garage pose, odometry frame"),
     "garage_heading": Key("float | None", "Perceive",
                           "heading (rad, odometry frame) to the garage's yellow, last seen"),

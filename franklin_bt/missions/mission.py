@@ -16,6 +16,7 @@ from franklin_bt.robot.interface import Turtlebot
 from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
+from franklin_bt.skills.frozen_camera import FrameCounts
 from franklin_bt.viz.run_figures import Title, map_figure, trajectory_figure
 
 
@@ -143,6 +144,7 @@ def run_on_lab_robot(tree_path: str | Path, config: Config, *,
                              "time_s": round(outcome.sim_time_s, 3),
                              "wall_time_s": round(outcome.wall_time_s, 3),
                              "watchdog_stops": lab.watchdog.trips,
+                             "frames": frame_counts(outcome),
                              "tree": str(tree_path), "robot": "turtlebot"}
             if out_dir:
                 import json
@@ -184,6 +186,13 @@ def map_picture(result: MissionResult, config: Config, path: Path) -> bool:
     return True
 
 
+def frame_counts(outcome: RunOutcome) -> dict[str, int]:
+    """The colour frames the tree judged fresh, repeated and frozen (none for a tree
+    without Perceive)."""
+    counts = outcome.board.get("frames")
+    return counts.to_json() if counts is not None else FrameCounts().to_json()
+
+
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:
     parked = sim.is_parked()
     offset = sim.garage_offset()
@@ -200,6 +209,7 @@ def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: 
         "faults": [{"t": round(t, 3), "fault": what} for t, what in sim.faults.log],
         "sim_time_s": round(outcome.sim_time_s, 3), "wall_time_s": round(outcome.wall_time_s, 3),
         "distance_m": round(sim.distance, 3), "ticks": outcome.ticks,
+        "frames": frame_counts(outcome),
         "final_pose": [round(p.x, 4), round(p.y, 4), round(math.degrees(p.yaw), 2)],
         "garage_offset": [round(offset.lateral, 4), round(offset.depth, 4),
                           round(math.degrees(offset.yaw), 2)],

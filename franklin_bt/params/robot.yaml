@@ -515,8 +515,15 @@ safety:
       why: "points this close to the believed garage are its walls (the estimate is good to about 1
       cm): parking drives toward them"}
   freeze_stride: {min: 1, max: 64, value: 8, unit: px,
-      why: "a repeated frame (a frozen camera) is found comparing every 8th row and column: 4800
-      pixels, never all equal in two real frames"}
+      why: "a repeated picture (a frozen camera) is found comparing every 8th row and column: 4800
+      pixels, never all equal in two real frames of a view with structure"}
+  freeze_window: {min: 0.0, max: 5.0, value: 0.3, unit: s,
+      why: "the same picture for this long (9 frames at 30 Hz) is a hung driver, not chance; the
+      repeats before are skipped, not used, so a stale view is never placed from a new pose"}
+  freeze_min_contrast: {min: 0.0, max: 64.0, value: 6.0, unit: 8-bit levels,
+      why: "a view whose sampled pixels spread less than this (standard deviation) is uniform, dark
+      or saturated: clipped or flat, two live pictures of it may be equal, so equality proves
+      nothing; a view with an edge or an object in it spreads far more"}
   camera_timeout: {min: 0.05, max: 10.0, value: 0.5, unit: s,
       why: "no new cloud for this long (15 frames at 30 Hz) and the robot is blind: it holds still"}
 
