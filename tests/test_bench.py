@@ -26,6 +26,8 @@ def test_bench_runs_worlds_in_parallel_and_writes_json_and_plots(tmp_path, capsy
     assert [r["world"] for r in data["runs"]] == ["worlds/visible_entrance.yaml",
                                                   "worlds/oblique_two_obstacles.yaml"]
     assert data["summary"]["parked"] == 2
+    assert data["summary"]["frozen_frame_runs"] == 0  # no run took its camera for frozen
+    assert all(r["frames"]["fresh"] > 0 for r in data["runs"])
     for name in ("success.png", "time_to_park.png", "final_poses.png"):
         assert (tmp_path / "b" / name).stat().st_size > 1000
     text = capsys.readouterr().out

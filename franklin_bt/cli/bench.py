@@ -271,6 +271,8 @@ def markdown_table(results: list[dict]) -> str:
         ("runs touching obstacle, side wall or pillar", lambda s: str(s["forbidden_contact_runs"])),
         ("median time to park (simulated)", lambda s: f"{s['median_sim_time_s']:.1f} s"
          if s["median_sim_time_s"] is not None else "-"),
+        ("runs with camera frames judged frozen",
+         lambda s: str(s["frozen_frame_runs"]) if "frozen_frame_runs" in s else "-"),
         ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
         ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
          else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),
