@@ -62,6 +62,19 @@ def test_detect_command_reports_json_with_floor_positions(tmp_path, config):
     assert data["garage"] and len(data["pillars"]) == 2 and data["garage_points"] > 0
     green = [o for o in data["obstacles"] if o["colour"] == "green"]
     assert abs(green[0]["x"] - 0.8) < 0.03 and abs(green[0]["y"] + 0.3) < 0.03
+    assert data["rejected"] == []
+    # A red seat above the horizon painted in: without a cloud it is listed as rejected,
+    # with the rule; the green cylinder and the pillars stay.
+    seat = sim.get_rgb_image().copy()
+    seat[40:70, 400:480] = (40, 40, 200)
+    cv2.imwrite(str(tmp_path / "seat.png"), seat)
+    out = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "detect",
+                          str(tmp_path / "seat.png"), "--json"], capture_output=True,
+                         text=True, check=True)
+    data = json.loads(out.stdout)
+    assert [o["colour"] for o in data["obstacles"]] == ["green"] and len(data["pillars"]) == 2
+    assert [(r["colour"], r["reason"]) for r in data["rejected"]] == [
+        ("red", "above the horizon: not standing on the floor")]
     bad = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "detect",
                           str(tmp_path / "f.png"), "--cloud", str(tmp_path / "f.png")],
                          capture_output=True, text=True)

@@ -39,6 +39,23 @@ def test_real_frame_gets_its_label(perception, name):
         assert len(result.pillars) == label["pillars"]
 
 
+# The cylinders standing in the labelled frames (colour-stats.md measures their paint), by
+# colour; everything else red, green or blue in them is the lab: chair seats and backs,
+# table edges, clothes.
+STANDING = {"garage_10.jpg": ["green", "red"], "garage_12.jpg": ["red"],
+            "empty_00.jpg": ["green"]}
+
+
+@pytest.mark.skipif(not LABELS, reason=NO_FRAMES)
+@pytest.mark.parametrize("name", sorted(LABELS))
+def test_real_frame_without_depth_reports_only_what_stands_on_the_floor(perception, name):
+    """Image alone: the chairs and tables of the lab are rejected (above the horizon), and
+    the cylinders on the floor are kept."""
+    result = perception.detect(cv2.imread(str(REAL / name)))
+    assert sorted(o.colour for o in result.obstacles) == STANDING.get(name, [])
+    assert all(r.rule for r in result.rejected)
+
+
 @pytest.mark.skipif(REAL is None, reason=NO_FRAMES)
 def test_all_real_frames_are_present():
     """Where the folder is named, every labelled frame must be there: a partial copy

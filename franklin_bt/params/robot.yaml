@@ -118,6 +118,18 @@ perception:
   border_margin: {value: 2, unit: px,
       why: "a pillar blob this close to the image's left or right edge is cut by it and is not
       placed"}
+  object_height: {min: 0.05, max: 2.0, value: 0.35, unit: m,
+      why: "the task's cylinders and the garage's pillars are this tall: without a cloud, a blob
+      standing on the floor must span the rows such an object spans at its range"}
+  standing_height_tolerance: {min: 0.0, max: 2.0, value: 0.35, unit: ratio,
+      why: "a blob may be this share taller than an object at its range (shading, the colour's
+      bleed at the edges); a person's legs, 0.85 m tall, are far more"}
+  standing_min_height_share: {min: 0.0, max: 1.0, value: 0.3, unit: ratio,
+      why: "a blob at least this share of an object's height at its range may be one partly
+      hidden by a neighbour; a tape lying on the floor spans a few rows, far less"}
+  standing_row_slack: {min: -50.0, max: 50.0, value: 2.0, unit: px,
+      why: "rows of rounding at the horizon: an object standing on the floor, however far, meets
+      it below the horizon by more than this"}
   pillar_half_depth: {value: 0.025, unit: m,
       why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
   obstacle_radius: {value: 0.0265, unit: m,

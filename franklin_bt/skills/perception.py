@@ -20,6 +20,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.geometry import Pose2D
+from franklin_bt.skills.standing_check import StandingCheck
 
 OBSTACLE_COLOURS = ("red", "green", "blue")
 
@@ -48,6 +49,15 @@ class Placed:
         return self.x is not None
 
 
+@dataclass(frozen=True)
+class Rejected:
+    """A blob of an obstacle's or a pillar's colour that is not one, and the rule it broke."""
+
+    blob: Blob
+    colour: str
+    rule: str
+
+
 @dataclass
 class Detections:
     garage_seen: bool = False
@@ -56,6 +66,7 @@ class Detections:
     pillars: list[Placed] = field(default_factory=list)
     obstacles: list[Placed] = field(default_factory=list)
     garage_points: np.ndarray = field(default_factory=lambda: np.empty((0, 2)))
+    rejected: list[Rejected] = field(default_factory=list)  # blobs that cannot stand there
 
     def placed_in(self, pose: Pose2D) -> tuple[list[tuple[float, float]], np.ndarray]:
         """Placed pillars and garage points in the frame `pose` is given in."""
@@ -74,6 +85,9 @@ class Detections:
         return {"garage": self.garage_seen,
                 "pillars": [obj(p, False) for p in self.pillars],
                 "obstacles": [obj(p, True) for p in self.obstacles],
+                "rejected": [{"colour": r.colour, "u": round(r.blob.u, 1),
+                              "v": round(r.blob.v, 1), "area": r.blob.area, "reason": r.rule}
+                             for r in self.rejected],
                 "garage_points": len(self.garage_points)}
 
 
@@ -86,6 +100,7 @@ class Perception:
         self.camera = camera or CameraModel.from_config(config)
         edge = 2 * int(p.registration_margin) + 1
         self._edge_kernel = np.ones((edge, edge), np.uint8)
+        self.standing = StandingCheck(config, self.camera)
         self._band_lut, self._colour_bits = _band_tables(
             {name: getattr(p, name) for name in ("yellow", "violet", *OBSTACLE_COLOURS)})
 
@@ -126,10 +141,10 @@ class Perception:
         result.yellow_area = float(sum(b.area for b, _ in yellow_blobs))
         if yellow_blobs:
             result.yellow_u = sum(b.u * b.area for b, _ in yellow_blobs) / result.yellow_area
-        result.pillars = self._pillars(bits, robot_cloud)
+        result.pillars = self._pillars(bits, robot_cloud, result.rejected)
         for colour in OBSTACLE_COLOURS:
             mask = self.mask(bits, colour)
-            blobs = self.blobs(mask)
+            blobs = self._standing(self.blobs(mask), robot_cloud, colour, result.rejected)
             core = self._core(mask) if blobs and robot_cloud is not None else mask
             for blob, contour in blobs:
                 result.obstacles.extend(self._place_each(blob, contour, core, robot_cloud,
@@ -140,7 +155,23 @@ class Perception:
 
     # -- helpers -------------------------------------------------------------------
 
-    def _pillars(self, bits: np.ndarray, cloud: np.ndarray | None) -> list[Placed]:
+    def _standing(self, blobs: list[tuple[Blob, np.ndarray]], cloud: np.ndarray | None,
+                  colour: str, rejected: list[Rejected]) -> list[tuple[Blob, np.ndarray]]:
+        """Without a cloud, the blobs that can stand on the floor (`standing_check`); the
+        others go to `rejected`. With a cloud, all: the cloud places them."""
+        if cloud is not None:
+            return blobs
+        kept = []
+        for blob, contour in blobs:
+            rule = self.standing.rule_broken(blob.box)
+            if rule is None:
+                kept.append((blob, contour))
+            else:
+                rejected.append(Rejected(blob, colour, rule))
+        return kept
+
+    def _pillars(self, bits: np.ndarray, cloud: np.ndarray | None,
+                 rejected: list[Rejected]) -> list[Placed]:
         """The two largest violet blobs that are two pillars: seams between a pillar's
         differently lit faces are closed first, and a blob placed within `pillar_merge` of
         an accepted one is the same pillar again."""
@@ -148,7 +179,7 @@ class Perception:
         violet = cv2.morphologyEx(self.mask(bits, "violet"), cv2.MORPH_CLOSE,
                                   np.ones((size, size), np.uint8))
         accepted: list[Placed] = []
-        blobs = self.blobs(violet)
+        blobs = self._standing(self.blobs(violet), cloud, "violet", rejected)
         core = self._core(violet) if blobs and cloud is not None else violet
         for blob, contour in blobs:
             # A pillar cut by the image's side is seen but not placed: its median is not its
