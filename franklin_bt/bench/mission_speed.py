@@ -7,7 +7,7 @@ never a speed. A component is the cumulative time of the functions that do its w
 
 | component | functions |
 |---|---|
-| render | `Renderer.render` (colour and depth of one capture, drawn when first read) |
+| render | `Renderer.render`, `_Shot.colour`, `_Shot.depth_and_cloud` (each when first read) |
 | physics and sensors | `SimulatedTurtlebot.advance` (motion, contacts, odometry, streams) |
 | perception | `Perception.detect` |
 | map | `WorldMap.add_view` (less the viewed area's part), `WorldMap.grid` |
@@ -39,7 +39,8 @@ from pathlib import Path
 from franklin_bt.core.config import Config
 
 COMPONENTS = {
-    "render": [("/rendering.py", "render")],
+    "render": [("/rendering.py", "render"), ("/rendering.py", "colour"),
+               ("/rendering.py", "depth_and_cloud")],
     "perception": [("/perception.py", "detect")],
     "map": [("/mapping.py", "add_view"), ("/mapping.py", "grid")],
     "planning": [("/planning.py", "plan")],
