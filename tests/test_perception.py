@@ -134,7 +134,7 @@ def test_bad_clouds_degrade_to_seen_but_not_placed(config, perception, cloud_kin
 def test_json_has_the_cli_fields(config, perception):
     _, image, cloud = frame_of(config, ARENA)
     data = perception.detect(image, cloud).to_json()
-    assert set(data) == {"garage", "pillars", "obstacles", "garage_points"}
+    assert set(data) == {"garage", "pillars", "obstacles", "rejected", "garage_points"}
     assert {"u", "v", "area", "x", "y"} <= set(data["pillars"][0])
     assert {"colour", "u", "v", "area", "x", "y"} <= set(data["obstacles"][0])
     assert set(perception.detect(image).to_json()["pillars"][0]) == {"u", "v", "area"}
