@@ -206,7 +206,10 @@ def test_a_lab_run_records_a_bag_on_ros_time(ros, config, tmp_path):
     assert start == pytest.approx(runs[0]["start_time"], abs=0.5) and start > 1e9  # ROS time
     assert counts["/franklin/ticks"] == outcome.ticks
     assert counts["/mobile_base/commands/velocity"] >= outcome.ticks
-    assert counts["/camera/color/image_raw/compressed"] > 5  # (this fake sends no cloud)
+    # every colour frame the tree read, each once (this fake sends no cloud); its black
+    # picture proves nothing about a frozen camera, so each is perceived in full, and in
+    # 2 s of ROS time running at wall speed, numba's first calls included, a few are read
+    assert counts["/camera/color/image_raw/compressed"] >= 1
 
 
 def test_ros_shutdown_ends_the_mission_stopped(ros, config, tmp_path):
