@@ -96,8 +96,7 @@ class Perceive(FranklinBehaviour):
         if not self._is_new(image, stamp):  # the message of last tick again: nothing new
             return Status.SUCCESS
         captured = self.now() if stamp is None else stamp.time
-        verdict = self.frozen_camera.judge(image, captured)
-        self.bb.frames = self.frozen_camera.counts
+        verdict = self.frozen_camera.judge(image, captured)  # counts it in bb.frames
         if verdict != FRESH:
             # The picture of the frame before again: not a fresh view, detections_time stays
             # old; for longer than freeze_window, a frozen camera (frozen_camera).

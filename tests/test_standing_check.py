@@ -12,7 +12,7 @@ import pytest
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.skills.perception import Perception
 from franklin_bt.skills.standing_check import (
-    ABOVE_THE_FLOOR,
+    ABOVE_THE_HORIZON,
     TOO_FLAT,
     TOO_TALL,
     StandingCheck,
@@ -51,7 +51,7 @@ def only_rejection(config, camera, image):
 def test_a_seat_above_the_horizon_is_not_an_obstacle(config, camera):
     horizon = camera.cy - camera.fy * math.tan(camera.pitch)
     seat = (300, int(horizon) - 40, 380, int(horizon) - 10, RED_BGR)
-    assert only_rejection(config, camera, painted([seat])) == ([], [("red", ABOVE_THE_FLOOR)])
+    assert only_rejection(config, camera, painted([seat])) == ([], [("red", ABOVE_THE_HORIZON)])
 
 
 def test_legs_taller_than_a_cylinder_at_their_range_are_not_an_obstacle(config, camera):

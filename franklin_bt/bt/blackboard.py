@@ -45,7 +45,7 @@ KEYS: dict[str, Key] = {
     "looks": Key("tuple[Pose2D, ...]", "the active leaf (GoToGoal, DriveAroundGarage)",
                  "poses at rest after a turn to look: Perceive marks them in the viewed area"),
     "frames": Key("FrameCounts", "Perceive", "new colour frames so far: fresh, repeated, and "
-                  "judged frozen (frozen_camera), for result.json"),
+                  "judged frozen (frozen_camera), for result.json; changed in place"),
     "garage": Key("GarageEstimate | None", "Perceive", "fused garage pose, odometry frame"),
     "garage_heading": Key("float | None", "Perceive",
                           "heading (rad, odometry frame) to the garage's yellow, last seen"),

@@ -28,14 +28,10 @@ import numpy as np
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 
-ABOVE_THE_FLOOR = "above the horizon: not standing on the floor"
+ABOVE_THE_HORIZON = "above the horizon: not standing on the floor"
 TOO_TALL = "taller than an object at its range"
 TOO_FLAT = "flatter than an object at its range"
 
-
-def cam_horizon(camera: CameraModel) -> float:
-    """The image row of the horizon (a level ray), for a camera pitched down."""
-    return camera.cy - camera.fy * math.tan(camera.pitch)
 
 
 class StandingCheck:
@@ -46,8 +42,10 @@ class StandingCheck:
         self.tolerance = float(p.standing_height_tolerance)
         self.flat = float(p.standing_min_height_share)
         self.margin = int(p.border_margin)
-        # the horizon: the row where a point at the camera's height far away is seen
-        self.horizon_row = cam_horizon(camera) + float(p.standing_row_slack)
+        # the horizon: the row of a level ray, where a point at the camera's height far
+        # away is seen
+        self.horizon_row = camera.cy - camera.fy * math.tan(camera.pitch) + \
+            float(p.standing_row_slack)
 
     def _row_of(self, forward: float, height: float) -> float:
         """The image row of a point `forward` ahead of the camera, `height` above the floor."""
@@ -72,10 +70,10 @@ class StandingCheck:
         if bottom_row >= self.camera.height - 1 - self.margin:
             return None  # where it meets the floor is out of view
         if bottom_row < self.horizon_row:
-            return ABOVE_THE_FLOOR
+            return ABOVE_THE_HORIZON
         distance = self._floor_range(bottom_row)
         if distance is None:
-            return ABOVE_THE_FLOOR
+            return ABOVE_THE_HORIZON
         expected_top = self._row_of(distance, self.height)
         expected = bottom_row - expected_top
         seen = bottom_row - top

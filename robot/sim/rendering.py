@@ -208,7 +208,6 @@ class Renderer:
         self.seed = seed
         cam = self.camera
         xn, yn = cam.normalised_columns(), cam.normalised_rows()
-        self.xn, self.yn = xn, yn
         s, c = math.sin(cam.pitch), math.cos(cam.pitch)
         # Ray components in the camera's level frame: forward(v), left(u), up(v).
         self.ray_fwd = (c - s * yn).astype(_FLOAT)
