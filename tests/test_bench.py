@@ -60,7 +60,7 @@ def test_failures_are_plotted_with_their_trajectory(tmp_path, capsys):
 
 def test_readme_table_is_written_between_its_markers(tmp_path):
     result = {"summary": {"title": "variant 1", "count": 10, "success_rate": 0.9,
-                          "forbidden_contact_runs": 0, "median_sim_time_s": 21.5,
+                          "forbidden_contact_runs": 0, "contacts": 0, "median_sim_time_s": 21.5,
                           "well_placed_rate": 0.8, "p90_abs_lateral_m": 0.02,
                           "p90_abs_yaw_deg": 3.0, "wall_time_s": 60}}
     path = tmp_path / "r.json"
@@ -98,6 +98,29 @@ def test_bench_refuses_bad_input_before_running(tmp_path, capsys):
     bad.write_text("version: 1\nrobot: {pose: [0, 0, 0]}\n")
     assert main(["bench", "park_visible", "--worlds", str(bad)]) == 2
     assert "garage: required key is missing" in capsys.readouterr().err
+
+
+def test_clutter_is_only_drawn_round_generated_arenas(capsys):
+    assert main(["bench", "park_visible", "--worlds", "worlds/visible_entrance.yaml",
+                 "--clutter", "3"]) == 2
+    assert "--clutter: only with --variant" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_a_cluttered_arena_parks_without_touching_anything_and_maps_no_phantom(tmp_path):
+    """A variant-3 arena with five distractors round it (chairs, legs, tables, tape, boxes,
+    task colours among them): parked, nothing touched, no obstacle in the map away from the
+    world's cylinders."""
+    out = tmp_path / "c.json"
+    assert main(["bench", "park_with_obstacles", "--variant", "3", "--count", "1",
+                 "--seed", "21", "--clutter", "5", "--jobs", "1", "--out", str(out),
+                 "--no-progress"]) == 0
+    data = json.loads(out.read_text())
+    run = data["runs"][0]
+    assert run["case"].endswith("+ clutter")
+    assert run["outcome"] == "parked" and run["contacts"] == []
+    assert run["map"]["phantoms"] == 0 and run["map"]["obstacles"] > 0
+    assert data["summary"]["phantom_obstacle_runs"] == 0
 
 
 def _fake_run(case):

@@ -13,8 +13,8 @@ from franklin_bt.cli import main
 
 GARAGE_BGR = (0x27, 0xc2, 0xe9)  # run_figures' garage yellow, #e9c227
 RESULT_KEYS = {"outcome", "reason", "parked", "contacts", "faults", "sim_time_s", "wall_time_s",
-               "distance_m", "ticks", "frames", "final_pose", "garage_offset", "world", "tree",
-               "seed"}
+               "distance_m", "ticks", "frames", "map", "final_pose", "garage_offset", "world",
+               "tree", "seed"}
 
 
 def franklin(*args):
@@ -32,6 +32,7 @@ def test_run_writes_result_and_trajectory(tmp_path, capsys):
     assert set(data) == RESULT_KEYS
     assert data["outcome"] == "parked" and data["parked"] and data["seed"] == 4
     assert len(data["final_pose"]) == 3 and len(data["garage_offset"]) == 3
+    assert data["map"] == {"obstacles": 0, "phantoms": 0}  # the world has no cylinder
     picture = cv2.imread(str(tmp_path / "trajectory.png"))
     assert picture is not None and picture.shape[0] > 400 and picture.shape[1] > 600
     robot_map = cv2.imread(str(tmp_path / "map.png"))

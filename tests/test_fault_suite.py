@@ -63,7 +63,7 @@ def test_bench_refuses_an_unknown_fault_kind():
 
 
 def test_a_fault_suite_gives_one_table_column_per_kind():
-    part = {"count": 30, "success_rate": 0.9, "forbidden_contact_runs": 0,
+    part = {"count": 30, "success_rate": 0.9, "forbidden_contact_runs": 0, "contacts": 0,
             "median_sim_time_s": 40.0, "well_placed_rate": 1.0, "p90_abs_lateral_m": 0.02,
             "p90_abs_yaw_deg": 2.0, "wall_time_s": 0.0}
     suite = {"summary": {**part, "title": "fault suite",
@@ -73,7 +73,7 @@ def test_a_fault_suite_gives_one_table_column_per_kind():
 
 
 def test_a_fault_suite_table_says_in_how_many_runs_the_fault_fired():
-    base = {"count": 30, "success_rate": 1.0, "forbidden_contact_runs": 0,
+    base = {"count": 30, "success_rate": 1.0, "forbidden_contact_runs": 0, "contacts": 0,
             "median_sim_time_s": 40.0, "well_placed_rate": 1.0, "p90_abs_lateral_m": 0.02,
             "p90_abs_yaw_deg": 2.0, "wall_time_s": 0.0}
     fired = {"push": {**base, "faults_fired": 30}, "obstacle": {**base, "faults_fired": 23}}

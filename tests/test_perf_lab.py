@@ -39,8 +39,12 @@ def test_perf_latency_json_reports_the_map_error_with_and_without_compensation()
 
 
 @pytest.mark.slow
-def test_perf_mission_says_where_the_time_goes():
-    result = franklin("perf", "mission", "--json", "--count", "1")
+def test_perf_mission_says_where_the_time_goes(tmp_path):
+    quick = tmp_path / "one-launch.yaml"  # one timed start, not the median of five
+    quick.write_text("bench:\n  start_launches: 1\n")
+    # seed 7's first world parks in 29 s of simulated time
+    result = franklin("--config", str(quick), "perf", "mission", "--json", "--count", "1",
+                      "--seed", "7")
     assert result.returncode == 0, result.stderr
     figures = json.loads(result.stdout)
     assert figures["missions"] == 1 and figures["outcomes"] == {"parked": 1}

@@ -6,7 +6,9 @@ import math
 
 import pytest
 
+from franklin_bt.core.geometry import Pose2D
 from franklin_bt.robot.interface import BUMPER_CENTRE, BUMPER_LEFT, BUMPER_RIGHT, PRESSED, RELEASED
+from franklin_bt.robot.sim.world import parse_world_text
 from tests.conftest import NOISELESS
 
 
@@ -87,3 +89,19 @@ def test_turning_while_touching_is_allowed(make_sim):
     drive_until(sim, 0.0, 1.0, angular=1.0)
     assert abs(sim.pose.yaw - yaw) > 0.5
     assert math.hypot(sim.pose.x - 0.6, sim.pose.y) >= 0.0265 + 0.177 - 1e-9
+
+
+def test_a_map_obstacle_away_from_every_cylinder_is_a_phantom(config):
+    """The robot believes itself 0.2 m and 90 deg off where it is: the world's cylinders are
+    carried into its frame before the map's obstacles are matched to them."""
+    from franklin_bt.robot.sim.scoring import phantom_landmarks
+
+    world = parse_world_text("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3, 0, 0]}\n"
+                             "obstacles: [{position: [1.0, 0.5], colour: red}]\n", "w.yaml",
+                             config)
+    true_pose, believed = Pose2D(0.0, 0.0, 0.0), Pose2D(0.2, 0.0, math.pi / 2)
+    cylinder = believed.transform(1.0, 0.5)  # where the robot's map has the real cylinder
+    near = (cylinder[0] + 0.05, cylinder[1])
+    chair = believed.transform(1.0, -1.5)  # a chair seat taken for one
+    assert phantom_landmarks(world, true_pose, believed, [near], 0.1) == 0
+    assert phantom_landmarks(world, true_pose, believed, [near, chair, (1.0, 0.5)], 0.1) == 2

@@ -1,6 +1,7 @@
-"""Without a cloud, a blob counts only if it can stand on the floor: a seat above the
-horizon, legs taller than a cylinder and a tape flatter than one are rejected, with their
-rule; the simulator's cylinders, near and far, are all kept."""
+"""A blob counts only if it can stand on the floor. Without a cloud: a seat above the
+horizon, legs taller than a cylinder, a tape flatter and a box wider than one are rejected,
+with their rule; the simulator's cylinders, near and far, are all kept. With a cloud: the
+same things by where their points are."""
 
 from __future__ import annotations
 
@@ -10,11 +11,16 @@ import numpy as np
 import pytest
 
 from franklin_bt.core.camera_model import CameraModel
+from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.perception import Perception
 from franklin_bt.skills.standing_check import (
+    ABOVE_THE_FLOOR,
     ABOVE_THE_HORIZON,
+    TALLER,
     TOO_FLAT,
     TOO_TALL,
+    TOO_WIDE,
+    WIDER,
     StandingCheck,
 )
 from tests.conftest import FIRST_FRAMES, world_from
@@ -66,6 +72,19 @@ def test_a_tape_on_the_floor_is_not_an_obstacle(config, camera):
     assert only_rejection(config, camera, painted([tape])) == ([], [("red", TOO_FLAT)])
 
 
+def test_a_sliver_of_a_face_cut_by_the_images_side_is_kept(config, camera):
+    """Close to a pillar's slanted face, the image's side cuts it into a triangle a third of
+    an object's height: it is seen, as a part of what is there."""
+    bottom, top = rows_of(camera, config, 0.9)
+    rows = int((bottom - top) * 0.25)
+    sliver = np.full((480, 640, 3), 120, np.uint8)
+    for i in range(rows):  # narrowing towards the top, from 20 columns to 1
+        sliver[int(bottom) - rows + i, 0:1 + 19 * i // rows] = RED_BGR
+    flat = painted([(300, int(bottom) - rows, 320, int(bottom), RED_BGR)])  # same, in view
+    assert only_rejection(config, camera, sliver) == (["red"], [])
+    assert only_rejection(config, camera, flat) == ([], [("red", TOO_FLAT)])
+
+
 def test_a_blob_of_a_cylinders_size_at_its_range_is_kept(config, camera):
     bottom, top = rows_of(camera, config, 1.5)
     cylinder = (300, int(top), 320, int(bottom), RED_BGR)
@@ -86,3 +105,50 @@ def test_simulated_cylinders_near_and_far_are_kept_without_a_cloud(config, dista
     result = Perception(config).detect(sim.get_rgb_image())
     assert sorted(o.colour for o in result.obstacles) == ["blue", "green", "red"]
     assert result.rejected == []
+
+
+# -- the lab's clutter, simulated, with and without the cloud -----------------------------
+
+LAB = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [-3.0, 2.5, 0]}\nclutter:\n  - "
+
+
+@pytest.mark.parametrize(("item", "colour", "with_cloud", "picture_only"), [
+    ("{kind: chair, pose: [2.0, 0, 180], colour: red}", "red", ABOVE_THE_FLOOR,
+     ABOVE_THE_HORIZON),
+    ("{kind: table, pose: [3.6, 0, 90], edge: red}", "red", ABOVE_THE_FLOOR,
+     ABOVE_THE_HORIZON),
+    ("{kind: person, pose: [1.6, 0, 180], legs: blue}", "blue", TALLER, TOO_TALL),
+    ("{kind: tape, pose: [1.2, 0, 70], colour: red}", "red", TOO_WIDE, TOO_WIDE),  # across
+    ("{kind: tape, pose: [1.5, 0, 90], colour: tape_yellow}", "yellow", TOO_FLAT, TOO_FLAT),
+    ("{kind: box, pose: [2.0, 0, 90], colour: blue, size: [0.5, 0.3, 0.4]}", "blue", WIDER,
+     TOO_WIDE),
+    ("{kind: box, pose: [2.0, 0, 90], colour: green, size: [0.6, 0.03, 0.8]}", "green",
+     TALLER, TOO_WIDE),
+])
+def test_the_labs_things_in_task_colours_are_rejected_by_their_rule(config, item, colour,
+                                                                    with_cloud, picture_only):
+    """Chairs, tables, legs, tapes and boxes in the task's own colours: no obstacle, no
+    garage; each rejected blob names the rule, by its cloud where the points are its own
+    (a tape's are not: they lie on the floor beside it, so the picture judges it)."""
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+
+    sim = SimulatedTurtlebot(world_from(LAB + item + "\n"), config, seed=3)
+    frame = sim.renderer.render(Pose2D(0, 0, 0), 1, 0.0)
+    perception = Perception(config)
+    for result, rule in ((perception.detect(frame.bgr, frame.cloud()), with_cloud),
+                         (perception.detect(frame.bgr), picture_only)):
+        assert result.obstacles == [] and not result.garage_seen
+        assert {(r.colour, r.rule) for r in result.rejected} == {(colour, rule)}
+
+
+def test_a_cylinder_beside_a_chair_of_its_colour_is_kept_and_placed(config):
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+
+    sim = SimulatedTurtlebot(world_from(
+        LAB + "{kind: chair, pose: [2.2, -0.5, 150], colour: red}\n"
+        "obstacles: [{position: [1.6, 0.3], colour: red}]\n"), config, seed=3)
+    frame = sim.renderer.render(Pose2D(0, 0, 0), 1, 0.0)
+    result = Perception(config).detect(frame.bgr, frame.cloud())
+    assert [(o.colour, o.placed) for o in result.obstacles] == [("red", True)]
+    assert math.hypot(result.obstacles[0].x - 1.6, result.obstacles[0].y - 0.3) < 0.03
+    assert [r.rule for r in result.rejected] == [ABOVE_THE_FLOOR]

@@ -158,3 +158,62 @@ def test_too_close_a_room_wall_in_front_of_the_entrance_is_not_solvable(config):
                           f"centre: [{(room_x - 0.65) / 2}, 0]}}\n")
     assert not is_solvable(facing_wall(2.15 + 0.3), config)  # 0.3 m: the robot cannot stand
     assert is_solvable(facing_wall(2.15 + 0.45), config)  # 0.45 m: it can, and turn in
+
+
+# -- generated clutter --------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def cluttered(config):
+    plain = WorldGenerator(3, seed=23, config=config)
+    messy = WorldGenerator(3, seed=23, config=config, clutter=(3, 8))
+    return [(plain.generate(i), messy.generate(i)) for i in range(COUNT)]
+
+
+def test_clutter_goes_round_the_same_arena_and_keeps_it_solvable(cluttered, config, tmp_path):
+    from franklin_bt.robot.sim.clutter import bodies
+
+    for plain, messy in cluttered:
+        assert (messy.robot_pose, messy.garage_pose, messy.obstacles, messy.room) == \
+            (plain.robot_pose, plain.garage_pose, plain.obstacles, plain.room)
+        assert 3 <= len(messy.clutter) <= 8
+        assert is_solvable(messy, config)
+        write_world(messy, tmp_path / "w.yaml")
+        again = load_world(tmp_path / "w.yaml", config)
+        assert again.clutter == messy.clutter and again.light == messy.light
+        footprint = messy.garage.footprint(messy.garage_pose)
+        for solid, _ in bodies(messy.clutter, config):
+            assert not solid.overlaps(footprint)
+            assert all(solid.distance(o.x, o.y) >= o.radius for o in messy.obstacles)
+
+
+def test_tapes_lie_inside_and_the_rest_stands_outside_or_at_the_edge(cluttered, config):
+    edge = config.clutter_generator.edge_band
+    outside = inside = 0
+    for _, world in cluttered:
+        room = world.room
+        for item in world.clutter:
+            x, y = item.pose.x - room.centre_x, item.pose.y - room.centre_y
+            to_wall = min(room.size_x / 2 - abs(x), room.size_y / 2 - abs(y))
+            if item.kind == "tape":
+                assert all(room.contains_disc(*s.rectangle().corners()[k], 0.0)
+                           for s in item.solids() for k in range(4))
+            elif to_wall < 0:
+                outside += 1
+            else:
+                assert to_wall <= edge + 1e-6
+                inside += 1
+    assert outside > 0 and inside > 0
+
+
+def test_clutter_comes_in_the_tasks_colours_on_purpose(cluttered):
+    colours = {c for _, w in cluttered for item in w.clutter
+               for c in (item.settings.get("colour"), item.settings.get("legs"),
+                         item.settings.get("edge"))}
+    assert {"red", "green", "blue"} <= colours
+    assert {"yellow", "tape_yellow"} & colours
+
+
+def test_the_same_seed_gives_the_same_clutter(config):
+    first = WorldGenerator(3, 5, config, clutter=(4, 4)).generate(2)
+    again = WorldGenerator(3, 5, config, clutter=(4, 4)).generate(2)
+    assert first == again and len(first.clutter) == 4

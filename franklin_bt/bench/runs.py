@@ -23,7 +23,7 @@ import numpy as np
 
 from franklin_bt.core.config import Config, load_config
 
-OBSTACLE_LIKE = ("obstacle", "side_wall", "pillar")
+OBSTACLE_LIKE = ("obstacle", "side_wall", "pillar", "clutter")
 
 
 @dataclass(frozen=True)
@@ -34,10 +34,12 @@ class Case:
     seed: int | None = None
     index: int | None = None
     fault: str | None = None  # a fault of this kind is added to the world (fault suite)
+    clutter: tuple[int, int] | None = None  # distractors round a generated arena, per world
 
     @property
     def label(self) -> str:
-        name = self.world_file or f"variant {self.variant} seed {self.seed} #{self.index}"
+        name = self.world_file or f"variant {self.variant} seed {self.seed} #{self.index}" + (
+            " + clutter" if self.clutter else "")
         return f"{name} + {self.fault}" if self.fault else name
 
 
@@ -64,7 +66,8 @@ def run_case(case: Case) -> dict[str, Any]:
     if case.world_file:
         world = load_world(case.world_file, config)
     else:
-        world = WorldGenerator(case.variant, case.seed, config).generate(case.index)
+        world = WorldGenerator(case.variant, case.seed, config,
+                               clutter=case.clutter).generate(case.index)
     if case.fault:
         from franklin_bt.bench.fault_suite import with_fault
         from franklin_bt.robot.sim.faults import KINDS
@@ -244,6 +247,7 @@ def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str,
         "well_placed_rate": round(len(placed) / len(parked), 4) if parked else 0.0,
         "faults_fired": sum(1 for r in runs if r.get("faults")),
         "frozen_frame_runs": sum(1 for r in runs if r.get("frames", {}).get("frozen", 0)),
+        "phantom_obstacle_runs": sum(1 for r in runs if r.get("map", {}).get("phantoms", 0)),
         "failures_stopped_with_reason": all(r["reason"] for r in failures),
         "failure_reasons": _count(r["reason"] for r in failures),
         "wall_time_s": round(wall_time_s, 1),
@@ -266,10 +270,12 @@ def _count(items) -> dict[str, int]:
 def table(summary: dict[str, Any], title: str = "") -> str:
     rows = [("runs", summary["count"]),
             ("parked", f"{summary['parked']} ({100 * summary['success_rate']:.1f} %)"),
-            ("runs touching an obstacle, side wall or pillar", summary["forbidden_contact_runs"]),
+            ("runs touching an obstacle, side wall, pillar or clutter",
+             summary["forbidden_contact_runs"]),
             ("contacts (any)", summary["contacts"]),
             ("runs in which a fault fired", summary.get("faults_fired", 0)),
             ("runs with frames judged frozen", summary.get("frozen_frame_runs", 0)),
+            ("runs whose map has a phantom obstacle", summary.get("phantom_obstacle_runs", 0)),
             ("median simulated time to park", _fmt(summary["median_sim_time_s"], " s")),
             ("90th pct |lateral offset|", _fmt(summary["p90_abs_lateral_m"], " m")),
             ("90th pct |heading offset|", _fmt(summary["p90_abs_yaw_deg"], " deg")),

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from franklin_bt.cli.worlds import clutter_count
 from franklin_bt.core.errors import InputError
 
 if TYPE_CHECKING:
@@ -57,6 +58,9 @@ def _suite_options(b: argparse.ArgumentParser) -> None:
                    help="with --variant: how many worlds (required)")
     b.add_argument("--seed", type=int, default=1,
                    help="with --variant: generator seed (default 1)")
+    b.add_argument("--clutter", type=clutter_count, default=None, metavar="N|LO-HI",
+                   help="with --variant: N distractors round each arena, or LO to HI drawn "
+                   "per world, and the day's light (franklin worlds generate --clutter)")
     b.add_argument("--fault", default=None, help="with --variant: add one fault of this kind "
                    "to every world (docs/world-faults.md), or `all`: each kind in turn")
     where = b.add_mutually_exclusive_group()
@@ -171,14 +175,17 @@ def _suite(args: argparse.Namespace, config: Config):
             raise InputError("franklin bench", "--count", "--variant needs --count N, "
                              "1 or more")
         faults = _fault_kinds(args.fault)
-        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind)
+        cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind,
+                      clutter=args.clutter)
                  for kind in faults for i in range(args.count)]
         title = getattr(args, "title", None) or f"variant {args.variant}" + (
-            f" + {args.fault}" if args.fault else "")
+            f" + {args.fault}" if args.fault else "") + (
+            f" + clutter {args.clutter[0]}-{args.clutter[1]}" if args.clutter else "")
     else:
-        if args.fault is not None:
-            raise InputError("franklin bench", "--fault", "only with --variant: a world file "
-                             "says its own faults")
+        for flag, value in (("--fault", args.fault), ("--clutter", args.clutter)):
+            if value is not None:
+                raise InputError("franklin bench", flag, "only with --variant: a world file "
+                                 "says its own")
         files = _world_files(args.worlds)
         for f in files:
             load_world(f, config)  # every world checked before anything runs
@@ -268,11 +275,15 @@ def markdown_table(results: list[dict]) -> str:
     rows = [
         ("runs", lambda s: str(s["count"])),
         ("parked", lambda s: pct(s["success_rate"])),
-        ("runs touching obstacle, side wall or pillar", lambda s: str(s["forbidden_contact_runs"])),
+        ("runs touching obstacle, side wall, pillar or clutter",
+         lambda s: str(s["forbidden_contact_runs"])),
+        ("contacts of any kind", lambda s: str(s["contacts"])),
         ("median time to park (simulated)", lambda s: f"{s['median_sim_time_s']:.1f} s"
          if s["median_sim_time_s"] is not None else "-"),
         ("runs with camera frames judged frozen",
          lambda s: str(s["frozen_frame_runs"]) if "frozen_frame_runs" in s else "-"),
+        ("runs whose map has a phantom obstacle (bench.phantom_distance)",
+         lambda s: str(s["phantom_obstacle_runs"]) if "phantom_obstacle_runs" in s else "-"),
         ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
         ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
          else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),

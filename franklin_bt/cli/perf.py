@@ -32,6 +32,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         help="maps also planned by the plain-Python A* (slow)")
     skills.add_argument("--seed", type=int, default=77, help="seed of the generated worlds")
     skills.set_defaults(handler=bench_skills)
+    clutter = psub.add_parser("clutter", help="perception on simulated frames of the lab's "
+                              "clutter with no cylinder in view: what it takes for one")
+    clutter.add_argument("--frames", type=int, default=200, help="frames to judge")
+    clutter.add_argument("--seed", type=int, default=5, help="seed of the generated worlds")
+    clutter.set_defaults(handler=bench_clutter)
     lab = psub.add_parser("lab", help="missions through the lab adapter and a robolab that "
                           "behaves like the real one: tick time, cloud conversion, watchdog")
     lab.add_argument("--tree", default="park_with_obstacles",
@@ -161,6 +166,29 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
           f"{len(slow)} maps; speed-up {ratio:.0f}x  (target >= 20x)")
     return 0
 
+
+
+def bench_clutter(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.clutter_frames import clutter_figures
+
+    one_core()
+    f = clutter_figures(config, args.frames, args.seed)
+
+    def share(n: int) -> str:
+        return f"{n} of {f.frames} ({100.0 * (f.frames - n) / f.frames:.1f} % clean)"
+
+    print(f"cluttered frames:           {f.frames} (variant-2 arenas, no cylinders, seed "
+          f"{args.seed})")
+    print(f"obstacle reported, picture only: {share(f.with_obstacle_picture_only)}  "
+          "(target >= 95 % clean)")
+    print(f"obstacle reported, with cloud:   {share(f.with_obstacle_with_cloud)}")
+    print(f"obstacle placed, with cloud:     {share(f.with_placed_obstacle)}")
+    print(f"perception time median:     {statistics.median(f.times_ms):.2f} ms per frame "
+          "with its cloud  (target <= 10)")
+    for label, counts in (("rejected, picture only", f.rejected_picture_only),
+                          ("rejected, with cloud", f.rejected)):
+        print(f"{label}: " + ", ".join(f"{rule}: {n}" for rule, n in counts.most_common()))
+    return 0
 
 
 def bench_lab(args: argparse.Namespace, config: Config) -> int:

@@ -24,12 +24,27 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="generator seed: the same seed gives the same worlds (default 1)")
     gen.add_argument("--out", type=Path, required=True, metavar="DIR",
                      help="folder to write the world files into")
+    gen.add_argument("--clutter", type=clutter_count, default=None, metavar="N|LO-HI",
+                     help="add N distractors round each arena (chairs, tables, people, tape, "
+                     "boxes, robots), or LO to HI drawn per world, and the day's light")
     gen.set_defaults(handler=generate)
     show = wsub.add_parser("show", help="the arena from above beside the first camera view")
     show.add_argument("world", help="world file (.yaml), or the name of a packaged world")
     show.add_argument("-o", "--output", type=Path, default=None,
                       help="PNG to write (default: beside the world file, with .png)")
     show.set_defaults(handler=show_world)
+
+
+def clutter_count(text: str) -> tuple[int, int]:
+    """`N` or `LO-HI` as (LO, HI), for --clutter."""
+    try:
+        low, _, high = text.partition("-")
+        bounds = (int(low), int(high or low))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected N or LO-HI, got {text!r}") from None
+    if bounds[0] < 1 or bounds[1] < bounds[0]:
+        raise argparse.ArgumentTypeError(f"expected 1 or more (LO no more than HI), got {text!r}")
+    return bounds
 
 
 def _positive_int(text: str) -> int:
@@ -46,7 +61,7 @@ def generate(args: argparse.Namespace, config: Config) -> int:
 
     require_folder(args.out, "--out")
     args.out.mkdir(parents=True, exist_ok=True)
-    generator = WorldGenerator(args.variant, args.seed, config)
+    generator = WorldGenerator(args.variant, args.seed, config, clutter=args.clutter)
     rejected = 0
     for i in range(args.count):
         world, unsolvable = generator.draw_solvable(i)

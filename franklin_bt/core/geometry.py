@@ -93,6 +93,16 @@ class Rectangle:
         ly = min(max(ly, -self.half_y), self.half_y)
         return Pose2D(self.cx, self.cy, self.yaw).transform(lx, ly)
 
+    def overlaps(self, other: Rectangle) -> bool:
+        """Whether the two share area: no axis of either separates their corners."""
+        mine, theirs = self.corners(), other.corners()
+        for yaw in (self.yaw, other.yaw):
+            for axis in ((math.cos(yaw), math.sin(yaw)), (-math.sin(yaw), math.cos(yaw))):
+                a, b = mine @ axis, theirs @ axis
+                if a.max() <= b.min() or b.max() <= a.min():
+                    return False
+        return True
+
     def corners(self) -> np.ndarray:
         pose = Pose2D(self.cx, self.cy, self.yaw)
         hx, hy = self.half_x, self.half_y

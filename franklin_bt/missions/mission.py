@@ -14,6 +14,7 @@ from franklin_bt.bt.tree_file import load_tree
 from franklin_bt.core.config import Config, robot_only
 from franklin_bt.robot.interface import Turtlebot
 from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
+from franklin_bt.robot.sim.scoring import phantom_landmarks
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
 from franklin_bt.skills.frozen_camera import FrameCounts
@@ -193,6 +194,19 @@ def frame_counts(outcome: RunOutcome) -> dict[str, int]:
     return counts.to_json() if counts is not None else FrameCounts().to_json()
 
 
+def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
+    """The obstacles in the robot's final map, and how many of them are phantoms: farther
+    than `bench.phantom_distance` from every real cylinder (a chair, a tape or a person's
+    legs taken for one)."""
+    world_map, pose = outcome.board.get("map"), outcome.board.get("pose")
+    if world_map is None or pose is None:
+        return {"obstacles": 0, "phantoms": 0}
+    landmarks = [(lm.x, lm.y) for lm in world_map.obstacles]
+    return {"obstacles": len(landmarks),
+            "phantoms": phantom_landmarks(sim.world, sim.pose, pose, landmarks,
+                                          sim.config.bench.phantom_distance)}
+
+
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:
     parked = sim.is_parked()
     offset = sim.garage_offset()
@@ -210,6 +224,7 @@ def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: 
         "sim_time_s": round(outcome.sim_time_s, 3), "wall_time_s": round(outcome.wall_time_s, 3),
         "distance_m": round(sim.distance, 3), "ticks": outcome.ticks,
         "frames": frame_counts(outcome),
+        "map": map_check(sim, outcome),
         "final_pose": [round(p.x, 4), round(p.y, 4), round(math.degrees(p.yaw), 2)],
         "garage_offset": [round(offset.lateral, 4), round(offset.depth, 4),
                           round(math.degrees(offset.yaw), 2)],

@@ -130,6 +130,23 @@ perception:
   standing_row_slack: {min: -50.0, max: 50.0, value: 2.0, unit: px,
       why: "rows of rounding at the horizon: an object standing on the floor, however far, meets
       it below the horizon by more than this"}
+  standing_max_widths: {min: 1.0, max: 20.0, value: 3.0, unit: "cylinder widths",
+      why: "without a cloud, a blob at most this many cylinders wide at its range may be
+      cylinders of one colour side by side; a box or a table's edge is wider"}
+  standing_max_bottom: {min: 0.0, max: 1.0, value: 0.1, unit: m,
+      why: "with a cloud, an object's lowest points lie this close to the floor: a cylinder's
+      bottom is seen within 3 cm, a chair seat 0.4 m up"}
+  standing_min_top: {min: 0.0, max: 1.0, value: 0.05, unit: m,
+      why: "with a cloud, an object's highest points reach this high: a tape lies 2 mm up, a
+      cylinder's visible part rises 0.1 m or more"}
+  standing_max_footprint: {min: 0.05, max: 2.0, value: 0.25, unit: m,
+      why: "with a cloud, an obstacle's points span at most this across the line of sight: three
+      cylinders' width with all noise, less than a box or a board"}
+  standing_low_percentile: {min: 0.0, max: 50.0, value: 5.0, unit: "%",
+      why: "the lowest points are this percentile of heights: a few stray points of the floor or
+      of what stands behind do not count"}
+  standing_high_percentile: {min: 50.0, max: 100.0, value: 95.0, unit: "%",
+      why: "the highest points are this percentile of heights, for the same reason"}
   pillar_half_depth: {value: 0.025, unit: m,
       why: "a pillar's visible faces lie this far in front of its centre: added along the ray"}
   obstacle_radius: {value: 0.0265, unit: m,
@@ -636,6 +653,9 @@ input:
   obstacles: {min: 1, max: 100000, value: 500, unit: count,
       why: "a 10 x 10 m room holds 500 cylinders 0.45 m apart; the overlap check is quadratic in
       this"}
+  clutter: {min: 1, max: 100000, value: 200, unit: count,
+      why: "a lab's furniture and people are a few dozen items; each is drawn in every frame that
+      sees it"}
   faults: {min: 1, max: 100000, value: 200, unit: count,
       why: "a fault suite puts one in a world; 200 is a fault every 1.5 s of a 5-minute run"}
   world_extent: {min: 1.0, max: 100000.0, value: 100.0, unit: m,

@@ -10,6 +10,23 @@ simulator:
       contact"}
   contact_bisections: {value: 8, unit: count,
       why: "halvings of a blocked step: places the robot within 7 mm / 256 of the contact"}
+  white_balance_reference: {min: 2000.0, max: 15000.0, value: 6500.0, unit: K,
+      why: "the light the simulated camera's colours are balanced for: under it the paint has the
+      real frames' statistics"}
+  channel_wavelengths: {value: [465.0, 540.0, 610.0], unit: nm,
+      why: "where the camera's blue, green and red filters pass most: the light's spectrum is read
+      there to tint each channel"}
+  darkest_floor: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+      why: "a light gradient never darkens the floor below this share of its paint: a lab has lamps
+      everywhere"}
+  contact_min_height: {value: 0.02, unit: m,
+      why: "clutter lower than this (a tape, a cable) is driven over, not bumped: the Kobuki's
+      bumper sits higher"}
+  top_light: {min: 0.0, max: 1.0, value: 1.0, unit: ratio,
+      why: "brightness of an upward face (a tape, a box's top): the ceiling lamps light it fully"}
+  underside_light: {min: 0.0, max: 1.0, value: 0.45, unit: ratio,
+      why: "brightness of a downward face (a seat or table top seen from below): lit only by what
+      the floor throws back"}
   room_wall_height: {value: 0.6, unit: m,
       why: "grey arena walls are taller than the camera, so the robot cannot see over them up
       close"}
@@ -76,6 +93,45 @@ colours:
   background: {value: [20, 30, 140], unit: hsv, why: "the lab beyond the arena: dull, unsaturated"}
   background_std: {value: [20, 15, 30], unit: hsv,
       why: "the lab beyond the arena is clutter: a strong texture of no colour band"}
+  # The lab around the arena (world files' clutter: colours by these names): measured on the
+  # real frames where they show, else the plain colour of the thing.
+  metal: {value: [110, 25, 45], unit: hsv, why: "dark steel chair and table legs"}
+  metal_std: {value: [10, 8, 8], unit: hsv, why: "brushed steel: a faint texture"}
+  chair_red: {value: [3, 205, 150], unit: hsv,
+      why: "red plastic chair seats: inside the task's red band, as the real ones are"}
+  chair_red_std: {value: [2.0, 25, 30], unit: hsv, why: "the real red pixels, chairs included"}
+  wood_orange: {value: [12, 150, 170], unit: hsv, why: "orange lacquered wooden chairs"}
+  wood_orange_std: {value: [2.0, 18, 20], unit: hsv,
+      why: "the grain of lacquered wood varies a few levels"}
+  wood_brown: {value: [15, 120, 110], unit: hsv, why: "brown wood and chipboard"}
+  wood_brown_std: {value: [2.5, 18, 18], unit: hsv,
+      why: "the grain of plain wood varies a few levels"}
+  table_red: {value: [2, 190, 140], unit: hsv, why: "the red edge band of the lab tables"}
+  table_red_std: {value: [1.5, 20, 20], unit: hsv, why: "as the chair seats"}
+  table_yellow: {value: [27, 170, 190], unit: hsv,
+      why: "a yellow table edge: inside the garage's yellow band"}
+  table_yellow_std: {value: [1.7, 15, 17], unit: hsv, why: "as the garage paint"}
+  denim: {value: [105, 150, 120], unit: hsv,
+      why: "blue jeans: a blue near the task's blue band (H 92-103)"}
+  denim_std: {value: [3.0, 25, 25], unit: hsv, why: "woven cloth, folds and shadows"}
+  shirt: {value: [0, 10, 200], unit: hsv, why: "a light shirt: no colour band, as most clothes"}
+  shirt_std: {value: [10, 8, 20], unit: hsv, why: "folds of cloth shade it unevenly"}
+  skin: {value: [10, 90, 190], unit: hsv, why: "a face and hands"}
+  skin_std: {value: [2.0, 15, 15], unit: hsv, why: "shading of a face"}
+  tape_yellow: {value: [26, 200, 200], unit: hsv,
+      why: "a yellow measuring tape: inside the garage's yellow band"}
+  tape_yellow_std: {value: [1.5, 12, 15], unit: hsv, why: "a glossy painted blade"}
+  chipboard: {value: [16, 110, 150], unit: hsv,
+      why: "brown chipboard panels stand against the lab walls"}
+  chipboard_std: {value: [3.0, 25, 25], unit: hsv, why: "pressed chips: a coarse texture"}
+  cardboard: {value: [17, 130, 160], unit: hsv, why: "cardboard boxes stand round the arena"}
+  cardboard_std: {value: [2.0, 15, 15], unit: hsv, why: "corrugated card is unevenly brown"}
+  robot_dark: {value: [110, 20, 40], unit: hsv, why: "a Kobuki base and its plates"}
+  robot_dark_std: {value: [10, 8, 6], unit: hsv, why: "matte plastic shows little texture"}
+  white: {value: [0, 5, 225], unit: hsv, why: "printed markers, doors, radiators"}
+  white_std: {value: [10, 4, 10], unit: hsv, why: "white paint shows little texture"}
+  custom_std: {value: [2.0, 15, 15], unit: hsv,
+      why: "the texture of a colour a world file gives as an HSV triple: as most paints"}
   texture_reference_jitter: {value: 4.0, unit: hsv,
       why: "the world format's default colour_jitter; the std values above are for this amplitude
       and scale with it"}
@@ -125,6 +181,48 @@ generator:
   attempts: {value: 2000, unit: count,
       why: "draws per world before the generator gives up and says so"}
 
+# Generated clutter (franklin worlds generate --clutter N, robot/sim/clutter_generator.py): a
+# lab around the arena, drawn from what real lab frames show, task colours included on purpose.
+clutter_generator:
+  kinds: {value: [chair, table, person, tape, box, robot], unit: name,
+      why: "the things real lab frames show around the arena"}
+  kind_weights: {value: [0.25, 0.12, 0.2, 0.15, 0.18, 0.1], unit: ratio,
+      why: "how often each kind is drawn: chairs and people most, as in the real frames"}
+  outside_share: {min: 0.0, max: 1.0, value: 0.4, unit: ratio,
+      why: "this share of the items that stand stands outside the room's walls, seen over them;
+      the rest inside, at the edge"}
+  outside_band: {value: [0.1, 1.0], unit: m,
+      why: "an item outside stands this far beyond the wall: chairs and people at the arena's
+      boundary"}
+  edge_band: {min: 0.05, max: 2.0, value: 0.5, unit: m,
+      why: "an item inside stands within this of a wall: furniture pushed to the arena's edge"}
+  item_gap: {min: 0.0, max: 2.0, value: 0.1, unit: m,
+      why: "items' footprints keep this far apart: two chairs do not stand inside each other"}
+  tape_length: {value: [0.5, 2.0], unit: m, why: "a tape pulled out across the floor"}
+  tape_object_gap: {min: 0.0, max: 2.0, value: 0.1, unit: m,
+      why: "a tape lies this far from the garage and the cylinders: under them it would be hidden"}
+  box_size: {value: [0.15, 0.03, 0.1, 0.8, 0.6, 0.9], unit: m,
+      why: "a box or board: length, width, height from the first three up to the last three; a
+      board is thin and tall"}
+  chair_colours: {value: [chair_red, wood_orange, wood_brown, red, blue, green], unit: name,
+      why: "red plastic and wooden chairs, and the task's colours on purpose"}
+  table_edges: {value: [table_red, table_yellow, wood_brown, red], unit: name,
+      why: "red and yellow table edges, as in the lab"}
+  person_legs: {value: [denim, denim, blue, metal], unit: name,
+      why: "jeans mostly, some in the task's blue, some dark"}
+  person_bodies: {value: [shirt, red, green, blue, white, denim], unit: name,
+      why: "clothes of any colour"}
+  tape_colours: {value: [tape_yellow, yellow, red, white], unit: name,
+      why: "a yellow measuring tape, the garage's yellow on purpose, and marking tapes"}
+  box_colours: {value: [cardboard, chipboard, red, green, blue, white], unit: name,
+      why: "cardboard and chipboard, and the task's colours on purpose"}
+  colour_temperature: {value: [5500.0, 8000.0], unit: K,
+      why: "the light of a lab day, from yellowish to bluish, as the real frames vary"}
+  gradient: {value: [0.0, 0.08], unit: ratio/m,
+      why: "a gentle light gradient across the floor: up to a quarter darker across a 3 m arena"}
+  attempts: {min: 1, max: 10000, value: 200, unit: count,
+      why: "draws of one item's place, and of a whole clutter that keeps the arena solvable"}
+
 # The benchmark (franklin bench).
 bench:
   scheduler_timeout: {min: 1.0, max: 600.0, value: 10.0, unit: s,
@@ -149,5 +247,16 @@ bench:
   start_launches: {min: 1, max: 50, value: 5, unit: count,
       why: "perf mission times this many fresh interpreters to the first tick and keeps the
       median: one launch swings by a tenth of a second with the disk cache and the other core"}
+  clutter_items: {value: [3, 8], unit: count,
+      why: "franklin perf clutter: distractors round each arena, as many as the clutter suite's"}
+  clutter_view_range: {value: [0.8, 3.0], unit: m,
+      why: "franklin perf clutter: the camera stands this far from the item it turns to, as near
+      and as far as the robot sees the arena's edge"}
+  clutter_min_pixels: {min: 0, max: 307200, value: 3000, unit: px,
+      why: "franklin perf clutter: a frame counts when the clutter fills at least this much of it
+      (1 % of the image), so every frame tests something"}
+  phantom_distance: {min: 0.0, max: 1.0, value: 0.1, unit: m,
+      why: "a map obstacle farther than this from every real cylinder is a phantom: a real one is
+      mapped within a few centimetres"}
   trajectory_step: {value: 0.2, unit: s,
       why: "failed runs keep their trajectory at this spacing for the failure plot"}

@@ -25,6 +25,49 @@ odometry:
       why: "distance error; e is drawn once per run from [-scale_error, scale_error]"}
   yaw_drift: {value: 0.5, unit: deg/m,
       why: "heading error per metre driven, its sign drawn once per run"}
+# Clutter (docs/world-format.md): the lab around the arena. Each kind's shape and colours;
+# a colour is a name of simulator.yaml's `colours` or an HSV triple [h, s, v].
+clutter:
+  chair:
+    colour: {value: chair_red, unit: colour, why: "the lab's red plastic seats and backs"}
+    legs: {value: metal, unit: colour, why: "thin dark steel legs"}
+    seat_height: {min: 0.1, max: 1.0, value: 0.45, unit: m, why: "a lab chair's seat top"}
+    seat_size: {min: 0.1, max: 1.0, value: 0.42, unit: m, why: "a lab chair's seat, square"}
+    back_height: {min: 0.2, max: 1.5, value: 0.85, unit: m, why: "top of the backrest"}
+  table:
+    colour: {value: wood_brown, unit: colour, why: "a wooden top, seen from below"}
+    edge: {value: table_red, unit: colour, why: "the lab tables' red edge band"}
+    legs: {value: metal, unit: colour, why: "a table's thin steel legs"}
+    size: {value: [1.2, 0.6], unit: m, why: "a lab table's top, length and depth"}
+    height: {min: 0.3, max: 1.5, value: 0.75, unit: m, why: "a table top's height"}
+  person:
+    legs: {value: denim, unit: colour, why: "blue jeans, as in the real frames"}
+    colour: {value: shirt, unit: colour, why: "the body above the legs"}
+    leg_height: {min: 0.3, max: 1.2, value: 0.85, unit: m, why: "from the floor to the hip"}
+    leg_width: {min: 0.05, max: 0.3, value: 0.12, unit: m, why: "one leg in jeans"}
+    height: {min: 1.0, max: 2.2, value: 1.75, unit: m, why: "the height of a standing adult"}
+  tape:
+    colour: {value: tape_yellow, unit: colour, why: "a yellow measuring tape on the floor"}
+    length: {min: 0.05, max: 10.0, value: 1.5, unit: m, why: "a tape pulled out across the floor"}
+    width: {min: 0.005, max: 0.2, value: 0.02, unit: m, why: "a measuring tape's blade"}
+  box:
+    colour: {value: cardboard, unit: colour, why: "the boxes round the lab are cardboard"}
+    size: {value: [0.4, 0.3, 0.3], unit: m, why: "length, width and height; a board is a thin box"}
+  robot:
+    colour: {value: robot_dark, unit: colour, why: "a Kobuki base is dark grey"}
+    radius: {min: 0.05, max: 0.5, value: 0.177, unit: m, why: "the radius of a Kobuki base"}
+    height: {min: 0.1, max: 1.5, value: 0.45, unit: m, why: "a TurtleBot 2's stack of plates"}
+# Light (docs/world-format.md): the room's illumination on a given day.
+light:
+  colour_temperature: {min: 2000.0, max: 15000.0, value: 6500.0, unit: K,
+      why: "the room light's colour temperature; the camera stays balanced for
+      simulator.white_balance_reference, so a lower one tints the frames yellowish, a higher one
+      bluish, as the real frames vary from day to day"}
+  gradient: {min: 0.0, max: 0.5, value: 0.0, unit: ratio/m,
+      why: "the floor darkens by this share per metre along gradient_direction from the world's
+      origin: a window on one side, lamps on the other"}
+  gradient_direction: {value: 0.0, unit: deg,
+      why: "the direction, world frame, the floor darkens in"}
 # Fault injection (docs/world-faults.md): the defaults of each kind's settings.
 faults:
   duration: {value: 2.0, unit: s,

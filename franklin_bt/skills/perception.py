@@ -20,7 +20,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.geometry import Pose2D
-from franklin_bt.skills.standing_check import StandingCheck
+from franklin_bt.skills.standing_check import GARAGE, StandingCheck, across_line_of_sight
 
 OBSTACLE_COLOURS = ("red", "green", "blue")
 
@@ -136,38 +136,48 @@ class Perception:
         robot_cloud = self._robot_cloud(cloud)
         result = Detections()
         yellow = self.mask(bits, "yellow")
-        yellow_blobs = self.blobs(yellow)
-        result.garage_seen = bool(yellow_blobs)
-        result.yellow_area = float(sum(b.area for b, _ in yellow_blobs))
-        if yellow_blobs:
-            result.yellow_u = sum(b.u * b.area for b, _ in yellow_blobs) / result.yellow_area
+        walls = [blob for blob, _, _ in self._standing(self.blobs(yellow), yellow, robot_cloud,
+                                                        "yellow", result.rejected)]
+        result.garage_seen = bool(walls)
+        result.yellow_area = float(sum(b.area for b in walls))
+        if walls:
+            result.yellow_u = sum(b.u * b.area for b in walls) / result.yellow_area
         result.pillars = self._pillars(bits, robot_cloud, result.rejected)
         for colour in OBSTACLE_COLOURS:
             mask = self.mask(bits, colour)
-            blobs = self._standing(self.blobs(mask), robot_cloud, colour, result.rejected)
-            core = self._core(mask) if blobs and robot_cloud is not None else mask
-            for blob, contour in blobs:
-                result.obstacles.extend(self._place_each(blob, contour, core, robot_cloud,
-                                                         colour))
-        if robot_cloud is not None and yellow_blobs:
+            for blob, sampled, beside in self._standing(self.blobs(mask), mask, robot_cloud,
+                                                        colour, result.rejected):
+                result.obstacles.extend(self._place_each(blob, sampled, beside, colour))
+        if robot_cloud is not None and walls:
             result.garage_points = self._garage_points(yellow, robot_cloud)
         return result
 
     # -- helpers -------------------------------------------------------------------
 
-    def _standing(self, blobs: list[tuple[Blob, np.ndarray]], cloud: np.ndarray | None,
-                  colour: str, rejected: list[Rejected]) -> list[tuple[Blob, np.ndarray]]:
-        """Without a cloud, the blobs that can stand on the floor (`standing_check`); the
-        others go to `rejected`. With a cloud, all: the cloud places them."""
-        if cloud is not None:
-            return blobs
+    def _standing(self, blobs: list[tuple[Blob, np.ndarray]], mask: np.ndarray,
+                  cloud: np.ndarray | None, colour: str, rejected: list[Rejected]
+                  ) -> list[tuple[Blob, np.ndarray | None, list[float]]]:
+        """The blobs that can stand on the floor (`standing_check`), each with its sampled
+        cloud points (robot frame, None without enough or for the garage, which is mapped
+        from all its pixels) and the ranges beside it (`_beside`); the others go to
+        `rejected`. Points that do not stand in front of what is beside the blob
+        (`_stands_out`) may be what is behind it, seen through a misregistered cloud, or
+        the floor around a flat blob, and `standing_check` says when they still count. The
+        garage's walls fill much of the view: their points are taken as theirs."""
+        core = self._core(mask) if blobs and cloud is not None else mask
         kept = []
         for blob, contour in blobs:
-            rule = self.standing.rule_broken(blob.box)
-            if rule is None:
-                kept.append((blob, contour))
-            else:
+            points = self._blob_points(blob, contour, core, cloud)
+            beside = [] if cloud is None or colour == GARAGE else self._beside(contour, cloud)
+            own = points is not None and (
+                not beside or self._stands_out(float(np.median(self._ranges(points))), beside))
+            rule = self.standing.rule_broken(blob.box, blob.area, points, own, colour)
+            if rule is not None:
                 rejected.append(Rejected(blob, colour, rule))
+            elif colour == GARAGE:
+                kept.append((blob, None, beside))
+            else:
+                kept.append((blob, self._sampled_points(contour, core, cloud), beside))
         return kept
 
     def _pillars(self, bits: np.ndarray, cloud: np.ndarray | None,
@@ -179,14 +189,13 @@ class Perception:
         violet = cv2.morphologyEx(self.mask(bits, "violet"), cv2.MORPH_CLOSE,
                                   np.ones((size, size), np.uint8))
         accepted: list[Placed] = []
-        blobs = self._standing(self.blobs(violet), cloud, "violet", rejected)
-        core = self._core(violet) if blobs and cloud is not None else violet
-        for blob, contour in blobs:
+        for blob, sampled, _ in self._standing(self.blobs(violet), violet, cloud, "violet",
+                                               rejected):
             # A pillar cut by the image's side is seen but not placed: its median is not its
             # centre, and a wrong gate is worse than none. An obstacle is always placed: a
             # part of one is still in the way.
             pillar = Placed(blob, colour="violet") if self.cut_by_border(blob) else \
-                self._place(blob, contour, core, cloud, "violet", self.p.pillar_half_depth)
+                self._place(blob, sampled, "violet", self.p.pillar_half_depth)
             if pillar.placed and any(p.placed and math.hypot(p.x - pillar.x, p.y - pillar.y)
                                      < self.p.pillar_merge for p in accepted):
                 continue
@@ -209,23 +218,23 @@ class Perception:
         pixel of this colour may carry the depth of what stands beside or in front of it."""
         return cv2.erode(mask, self._edge_kernel)
 
-    def _place(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
-               cloud: np.ndarray | None, colour: str, behind_surface: float) -> Placed:
+    def _place(self, blob: Blob, sampled: np.ndarray | None, colour: str,
+               behind_surface: float) -> Placed:
         """The floor position from the median of the blob's cloud points."""
-        points = self._floor_points(contour, core, cloud)
+        points = self._above_floor(sampled)
         if points is None:
             return Placed(blob, colour=colour)
         return self._placed_at(blob, points, colour, behind_surface)
 
-    def _place_each(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
-                    cloud: np.ndarray | None, colour: str) -> list[Placed]:
+    def _place_each(self, blob: Blob, sampled: np.ndarray | None, beside: list[float],
+                    colour: str) -> list[Placed]:
         """An obstacle blob may be two cylinders of one colour, one behind the other: their
         points fall into groups of range with a gap between (`perception.depth_gap`), and
         each group large enough is placed on its own (one group: the blob's median). A
         group no wider than the cloud's misregistration (`perception.edge_bleed`) is the
         depth of a neighbour seen past the blob's edge, and is left out; a group is placed
         only where it stands in front of what is seen beside the blob (`_stands_out`)."""
-        points = self._floor_points(contour, core, cloud)
+        points = self._above_floor(sampled)
         if points is None:
             return [Placed(blob, colour=colour)]
         ranges = self._ranges(points)
@@ -237,7 +246,6 @@ class Perception:
         else:  # a group no wider than the misregistration is what stands beside, bled in
             wide = [g for g in groups if self._width_px(points[g]) > self.p.edge_bleed]
             groups = wide or [max(groups, key=len)]
-        beside = self._beside(contour, cloud)
         return [self._placed_at(blob, points[g], colour, self.p.obstacle_radius)
                 if self._one_cylinder(points[g]) and
                 self._stands_out(float(np.median(ranges[g])), beside)
@@ -250,16 +258,7 @@ class Perception:
         return span / distance * self.camera.fx if distance > 0.0 else 0.0
 
     def _across(self, points: np.ndarray) -> tuple[float, float]:
-        """How far the middle 90 % of the points span across the line of sight to their
-        median (m), and the median's distance from the camera (m; 0: no direction)."""
-        rel = points[:, :2] - np.array([self.camera.mount_x, self.camera.mount_y])
-        centre = np.median(rel, axis=0)
-        distance = float(np.hypot(*centre))
-        if distance == 0.0:
-            return 0.0, 0.0
-        across = (rel[:, 0] * centre[1] - rel[:, 1] * centre[0]) / distance
-        low, high = np.percentile(across, (5.0, 95.0))
-        return float(high - low), distance
+        return across_line_of_sight(points, self.camera)
 
     def _ranges(self, points: np.ndarray) -> np.ndarray:
         """Robot-frame points' distances on the floor from the camera (m)."""
@@ -314,11 +313,11 @@ class Perception:
     def _enough(self) -> int:
         return int(min(self.p.min_points, self.p.max_points))
 
-    def _floor_points(self, contour: np.ndarray, core: np.ndarray,
-                      cloud: np.ndarray | None) -> np.ndarray | None:
-        """Robot-frame cloud points of the blob above the floor: those inside the shrunk
-        rectangle that lie in the blob's `core` (a nearer object in front of part of the
-        blob fills some of the rectangle, and its depth must not count); None when too few."""
+    def _sampled_points(self, contour: np.ndarray, core: np.ndarray,
+                        cloud: np.ndarray | None) -> np.ndarray | None:
+        """Robot-frame cloud points of the blob: those inside the shrunk rectangle that lie
+        in the blob's `core` (a nearer object in front of part of the blob fills some of
+        the rectangle, and its depth must not count); None when too few."""
         if cloud is None:
             return None
         (cx, cy), (w, h), angle = cv2.minAreaRect(contour)
@@ -336,9 +335,33 @@ class Perception:
             pts = pts[:: len(pts) // int(self.p.max_points) + 1]
         if len(pts) < self._enough:
             return None
-        robot = self.camera.optical_to_robot(pts.astype(np.float64))
+        return self.camera.optical_to_robot(pts.astype(np.float64))
+
+    def _blob_points(self, blob: Blob, contour: np.ndarray, core: np.ndarray,
+                     cloud: np.ndarray | None) -> np.ndarray | None:
+        """Robot-frame cloud points of the whole blob's `core`, top to bottom, on a grid
+        thinned to about `max_points` pixels: where it meets the floor and how high it
+        rises; None when too few."""
+        if cloud is None:
+            return None
+        x, y, w, h = cv2.boundingRect(contour)
+        step = max(1, int(math.sqrt(blob.area / self.p.max_points)))
+        inside = np.zeros((h, w), np.uint8)
+        cv2.drawContours(inside, [contour - np.array([x, y], dtype=contour.dtype)], -1, 1, -1)
+        picked = (inside[::step, ::step] > 0) & (core[y:y + h:step, x:x + w:step] > 0)
+        pts = cloud[y:y + h:step, x:x + w:step][picked]
+        pts = pts[np.isfinite(pts[:, 2])]
+        if len(pts) < self._enough:
+            return None
+        return self.camera.optical_to_robot(pts.astype(np.float64))
+
+    def _above_floor(self, sampled: np.ndarray | None) -> np.ndarray | None:
+        """The sampled points in `floor_band`: on the object, not the floor or beyond the
+        garage's height; None when too few."""
+        if sampled is None:
+            return None
         low, high = self.p.floor_band
-        robot = robot[(robot[:, 2] > low) & (robot[:, 2] < high)]
+        robot = sampled[(sampled[:, 2] > low) & (sampled[:, 2] < high)]
         return robot if len(robot) >= self._enough * 0.8 else None
 
     def _placed_at(self, blob: Blob, robot: np.ndarray, colour: str,

@@ -14,7 +14,11 @@ from franklin_bt.robot.sim.world import World
 BGR = {"red": (40, 40, 220), "green": (60, 170, 60), "blue": (200, 90, 30),
        "yellow": (40, 200, 230), "violet": (150, 50, 110), "robot": (90, 90, 90),
        "room": (120, 120, 120), "trajectory": (200, 120, 0), "path": (0, 140, 255),
-       "fov": (180, 180, 180), "grid": (235, 235, 235), "unviewed": (242, 228, 218)}
+       "fov": (180, 180, 180), "grid": (235, 235, 235), "unviewed": (242, 228, 218),
+       "clutter": (175, 190, 200), "clutter_above": (120, 140, 150)}
+# Clutter whose bottom is higher than this is drawn as an outline (a seat, a table top):
+# the floor under it is free.
+_RAISED = 0.1  # m
 
 
 class TopDownCanvas:
@@ -30,6 +34,8 @@ class TopDownCanvas:
             corners = world.garage.footprint(world.garage_pose).corners()
             xs = [world.robot_pose.x, *corners[:, 0], *(o.x for o in world.obstacles)]
             ys = [world.robot_pose.y, *corners[:, 1], *(o.y for o in world.obstacles)]
+        xs += [c.pose.x for c in world.clutter]
+        ys += [c.pose.y for c in world.clutter]
         xs += [p[0] for p in extra_points]
         ys += [p[1] for p in extra_points]
         self.x0, self.y1 = min(xs) - margin, max(ys) + margin
@@ -74,11 +80,25 @@ class TopDownCanvas:
             self.polygon(np.array([[r.centre_x + sx * r.size_x / 2, r.centre_y + sy * r.size_y / 2]
                                    for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1))]),
                          BGR["room"], filled=False)
+        self.draw_clutter()
         for name, rect in world.garage_parts().items():
             self.polygon(rect.corners(), BGR["violet" if name.startswith("pillar") else "yellow"])
         for ob in world.obstacles:
             cv2.circle(self.image, self.px(ob.x, ob.y), max(2, int(ob.radius * self.scale)),
                        BGR[ob.colour], -1, cv2.LINE_AA)
+
+    def draw_clutter(self) -> None:
+        """Every item's solids from above: those on the floor filled, raised ones outlined."""
+        solids = [s for item in self.world.clutter for s in item.solids()]
+        for s in sorted(solids, key=lambda s: -s.z0):
+            filled = s.z0 <= _RAISED
+            colour = BGR["clutter"] if filled else BGR["clutter_above"]
+            if s.shape == "cylinder":
+                cv2.circle(self.image, self.px(s.frame.x, s.frame.y),
+                           max(1, int(s.half_x * self.scale)), colour, -1 if filled else 1,
+                           cv2.LINE_AA)
+            else:
+                self.polygon(s.rectangle().corners(), colour, filled=filled)
 
     def draw_robot(self, pose: Pose2D, radius: float, colour=BGR["robot"],
                    fov: float | None = None) -> None:

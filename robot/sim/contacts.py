@@ -5,13 +5,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Rectangle, wrap_angle
 from franklin_bt.robot.interface import BUMPER_CENTRE, BUMPER_LEFT, BUMPER_RIGHT
+from franklin_bt.robot.sim.clutter import bodies
 from franklin_bt.robot.sim.world import World
 
 # Contact kinds as result.json names them.
-OBSTACLE, SIDE_WALL, PILLAR, BACK_WALL, ROOM_WALL = (
-    "obstacle", "side_wall", "pillar", "back_wall", "room_wall")
+OBSTACLE, SIDE_WALL, PILLAR, BACK_WALL, ROOM_WALL, CLUTTER = (
+    "obstacle", "side_wall", "pillar", "back_wall", "room_wall", "clutter")
 
 
 @dataclass(frozen=True)
@@ -23,10 +25,13 @@ class Touch:
 
 
 class ContactGeometry:
-    """The static world as circles, rectangles and the room's inner walls."""
+    """The static world as circles, rectangles, the clutter's bodies and the room's inner
+    walls."""
 
-    def __init__(self, world: World, robot_radius: float) -> None:
+    def __init__(self, world: World, robot_radius: float, config: Config) -> None:
         self.radius = robot_radius
+        self.clutter = [(solid, f"clutter {i} ({world.clutter[i].kind})")
+                        for solid, i in bodies(world.clutter, config)]
         self.circles = [(ob.x, ob.y, ob.radius, f"obstacle {i}")
                         for i, ob in enumerate(world.obstacles)]
         self.rectangles: list[tuple[Rectangle, str, str]] = []
@@ -54,6 +59,10 @@ class ContactGeometry:
             gap = rect.distance(x, y) - self.radius
             if gap <= tolerance:
                 out.append(Touch(kind, name, gap, rect.closest_point(x, y)))
+        for solid, name in self.clutter:
+            gap = solid.distance(x, y) - self.radius
+            if gap <= tolerance:
+                out.append(Touch(CLUTTER, name, gap, solid.closest_point(x, y)))
         if self.room is not None:
             room = self.room
             hx, hy = room.size_x / 2, room.size_y / 2

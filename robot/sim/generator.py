@@ -8,6 +8,7 @@ those that no robot could do: unsolvable by plain geometry (robot/sim/solvabilit
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -15,6 +16,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config, load_config, world_defaults
 from franklin_bt.core.garage_model import GarageShape
 from franklin_bt.core.geometry import Pose2D, half_view_angle, wrap_angle
+from franklin_bt.robot.sim.clutter_generator import ClutterDrawer
 from franklin_bt.robot.sim.solvability import is_solvable
 from franklin_bt.robot.sim.world import COLOURS, Obstacle, OdometryNoise, Room, Sensors, World
 
@@ -22,11 +24,15 @@ from franklin_bt.robot.sim.world import COLOURS, Obstacle, OdometryNoise, Room, 
 class WorldGenerator:
     """Draws worlds of one variant from a seed; the same seed gives the same worlds."""
 
-    def __init__(self, variant: int, seed: int, config: Config | None = None) -> None:
+    def __init__(self, variant: int, seed: int, config: Config | None = None,
+                 clutter: tuple[int, int] | None = None) -> None:
+        """`clutter`: each world gets this many distractors (at least, at most; drawn per
+        world) round the same arena it has without them."""
         if variant not in (1, 2, 3):
             raise ValueError(f"variant must be 1, 2 or 3, got {variant}")
         self.variant = variant
         self.seed = seed
+        self.clutter = clutter
         self.config = config or load_config()
         self.camera = CameraModel.from_config(self.config)
         defaults = world_defaults()
@@ -51,9 +57,20 @@ class WorldGenerator:
             if world is None:
                 continue  # not of this variant (v1: the entrance out of view)
             if is_solvable(world, self.config):
-                return world, rejected
+                return self._cluttered(world, index), rejected
             rejected += 1
         raise RuntimeError(f"no solvable variant-{self.variant} world after {gen.attempts} draws")
+
+    def _cluttered(self, world: World, index: int) -> World:
+        """The arena with its distractors, from a stream of their own: the arena is the one
+        the same seed gives without clutter."""
+        if self.clutter is None:
+            return world
+        rng = np.random.default_rng([self.seed, self.variant, index, 1])
+        low, high = self.clutter
+        cluttered, _ = ClutterDrawer(self.config).add(world, int(rng.integers(low, high + 1)),
+                                                      rng)
+        return replace(cluttered, name=f"{world.name}-clutter")
 
     def _draw(self, rng: np.random.Generator, index: int) -> World | None:
         robot = Pose2D(0.0, 0.0, float(rng.uniform(-math.pi, math.pi)))

@@ -21,9 +21,11 @@ import numpy as np
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D
+from franklin_bt.robot.sim.clutter import Colour, palette
 from franklin_bt.robot.sim.world import World
 
 MATERIALS = ("floor", "room_wall", "background", "yellow", "violet", "red", "green", "blue")
+_PLANCK_C2 = 1.438777e-2  # m K: h c / k, the second radiation constant
 _FLOAT = np.float32
 # Edges of a prism's bounding box whose 8 corners are listed x-major, then y, then z:
 # corners joined by an edge differ in one bit of their index.
@@ -58,6 +60,13 @@ class Frame:
             self._depth, self._cloud = self._shot.depth_and_cloud()
             self._release_shot()
         return self._depth
+
+    def ground_truth_materials(self) -> np.ndarray:
+        """What each pixel sees, as an index into the renderer's materials: the
+        simulator's truth, for benchmarks. Read it before the frame's colour and depth."""
+        if self._shot is None:
+            raise RuntimeError("the frame is developed: its materials are no longer kept")
+        return self._shot.material
 
     def _release_shot(self) -> None:
         if self._bgr is not None and self._depth is not None:
@@ -164,12 +173,9 @@ class _Shot:
         return depth, _cloud_of(depth, self.camera, self.shift)
 
 
-def _texture(config: Config, material: str, shape: tuple[int, int], scale: float,
-             brightness: float, rng: np.random.Generator) -> np.ndarray:
-    """A BGR paint pattern with the material's HSV mean and texture std."""
-    colours = config.colours
-    mean = np.array(getattr(colours, material), dtype=np.float32)
-    std = np.array(getattr(colours, material + "_std"), dtype=np.float32) * scale
+def _texture(mean: np.ndarray, std: np.ndarray, shape: tuple[int, int], brightness: float,
+             tint: np.ndarray | None, rng: np.random.Generator) -> np.ndarray:
+    """A BGR paint pattern with an HSV mean and texture std, tinted by the light."""
     channels = []
     for k in range(3):
         white = rng.standard_normal(shape, dtype=np.float32)
@@ -181,7 +187,25 @@ def _texture(config: Config, material: str, shape: tuple[int, int], scale: float
     sat = np.clip(channels[1], 0, 255)
     val = np.clip(channels[2] * brightness, 0, 255)
     hsv = np.stack((hue, sat, val), axis=-1).astype(np.uint8)
-    return cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR)
+    bgr = cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR)
+    if tint is not None:
+        bgr = np.clip(bgr * tint + 0.5, 0, 255).astype(np.uint8)
+    return bgr
+
+
+def light_tint(temperature: float, reference: float, wavelengths_nm) -> np.ndarray | None:
+    """Per-channel gains (B, G, R) of a camera balanced for a black body at `reference` K
+    that sees one at `temperature` K: Planck's law at each filter's wavelength, relative to
+    green. None when the two are the same (the paint as measured)."""
+    if temperature == reference:
+        return None
+    lam = np.asarray(wavelengths_nm, dtype=float) * 1e-9
+
+    def spectrum(kelvin: float) -> np.ndarray:
+        radiance = lam ** -5 / np.expm1(_PLANCK_C2 / (lam * kelvin))
+        return radiance / radiance[1]
+
+    return (spectrum(temperature) / spectrum(reference)).astype(np.float32)
 
 
 def _grain_bank(n: int, shape: tuple[int, ...], std: float, rng) -> list:
@@ -227,11 +251,18 @@ class Renderer:
         sensors = world.sensors
         self._config = config
         self._texture_scale = sensors.colour_jitter / config.colours.texture_reference_jitter
-        # Painted on first use (a world has few of the materials): each from its own random
-        # stream, so which are used does not change the others.
-        self.textures = np.zeros((len(MATERIALS), *shape, 3), dtype=np.uint8)
-        self._painted: set[str] = set()
         sim = config.simulator
+        self._tint = light_tint(world.light.colour_temperature, sim.white_balance_reference,
+                                sim.channel_wavelengths)
+        # Every paint a world may show: the arena's first, then the lab's palette, then the
+        # world's own HSV colours. Painted on first use (a world shows few of them), each
+        # from its own random stream, so which are used does not change the others.
+        named = [n for n in palette(config) if n not in MATERIALS]
+        custom = sorted({c for item in world.clutter for s in item.solids()
+                         for c in (s.side, s.cap) if isinstance(c, tuple)})
+        self.materials: list[Colour] = [*MATERIALS, *named, *custom]
+        self.textures = np.zeros((len(self.materials), *shape, 3), dtype=np.uint8)
+        self._painted: set[int] = set()
         azimuth = math.radians(sim.light_azimuth)
         self.light = (math.cos(azimuth), math.sin(azimuth))
         self.ambient = sim.ambient
@@ -250,15 +281,25 @@ class Renderer:
         self._corners = np.array([self._prism_corners(p) for p in self._prisms],
                                  dtype=np.float64).reshape(-1, 8, 3)
 
-    def _paint(self, materials) -> None:
+    def _paint(self, materials: set[int]) -> None:
         """Each material's texture on its first sight, from its own random stream: which
         are painted, and when, does not change any of them."""
-        for material in set(materials) - self._painted:
-            k = MATERIALS.index(material)
-            self.textures[k] = _texture(self._config, material, self.textures.shape[1:3],
-                                        self._texture_scale, self.world.sensors.brightness,
+        colours = self._config.colours
+        for k in materials - self._painted:
+            material = self.materials[k]
+            if isinstance(material, str):
+                mean, std = getattr(colours, material), getattr(colours, material + "_std")
+            else:
+                mean, std = material, colours.custom_std
+            self.textures[k] = _texture(np.array(mean, dtype=np.float32),
+                                        np.array(std, dtype=np.float32) * self._texture_scale,
+                                        self.textures.shape[1:3],
+                                        self.world.sensors.brightness, self._tint,
                                         np.random.default_rng([self.seed, 1, k]))
-            self._painted.add(material)
+            self._painted.add(k)
+
+    def material(self, colour: Colour) -> int:
+        return self.materials.index(colour)
 
     # -- setup ---------------------------------------------------------------------
 
@@ -270,17 +311,30 @@ class Renderer:
         return bank
 
     def _build_prisms(self) -> list[tuple]:
-        w = self.world
+        """Boxes: ("box", frame, (x0, x1, y0, y1), z0, z1, pillar_from, side, pillar, cap);
+        cylinders: ("cylinder", cx, cy, radius, z0, z1, side, cap); materials by index."""
+        w, m = self.world, self.material
         g, pose = w.garage, w.garage_pose
         d2, w2, t = g.outer_depth / 2, g.outer_width / 2, g.wall_thickness
         pillar_from = d2 - g.pillar_depth
+        yellow, violet = m("yellow"), m("violet")
         boxes = [
-            ("box", pose, (-d2, -d2 + t, -w2, w2), g.height, None),
-            ("box", pose, (-d2 + t, d2, w2 - t, w2), g.height, pillar_from),
-            ("box", pose, (-d2 + t, d2, -w2, -w2 + t), g.height, pillar_from),
+            ("box", pose, (-d2, -d2 + t, -w2, w2), 0.0, g.height, None, yellow, yellow, yellow),
+            ("box", pose, (-d2 + t, d2, w2 - t, w2), 0.0, g.height, pillar_from, yellow, violet,
+             yellow),
+            ("box", pose, (-d2 + t, d2, -w2, -w2 + t), 0.0, g.height, pillar_from, yellow,
+             violet, yellow),
         ]
-        cylinders = [("cylinder", ob.x, ob.y, ob.radius, ob.height, ob.colour)
-                     for ob in w.obstacles]
+        cylinders = [("cylinder", ob.x, ob.y, ob.radius, 0.0, ob.height, m(ob.colour),
+                      m(ob.colour)) for ob in w.obstacles]
+        for item in w.clutter:
+            for s in item.solids():
+                if s.shape == "box":
+                    boxes.append(("box", s.frame, (-s.half_x, s.half_x, -s.half_y, s.half_y),
+                                  s.z0, s.z1, None, m(s.side), m(s.side), m(s.cap)))
+                else:
+                    cylinders.append(("cylinder", s.frame.x, s.frame.y, s.half_x, s.z0, s.z1,
+                                      m(s.side), m(s.cap)))
         return boxes + cylinders
 
     def shade(self, nx, ny):
@@ -291,6 +345,11 @@ class Renderer:
     def _box_face_gains(self, frame: Pose2D) -> tuple[float, float, float, float]:
         c, s = math.cos(frame.yaw), math.sin(frame.yaw)
         return (self.shade(-c, -s), self.shade(c, s), self.shade(s, -c), self.shade(-s, c))
+
+    def _cap_gains(self) -> tuple[float, float]:
+        """Gains (0-255) of upward and downward faces."""
+        sim = self._config.simulator
+        return 255.0 * sim.top_light, 255.0 * sim.underside_light
 
     # -- frame ---------------------------------------------------------------------
 
@@ -309,12 +368,22 @@ class Renderer:
         grain_row = int(rng.integers(cam.height))
         _cast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
               self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
-              boxes, cylinders, cam.mount_z, self.light[0], self.light[1], self.ambient,
-              distance, material, gain)
+              self._floor_light(ox, oy, pose.yaw), boxes, cylinders, cam.mount_z,
+              self.light[0], self.light[1], self.ambient, distance, material, gain)
         shot = _Shot(material, gain, distance, self.textures, (brighter, darker, grain_row),
                      self.noise_bank[pick[0]], float(self.world.sensors.depth_max), cam,
                      self.world.sensors.registration_shift)
         return Frame(index, time, None, None, cam, shot.shift, shot=shot)
+
+    def _floor_light(self, ox: float, oy: float, yaw: float) -> np.ndarray:
+        """The floor's light gradient for the kernel: (gradient per m, the camera's
+        distance along its direction, a, b, darkest), where a floor point at depth t seen
+        along (fwd, left) lies `offset + t * (a * fwd + b * left)` along it."""
+        light = self.world.light
+        d = light.gradient_direction
+        offset = ox * math.cos(d) + oy * math.sin(d)
+        return np.array([light.gradient, offset, math.cos(yaw - d), math.sin(d - yaw),
+                         self._config.simulator.darkest_floor])
 
     def _room_planes(self, ox: float, oy: float, yaw: float) -> np.ndarray:
         """Each room wall as (a, b): its inverse depth along a ray is a*fwd + b*left, since
@@ -334,42 +403,42 @@ class Renderer:
     def _prism_corners(prism: tuple) -> list[tuple[float, float, float]]:
         """The 8 world corners of a prism's bounding box, x-major, then y, then z."""
         if prism[0] == "box":
-            _, frame, (x0, x1, y0, y1), height, _ = prism
+            _, frame, (x0, x1, y0, y1), z0, z1, *_ = prism
             return [(*frame.transform(x, y), z) for x in (x0, x1) for y in (y0, y1)
-                    for z in (0.0, height)]
-        _, cx, cy, radius, height, _ = prism
+                    for z in (z0, z1)]
+        _, cx, cy, radius, z0, z1, *_ = prism
         return [(cx + sx * radius, cy + sy * radius, z) for sx in (-1, 1) for sy in (-1, 1)
-                for z in (0.0, height)]
+                for z in (z0, z1)]
 
-    def _materials_in_view(self, boxes: np.ndarray, cylinders: np.ndarray) -> set[str]:
-        used = {"floor", "background"}
+    def _materials_in_view(self, boxes: np.ndarray, cylinders: np.ndarray) -> set[int]:
+        used = {self.material("floor"), self.material("background")}
         if self.world.room is not None:
-            used.add("room_wall")
-        if len(boxes):
-            used.update(("yellow", "violet"))
-        used.update(MATERIALS[int(m)] for m in cylinders[:, 10])
+            used.add(self.material("room_wall"))
+        used.update(int(m) for m in boxes[:, 21:24].ravel())
+        used.update(int(m) for m in cylinders[:, 11:13].ravel())
         return used
 
     def _scene_rows(self, ox, oy, oz, yaw) -> tuple[np.ndarray, np.ndarray]:
         """The objects in view as kernel rows: pixel box, then the object in its own frame."""
         boxes, cylinders = [], []
         pixel_boxes = self._pixel_boxes(self._corners, ox, oy, oz, yaw)
+        caps = self._cap_gains()
         for prism, box in zip(self._prisms, pixel_boxes, strict=True):
             if box is None:
                 continue
             if prism[0] == "box":
-                _, frame, (x0, x1, y0, y1), height, pillar_from = prism
+                _, frame, (x0, x1, y0, y1), z0, z1, pillar_from, side, pillar, cap = prism
                 lx, ly = frame.inverse_transform(ox, oy)
                 rel = yaw - frame.yaw
                 boxes.append((*box, lx, ly, math.cos(rel), math.sin(rel), x0, x1, y0, y1,
-                              height, math.inf if pillar_from is None else pillar_from - 1e-6,
-                              *self._face_gains[id(prism)]))
+                              z0, z1, math.inf if pillar_from is None else pillar_from - 1e-6,
+                              *self._face_gains[id(prism)], *caps, side, pillar, cap))
             else:
-                _, cx, cy, radius, height, colour = prism
+                _, cx, cy, radius, z0, z1, side, cap = prism
                 cylinders.append((*box, ox - cx, oy - cy, math.cos(yaw), math.sin(yaw),
-                                  radius, height, MATERIALS.index(colour)))
-        return (np.array(boxes, dtype=np.float64).reshape(-1, 18),
-                np.array(cylinders, dtype=np.float64).reshape(-1, 11))
+                                  radius, z0, z1, side, cap, *caps))
+        return (np.array(boxes, dtype=np.float64).reshape(-1, 24),
+                np.array(cylinders, dtype=np.float64).reshape(-1, 15))
 
     def _pixel_boxes(self, corners_world: np.ndarray, ox, oy, oz, yaw) -> list:
         """Each prism's pixel box (v0, v1, u0, u1) from its 8 corners (P, 8, 3), or None out
@@ -420,21 +489,25 @@ def _clipped_at(near: float, x: np.ndarray, y: np.ndarray, z: np.ndarray
 # Compiled passes over the pixels: floor and room walls everywhere, then each object inside
 # its pixel box (nearest hit wins, as in a z-buffer), then paint, shade and sensor noise.
 # Rows of `boxes`: v0 v1 u0 u1, camera (lx, ly) and ray rotation (cos, sin) in the box's
-# frame, x0 x1 y0 y1, height, x where the pillar's paint starts, the gains of its -x +x -y
-# +y faces. Rows of `cylinders`: v0 v1 u0 u1, camera minus centre (px, py), yaw (cos, sin),
-# radius, height, material.
+# frame, x0 x1 y0 y1, z0 z1, x where the pillar's paint starts, the gains of its -x +x -y
+# +y faces, then of its top and bottom, its side, pillar and cap materials. Rows of
+# `cylinders`: v0 v1 u0 u1, camera minus centre (px, py), yaw (cos, sin), radius, z0 z1,
+# side and cap materials, top and bottom gains.
 
-_FLOOR, _ROOM_WALL, _BACKGROUND, _YELLOW, _VIOLET = range(5)
+_FLOOR, _ROOM_WALL, _BACKGROUND = range(3)
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
 
 @numba.njit(**_JIT)
 def _cast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_floor_row,
-          walls, boxes, cylinders, oz, light_x, light_y, ambient, depth, material,
+          walls, floor_light, boxes, cylinders, oz, light_x, light_y, ambient, depth, material,
           gain):  # pragma: no cover - compiled; covered by its callers
     """What each pixel's ray meets first: its distance, material and lighting gain."""
     _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_floor_row,
                     walls, depth, material, gain)
+    if floor_light[0] > 0.0:
+        _floor_gradient(ray_fwd, ray_left, t_floor, first_floor_row, floor_light, material,
+                        gain)
     for k in range(boxes.shape[0]):
         _box(boxes[k], ray_fwd, ray_left, ray_up, oz, depth, material, gain)
     for k in range(cylinders.shape[0]):
@@ -497,12 +570,29 @@ def _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_f
 
 
 @numba.njit(**_JIT)
-def _between_floor_and(height, oz, up):  # pragma: no cover - compiled
-    """Ray parameters between which a ray rising by `up` is above the floor, below `height`."""
+def _floor_gradient(ray_fwd, ray_left, t_floor, first_floor_row, floor_light, material,
+                    gain):  # pragma: no cover - compiled
+    """The floor darker along the light's gradient, from the world's origin on."""
+    slope, offset, a, b, darkest = (floor_light[0], floor_light[1], floor_light[2],
+                                    floor_light[3], floor_light[4])
+    h, w = material.shape
+    for v in range(first_floor_row, h):
+        t, along_fwd = t_floor[v], a * ray_fwd[v]
+        for u in range(w):
+            if material[v, u] == _FLOOR:
+                along = offset + t * (along_fwd + b * ray_left[u])
+                light = max(1.0 - slope * max(along, 0.0), darkest)
+                gain[v, u] = int(255.0 * light)
+
+
+@numba.njit(**_JIT)
+def _between(z0, z1, oz, up):  # pragma: no cover - compiled
+    """Ray parameters between which a ray from height `oz` rising by `up` is between the
+    heights z0 and z1 (empty, lo > hi, when a level ray passes above or below)."""
     if up == 0:
-        return -np.inf, np.inf
-    t_ground, t_top = -oz / up, (height - oz) / up
-    return min(t_ground, t_top), max(t_ground, t_top)
+        return (-np.inf, np.inf) if z0 <= oz <= z1 else (np.inf, -np.inf)
+    t_a, t_b = (z0 - oz) / up, (z1 - oz) / up
+    return min(t_a, t_b), max(t_a, t_b)
 
 
 @numba.njit(**_JIT)
@@ -511,12 +601,14 @@ def _box(b, ray_fwd, ray_left, ray_up, oz, depth, material, gain):  # pragma: no
     Branch-free (every store is a select), so the compiler vectorises the row."""
     lx, ly, c, s = b[4], b[5], b[6], b[7]
     x0, x1, y0, y1 = b[8] - lx, b[9] - lx, b[10] - ly, b[11] - ly
-    pillar_from = b[13]
-    g_minus_x, g_plus_x = np.uint8(b[14]), np.uint8(b[15])
-    g_minus_y, g_plus_y = np.uint8(b[16]), np.uint8(b[17])
+    pillar_from = b[14]
+    g_minus_x, g_plus_x = np.uint8(b[15]), np.uint8(b[16])
+    g_minus_y, g_plus_y = np.uint8(b[17]), np.uint8(b[18])
+    side, pillar, cap = np.uint8(b[21]), np.uint8(b[22]), np.uint8(b[23])
     for v in range(int(b[0]), int(b[1])):
         fwd = ray_fwd[v]
-        t_lo, t_hi = _between_floor_and(b[12], oz, ray_up[v])
+        t_lo, t_hi = _between(b[12], b[13], oz, ray_up[v])
+        g_cap = np.uint8(b[19]) if ray_up[v] < 0 else np.uint8(b[20])
         depth_row, gain_row, material_row = depth[v], gain[v], material[v]
         for u in range(int(b[2]), int(b[3])):
             left = ray_left[u]
@@ -525,14 +617,18 @@ def _box(b, ray_fwd, ray_left, ray_up, oz, depth, material, gain):  # pragma: no
             ta, tb = x0 * inv_x, x1 * inv_x
             tc, td = y0 * inv_y, y1 * inv_y
             tx_near, ty_near = min(ta, tb), min(tc, td)
-            enter = max(max(tx_near, ty_near), t_lo)
+            side_enter = max(tx_near, ty_near)
+            enter = max(side_enter, t_lo)
             leave = min(min(max(ta, tb), max(tc, td)), t_hi)
             old = depth_row[u]
             hit = (enter <= leave) & (enter > 0.0) & (enter < old)
+            through_cap = t_lo > side_enter
             face_x = g_minus_x if dx > 0 else g_plus_x
             face_y = g_minus_y if dy > 0 else g_plus_y
             face = face_x if tx_near >= ty_near else face_y
-            paint = _VIOLET if lx + enter * dx >= pillar_from else _YELLOW
+            face = g_cap if through_cap else face
+            paint = pillar if lx + enter * dx >= pillar_from else side
+            paint = cap if through_cap else paint
             depth_row[u] = enter if hit else old
             gain_row[u] = face if hit else gain_row[u]
             material_row[u] = paint if hit else material_row[u]
@@ -541,12 +637,13 @@ def _box(b, ray_fwd, ray_left, ray_up, oz, depth, material, gain):  # pragma: no
 @numba.njit(**_JIT)
 def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth, material,
               gain):  # pragma: no cover - compiled
-    """Ray against the circle in the floor plane, clipped to the cylinder's height."""
+    """Ray against the circle in the floor plane, clipped to the cylinder's heights."""
     radius = c[8]
     cc = c[4] * c[4] + c[5] * c[5] - radius * radius
     for v in range(int(c[0]), int(c[1])):
         fwd = ray_fwd[v]
-        t_lo, t_hi = _between_floor_and(c[9], oz, ray_up[v])
+        t_lo, t_hi = _between(c[9], c[10], oz, ray_up[v])
+        g_cap = int(c[13]) if ray_up[v] < 0 else int(c[14])
         for u in range(int(c[2]), int(c[3])):
             left = ray_left[u]
             wx = c[6] * fwd - c[7] * left
@@ -557,14 +654,19 @@ def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth
             if disc < 0:
                 continue
             root = math.sqrt(disc)
-            enter = max((-half_b - root) / a, t_lo)
+            side_enter = (-half_b - root) / a
+            enter = max(side_enter, t_lo)
             leave = min((-half_b + root) / a, t_hi)
             if enter <= leave and 0.0 < enter < depth[v, u]:
                 depth[v, u] = enter
+                if t_lo > side_enter:  # through the top or the bottom
+                    gain[v, u] = g_cap
+                    material[v, u] = int(c[12])
+                    continue
                 nx, ny = (c[4] + enter * wx) / radius, (c[5] + enter * wy) / radius
                 lam = nx * light_x + ny * light_y
                 gain[v, u] = int(255.0 * (ambient + (1.0 - ambient) * (0.5 + 0.5 * lam)))
-                material[v, u] = int(c[10])
+                material[v, u] = int(c[11])
 
 
 @numba.njit(**_JIT)

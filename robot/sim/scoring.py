@@ -10,7 +10,7 @@ import numpy as np
 
 from franklin_bt.core.garage_model import GarageShape
 from franklin_bt.core.geometry import Pose2D, wrap_angle
-from franklin_bt.robot.sim.contacts import OBSTACLE, PILLAR, SIDE_WALL
+from franklin_bt.robot.sim.contacts import CLUTTER, OBSTACLE, PILLAR, SIDE_WALL
 from franklin_bt.robot.sim.world import World
 
 
@@ -48,8 +48,20 @@ def footprint_inside(world: World, pose: Pose2D, robot_radius: float,
 
 def is_parked(world: World, pose: Pose2D, speed: float, contact_kinds: Iterable[str],
               robot_radius: float, stopped_speed: float, back_tolerance: float) -> bool:
-    """task.md: inside, stopped, and never touched a side wall, a pillar or an obstacle."""
-    forbidden = {SIDE_WALL, PILLAR, OBSTACLE}
+    """task.md: inside, stopped, and never touched a side wall, a pillar or an obstacle;
+    nor the lab's clutter, which is something in the way as much as a cylinder."""
+    forbidden = {SIDE_WALL, PILLAR, OBSTACLE, CLUTTER}
     return (footprint_inside(world, pose, robot_radius, back_tolerance)
             and abs(speed) <= stopped_speed
             and not forbidden.intersection(contact_kinds))
+
+
+def phantom_landmarks(world: World, true_pose: Pose2D, believed_pose: Pose2D,
+                      landmarks: Iterable[tuple[float, float]], distance: float) -> int:
+    """How many of the robot's map obstacles (odometry frame) lie farther than `distance`
+    from every real cylinder: the world's cylinders are carried into the odometry frame
+    by where the robot is and where it believes it is at the end."""
+    real = [believed_pose.transform(*true_pose.inverse_transform(ob.x, ob.y))
+            for ob in world.obstacles]
+    return sum(1 for x, y in landmarks
+               if all(math.hypot(x - rx, y - ry) > distance for rx, ry in real))

@@ -96,7 +96,7 @@ class SimulatedTurtlebot(Turtlebot):
         self.pose = world.robot_pose
         self.distance = 0.0
         self.dynamics = BaseDynamics(BaseLimits.from_config(self.config))
-        self.geometry = ContactGeometry(world, self.radius)
+        self.geometry = ContactGeometry(world, self.radius, self.config)
         self.odometry_model = OdometryModel(world.odometry, np.random.default_rng([self.seed, 0]))
         self.renderer = Renderer(world, self.config, self.seed)
         self.faults = FaultSchedule(world.faults, half_view_angle(self.config.camera))
@@ -340,7 +340,7 @@ class SimulatedTurtlebot(Turtlebot):
                 self.world.garage.footprint(self.world.garage_pose).distance(x, y) < radius:
             return  # it would stand inside the robot or the garage: it does not appear
         self.world = replace(self.world, obstacles=(*self.world.obstacles, obstacle))
-        self.geometry = ContactGeometry(self.world, self.radius)
+        self.geometry = ContactGeometry(self.world, self.radius, self.config)
         self.renderer.set_world(self.world)
         self._captures.clear()
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from franklin_bt.core.config import Config, load_config
+from franklin_bt.robot.sim.clutter import bodies
 from franklin_bt.robot.sim.scoring import inside_garage
 from franklin_bt.robot.sim.world import World
 from franklin_bt.skills.mapping import connected
@@ -60,9 +61,18 @@ def _extent(world: World, reach: float) -> tuple[float, float, float, float]:
     return min(xs) - pad, min(ys) - pad, max(xs) - min(xs) + 2 * pad, max(ys) - min(ys) + 2 * pad
 
 
-def free_space(world: World, disc_radius: float, resolution: float) -> FreeSpace:
-    """Where a disc of `disc_radius` may stand: clear of obstacles, garage walls and
-    room walls."""
+def _rectangle_gap(rect, gx: np.ndarray, gy: np.ndarray) -> np.ndarray:
+    c, s = math.cos(rect.yaw), math.sin(rect.yaw)
+    lx = c * (gx - rect.cx) + s * (gy - rect.cy)
+    ly = -s * (gx - rect.cx) + c * (gy - rect.cy)
+    return np.hypot(np.maximum(np.abs(lx) - rect.half_x, 0),
+                    np.maximum(np.abs(ly) - rect.half_y, 0))
+
+
+def free_space(world: World, disc_radius: float, resolution: float,
+               config: Config | None = None) -> FreeSpace:
+    """Where a disc of `disc_radius` may stand: clear of obstacles, garage walls, the
+    clutter's bodies and room walls."""
     x0, y0, w, h = _extent(world, disc_radius)
     gx, gy = _centres(x0, y0, (math.ceil(h / resolution), math.ceil(w / resolution)),
                       resolution)
@@ -70,11 +80,13 @@ def free_space(world: World, disc_radius: float, resolution: float) -> FreeSpace
     for ob in world.obstacles:
         blocked |= np.hypot(gx - ob.x, gy - ob.y) < ob.radius + disc_radius
     for rect in world.garage_parts().values():
-        c, s = math.cos(rect.yaw), math.sin(rect.yaw)
-        lx = c * (gx - rect.cx) + s * (gy - rect.cy)
-        ly = -s * (gx - rect.cx) + c * (gy - rect.cy)
-        blocked |= np.hypot(np.maximum(np.abs(lx) - rect.half_x, 0),
-                            np.maximum(np.abs(ly) - rect.half_y, 0)) < disc_radius
+        blocked |= _rectangle_gap(rect, gx, gy) < disc_radius
+    for solid, _ in bodies(world.clutter, config or load_config()):
+        if solid.shape == "cylinder":
+            reach = np.hypot(gx - solid.frame.x, gy - solid.frame.y) - solid.half_x
+        else:
+            reach = _rectangle_gap(solid.rectangle(), gx, gy)
+        blocked |= reach < disc_radius
     if world.room is not None:
         blocked |= (gx - x0 < disc_radius) | (x0 + w - gx < disc_radius)
         blocked |= (gy - y0 < disc_radius) | (y0 + h - gy < disc_radius)
@@ -103,6 +115,6 @@ def is_solvable(world: World, config: Config | None = None) -> bool:
     config = config or load_config()
     gen = config.generator
     disc = config.robot.radius + gen.clearance_margin
-    space = free_space(world, disc, gen.grid_resolution)
+    space = free_space(world, disc, gen.grid_resolution, config)
     return bool(np.any(reachable(space, world.robot_pose.x, world.robot_pose.y)
                        & parked_cells(world, space, disc)))

@@ -23,6 +23,7 @@ from franklin_bt.core.yamlfile import (
     load_yaml_file,
     load_yaml_text,
 )
+from franklin_bt.robot.sim.clutter import ClutterItem, bodies, clutter_to_dict, parse_clutter
 from franklin_bt.robot.sim.faults import Fault, fault_to_dict, parse_faults
 from franklin_bt.robot.sim.world_reader import COLOURS, Reader
 
@@ -67,6 +68,15 @@ class OdometryNoise:
 
 
 @dataclass(frozen=True)
+class Light:
+    """The room's light on the day: its colour temperature, and the floor's gradient."""
+
+    colour_temperature: float = 6500.0  # K
+    gradient: float = 0.0  # share darker per metre
+    gradient_direction: float = 0.0  # rad, world frame
+
+
+@dataclass(frozen=True)
 class World:
     robot_pose: Pose2D
     garage_pose: Pose2D
@@ -79,6 +89,8 @@ class World:
     name: str = ""
     source: str = "<world>"
     faults: tuple[Fault, ...] = ()
+    clutter: tuple[ClutterItem, ...] = ()
+    light: Light = Light()
 
     def garage_parts(self) -> dict[str, Rectangle]:
         return self.garage.parts(self.garage_pose)
@@ -95,7 +107,8 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
     defaults = world_defaults()
     r = Reader(doc)
     top = r.mapping(doc.data, (), {"version", "name", "robot", "garage", "obstacles", "room",
-                                   "sensors", "odometry", "seed", "faults"},
+                                   "sensors", "odometry", "seed", "faults", "clutter",
+                                   "light"},
                     required=("version", "robot", "garage"))
     if top["version"] != FORMAT_VERSION or isinstance(top["version"], bool):
         raise doc.error(("version",), f"expected {FORMAT_VERSION}, got {top['version']!r}")
@@ -125,7 +138,8 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
                         f"{shape.outer_depth}")
 
     limits = config.input
-    for key, limit in (("obstacles", limits.obstacles), ("faults", limits.faults)):
+    for key, limit in (("obstacles", limits.obstacles), ("faults", limits.faults),
+                       ("clutter", limits.clutter)):
         items = top.get(key, [])
         if isinstance(items, list) and len(items) > limit:
             raise doc.error((key,), f"{len(items)} {key}, more than the limit of {int(limit)} "
@@ -164,9 +178,12 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
     world = World(robot_pose=robot_pose, garage_pose=Pose2D(gx, gy, math.radians(gyaw)),
                   garage=shape, obstacles=tuple(obstacles), room=room, sensors=sensors,
                   odometry=odometry, seed=seed, name=name, source=doc.source,
-                  faults=parse_faults(r, top.get("faults", []), defaults.faults))
+                  faults=parse_faults(r, top.get("faults", []), defaults.faults),
+                  clutter=parse_clutter(r, top.get("clutter", []), defaults.clutter, config),
+                  light=_parse_light(r, top.get("light", {}), defaults.light))
     _check_extent(world, doc, limits.world_extent)
     _check_physical(world, doc, robot_radius)
+    _check_clutter(world, doc, config)
     return world
 
 
@@ -190,6 +207,8 @@ def _check_extent(world: World, doc: YamlDocument, extent: float) -> None:
               world.room.centre_y)
     for i, fault in enumerate(world.faults):
         check(("faults", i), *(fault.near or ()), *fault.settings.get("position", ()))
+    for i, item in enumerate(world.clutter):
+        check(("clutter", i, "pose"), item.pose.x, item.pose.y)
 
 
 def _parse_obstacles(r: Reader, items: Any, defaults: Config) -> list[Obstacle]:
@@ -215,6 +234,15 @@ def _parse_obstacles(r: Reader, items: Any, defaults: Config) -> list[Obstacle]:
                           0.0, exclusive=True)
         out.append(Obstacle(x, y, ob[key], radius, height))
     return out
+
+
+def _parse_light(r: Reader, value: Any, defaults: Config) -> Light:
+    given = r.mapping(value, ("light",), {name for name, _ in defaults.items()})
+    values = {name: r.number(given.get(name, p.value), ("light", name), p.unit, p.minimum,
+                             maximum=p.maximum)
+              for name, p in defaults.items()}
+    values["gradient_direction"] = math.radians(values["gradient_direction"])
+    return Light(**values)
 
 
 def _parse_room(r: Reader, value: Any) -> Room:
@@ -253,6 +281,22 @@ def _check_physical(world: World, doc: YamlDocument, robot_radius: float) -> Non
     for i, ob in enumerate(world.obstacles):
         if not room.contains_disc(ob.x, ob.y, ob.radius):
             raise doc.error(("obstacles", i, "position"), "the obstacle is not inside the room")
+
+
+def _check_clutter(world: World, doc: YamlDocument, config: Config) -> None:
+    """No item's body stands in the garage, on the robot's start or on a cylinder."""
+    footprint = world.garage.footprint(world.garage_pose)
+    rp = world.robot_pose
+    robot_radius = config.robot.radius
+    for solid, index in bodies(world.clutter, config):
+        path: KeyPath = ("clutter", index, "pose")
+        if solid.overlaps(footprint):
+            raise doc.error(path, "the item overlaps the garage")
+        if solid.distance(rp.x, rp.y) < robot_radius:
+            raise doc.error(path, "the item overlaps the robot at its start")
+        for j, ob in enumerate(world.obstacles):
+            if solid.distance(ob.x, ob.y) < ob.radius:
+                raise doc.error(path, f"the item overlaps obstacle {j}")
 
 
 def load_world(path: str | Path, config: Config | None = None) -> World:
@@ -303,6 +347,12 @@ def world_to_dict(world: World) -> dict[str, Any]:
         data["seed"] = world.seed
     if world.faults:
         data["faults"] = [fault_to_dict(f) for f in world.faults]
+    if world.clutter:
+        data["clutter"] = [clutter_to_dict(item) for item in world.clutter]
+    if world.light != Light():
+        data["light"] = {"colour_temperature": world.light.colour_temperature,
+                         "gradient": world.light.gradient,
+                         "gradient_direction": r6(math.degrees(world.light.gradient_direction))}
     return data
 
 
