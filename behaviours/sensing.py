@@ -110,7 +110,8 @@ class Perceive(FranklinBehaviour):
         view_pose, cloud = self._view(pose, captured, history)
         detections = self.perception.detect(image, cloud)
         known = read_or(self.bb, "garage")  # the garage hides what stands behind it
-        self.map.add_view(detections, view_pose, known.pose if known is not None else None)
+        self.map.add_view(detections, view_pose, known.pose if known is not None else None,
+                          seen_at=captured)
         pillars, points = detections.placed_in(view_pose)
         self.bb.garage = self.garage.add_view(pillars, points, view_pose)
         if detections.yellow_u is not None:  # remembered for when the view has turned away

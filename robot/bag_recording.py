@@ -78,7 +78,7 @@ def fit_pinhole(cloud: np.ndarray) -> tuple[float, float, float, float] | None:
     """fx, fy, cx, cy of an organised cloud: each pixel's point lies on the ray
     x/z = (u - cx)/fx, y/z = (v - cy)/fy; fitted by least squares. None without depth."""
     z = cloud[..., 2]
-    valid = np.isfinite(z) & (z > 0)
+    valid = np.isfinite(cloud).all(axis=-1) & (z > 0)  # a point may lack x or y alone
     sample = np.zeros_like(valid)
     sample[::4, ::4] = True  # a sample is plenty
     valid &= sample

@@ -110,6 +110,20 @@ def test_the_cloud_is_rebuilt_from_its_depth_to_the_millimetre(config):
     assert np.nanmax(np.abs(back - cloud)) <= 0.0006  # half a mm of rounding, and the ray
 
 
+def test_the_pinhole_fit_leaves_out_points_without_x_or_y(config):
+    """A cloud whose point has a depth but no x (a driver's partial point) still gives its
+    pinhole model, as the clean cloud does."""
+    sim = load_world(WORLD, config)
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+
+    robot = SimulatedTurtlebot(sim, config, seed=3)
+    robot.advance(0.5)
+    cloud = np.array(robot.get_point_cloud())
+    clean = fit_pinhole(cloud)
+    cloud[::4, ::4, 0][5:40] = np.nan
+    assert np.allclose(fit_pinhole(cloud), clean, atol=0.01)
+
+
 def test_a_replay_of_an_exact_colour_bag_decides_and_detects_as_the_run(png_bag, tmp_path,
                                                                         config):
     bag, _ = png_bag

@@ -100,10 +100,13 @@ def test_bench_refuses_bad_input_before_running(tmp_path, capsys):
     assert "garage: required key is missing" in capsys.readouterr().err
 
 
-def test_clutter_is_only_drawn_round_generated_arenas(capsys):
+def test_clutter_and_tight_rooms_are_only_drawn_round_generated_arenas(capsys):
     assert main(["bench", "park_visible", "--worlds", "worlds/visible_entrance.yaml",
                  "--clutter", "3"]) == 2
     assert "--clutter: only with --variant" in capsys.readouterr().err
+    assert main(["bench", "park_visible", "--worlds", "worlds/visible_entrance.yaml",
+                 "--tight-room"]) == 2
+    assert "--tight-room: only with --variant" in capsys.readouterr().err
 
 
 @pytest.mark.slow

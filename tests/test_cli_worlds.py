@@ -61,3 +61,15 @@ def test_bad_config_file_names_key_and_line(tmp_path):
                              "config"], capture_output=True, text=True)
     assert result.returncode == 2
     assert "my.yaml:3: robot.wheels: unknown parameter" in result.stderr
+
+
+def test_generate_tight_rooms(tmp_path, capsys):
+    assert main(["worlds", "generate", "--variant", "3", "--count", "2", "--seed", "9",
+                 "--tight-room", "--out", str(tmp_path)]) == 0
+    files = sorted(tmp_path.glob("*-tight.yaml"))
+    assert len(files) == 2
+    wide = tmp_path / "wide"
+    assert main(["worlds", "generate", "--variant", "3", "--count", "2", "--seed", "9",
+                 "--out", str(wide)]) == 0
+    for tight, plain in zip(files, sorted(wide.glob("*.yaml")), strict=True):
+        assert load_world(tight).room.size_x < load_world(plain).room.size_x

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
+from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.perception import Perception
 from tests.conftest import FIRST_FRAMES, NOISELESS, world_from
 from tests.scene_sensing import THREE_CYLINDERS
@@ -148,16 +149,52 @@ def test_far_garage_is_seen_and_its_pillars_placed(config, perception):
     assert all(p.placed and abs(p.x - 3.275) < 0.06 for p in result.pillars)
 
 
-def test_objects_cut_by_the_image_edge(config, perception):
-    """A pillar cut by the edge is seen, not placed; an obstacle cut by it is still placed."""
+def test_objects_cut_by_the_image_edge_start_no_landmark_and_update_a_known_one(config,
+                                                                                perception):
+    """A pillar cut by the edge is seen, not placed. An obstacle cut by it starts no
+    landmark (the edge hides its width and often its top) but updates the one it matches:
+    turned 10 deg toward it, the obstacle is whole and starts one, and the cut view then
+    counts as another sight of it."""
+    from franklin_bt.skills.mapping import WorldMap
+
     text = ("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.6, 0.45, 180]}\n"
             "obstacles:\n  - {position: [0.8, -0.43], colour: green}\n")
-    _, image, cloud = frame_of(config, text)
-    result = perception.detect(image, cloud)
-    cut = [p for p in result.pillars if p.blob.box[0] <= 2]
+    sim, image, cloud = frame_of(config, text)
+    cut_view = perception.detect(image, cloud)
+    cut = [p for p in cut_view.pillars if p.blob.box[0] <= 2]
     assert cut and not any(p.placed for p in cut)
-    green = [o for o in result.obstacles if o.colour == "green"]
-    assert green and green[0].blob.box[2] >= 638 and green[0].placed
+    green = [o for o in cut_view.obstacles if o.colour == "green"]
+    assert green and green[0].blob.box[2] >= 638 and not green[0].whole
+    world_map, start = WorldMap(config), Pose2D(0.0, 0.0, 0.0)
+    world_map.add_view(cut_view, start)
+    assert world_map.obstacles == []
+    turned_pose = Pose2D(0.0, 0.0, math.radians(-10.0))
+    turned = sim.renderer.render(turned_pose, 1, 0.0)
+    whole_view = perception.detect(turned.bgr, turned.cloud())
+    whole = [o for o in whole_view.obstacles if o.colour == "green"]
+    assert whole and whole[0].blob.box[2] < 638 and whole[0].placed and whole[0].whole
+    world_map.add_view(whole_view, turned_pose)
+    world_map.add_view(cut_view, start)
+    [landmark] = world_map.obstacles
+    assert landmark.seen == 2 and math.hypot(landmark.x - 0.8, landmark.y + 0.43) < 0.05
+
+
+def test_an_obstacle_with_the_garage_walls_depth_is_seen_not_placed(config, perception):
+    """A red cylinder seen just past the end of the garage's side wall, with the wall's
+    depth carried over its pixels (a cloud a few pixels off the colour frame at a turn's
+    start): placed, it would stand on the wall, where the task puts no cylinder (0.5 m
+    clear of the garage). It is seen, not placed; with its own depth, it is placed."""
+    text = ("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.3, 0.0, 180]}\n"
+            "obstacles:\n  - {position: [1.75, -0.5], colour: red}\n")
+    _, image, cloud = frame_of(config, text + NOISELESS)
+    red = perception.detect(image, cloud).obstacles
+    assert len(red) == 1 and red[0].placed and math.hypot(red[0].x - 1.75, red[0].y + 0.5) < 0.03
+    u0, v0, u1, v1 = red[0].blob.box
+    bled, upper = np.array(cloud), slice(v0, v0 + 2 * (v1 - v0) // 3)
+    bled[upper, u0 - 2:u1 + 2] = bled[upper, u0 - 12:u0 - 11]  # the pillar's, 10 px left
+    result = perception.detect(image, bled)
+    assert result.garage_seen and [(o.colour, o.placed) for o in result.obstacles] == \
+        [("red", False)]
 
 
 

@@ -85,6 +85,16 @@ def test_a_sliver_of_a_face_cut_by_the_images_side_is_kept(config, camera):
     assert only_rejection(config, camera, flat) == ([], [("red", TOO_FLAT)])
 
 
+def test_a_yellow_tape_running_out_of_the_view_is_no_garage(config, camera):
+    """A tape from the image's side, wider than an object is tall: no sliver of a face,
+    but flat on the floor. Taken for the garage, it once turned the robot away from it."""
+    bottom, _ = rows_of(camera, config, 2.0)
+    tape = painted([(0, int(bottom) - 5, 400, int(bottom), (40, 200, 230))])
+    result = Perception(config, camera).detect(tape)
+    assert not result.garage_seen
+    assert [(r.colour, r.rule) for r in result.rejected] == [("yellow", TOO_FLAT)]
+
+
 def test_a_blob_of_a_cylinders_size_at_its_range_is_kept(config, camera):
     bottom, top = rows_of(camera, config, 1.5)
     cylinder = (300, int(top), 320, int(bottom), RED_BGR)
@@ -118,7 +128,7 @@ LAB = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [-3.0, 2.5, 0]}\nclu
     ("{kind: table, pose: [3.6, 0, 90], edge: red}", "red", ABOVE_THE_FLOOR,
      ABOVE_THE_HORIZON),
     ("{kind: person, pose: [1.6, 0, 180], legs: blue}", "blue", TALLER, TOO_TALL),
-    ("{kind: tape, pose: [1.2, 0, 70], colour: red}", "red", TOO_WIDE, TOO_WIDE),  # across
+    ("{kind: tape, pose: [1.2, 0, 70], colour: red}", "red", TOO_FLAT, TOO_FLAT),  # across
     ("{kind: tape, pose: [1.5, 0, 90], colour: tape_yellow}", "yellow", TOO_FLAT, TOO_FLAT),
     ("{kind: box, pose: [2.0, 0, 90], colour: blue, size: [0.5, 0.3, 0.4]}", "blue", WIDER,
      TOO_WIDE),
@@ -141,6 +151,28 @@ def test_the_labs_things_in_task_colours_are_rejected_by_their_rule(config, item
         assert {(r.colour, r.rule) for r in result.rejected} == {(colour, rule)}
 
 
+@pytest.mark.parametrize("item", [
+    "{kind: person, pose: [2.0, -1.12, 180], legs: blue}",
+    "{kind: box, pose: [1.2, 0.8, 0], colour: red, size: [0.3, 0.3, 0.3]}",
+])
+def test_a_sliver_of_legs_or_a_box_at_the_images_side_starts_no_landmark(config, item):
+    """Cut by the image's side, a leg's or a box's sliver is as narrow as a cylinder's, and a
+    leg leans out of the view before its top: nothing it shows tells them apart, so it is
+    never put on the map as a new cylinder."""
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+    from franklin_bt.skills.mapping import WorldMap
+
+    sim = SimulatedTurtlebot(world_from(LAB + item + "\n"), config, seed=3)
+    frame = sim.renderer.render(Pose2D(0, 0, 0), 1, 0.0)
+    result = Perception(config).detect(frame.bgr, frame.cloud())
+    slivers = [o for o in result.obstacles if o.blob.box[0] <= 2 or o.blob.box[2] >= 638]
+    assert slivers and slivers == result.obstacles
+    assert not any(o.whole for o in result.obstacles)
+    world_map = WorldMap(config)
+    world_map.add_view(result, Pose2D(0.0, 0.0, 0.0))
+    assert world_map.obstacles == []
+
+
 def test_a_cylinder_beside_a_chair_of_its_colour_is_kept_and_placed(config):
     from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 
@@ -152,3 +184,18 @@ def test_a_cylinder_beside_a_chair_of_its_colour_is_kept_and_placed(config):
     assert [(o.colour, o.placed) for o in result.obstacles] == [("red", True)]
     assert math.hypot(result.obstacles[0].x - 1.6, result.obstacles[0].y - 0.3) < 0.03
     assert [r.rule for r in result.rejected] == [ABOVE_THE_FLOOR]
+
+
+def test_perf_clutter_draws_its_first_frames_with_their_verdicts(config, tmp_path):
+    """`franklin perf clutter --pictures DIR`: frames of the lab's clutter, each blob of a
+    task colour boxed and labelled with its rule, for a report."""
+    import cv2
+
+    from franklin_bt.bench.clutter_frames import clutter_figures
+
+    figures = clutter_figures(config, 3, 5, tmp_path)
+    drawn = sorted(tmp_path.glob("frame-*.png"))
+    assert figures.frames == 3 and [p.name for p in drawn] == [
+        "frame-001.png", "frame-002.png", "frame-003.png"]
+    assert all(cv2.imread(str(p)).shape == (480, 640, 3) for p in drawn)
+    assert sum(figures.rejected.values()) > 0  # the clutter was judged, and rejected

@@ -217,3 +217,48 @@ def test_the_same_seed_gives_the_same_clutter(config):
     first = WorldGenerator(3, 5, config, clutter=(4, 4)).generate(2)
     again = WorldGenerator(3, 5, config, clutter=(4, 4)).generate(2)
     assert first == again and len(first.clutter) == 4
+
+
+# -- tight rooms ----------------------------------------------------------------------------
+
+def _outermost(world, config) -> tuple[float, float, float, float]:
+    """The outermost objects' edges: robot disc, garage corners, cylinders."""
+    corners = world.garage.footprint(world.garage_pose).corners()
+    r, robot = config.robot.radius, world.robot_pose
+    xs = [robot.x - r, robot.x + r, *corners[:, 0]]
+    ys = [robot.y - r, robot.y + r, *corners[:, 1]]
+    for o in world.obstacles:
+        xs += [o.x - o.radius, o.x + o.radius]
+        ys += [o.y - o.radius, o.y + o.radius]
+    return min(xs), max(xs), min(ys), max(ys)
+
+
+def test_a_tight_room_closes_in_on_the_same_arena_and_leaves_a_way_in(config, tmp_path):
+    wide = WorldGenerator(3, seed=31, config=config)
+    tight = WorldGenerator(3, seed=31, config=config, tight_room=True)
+    low, high = config.generator.tight_room_margin
+    gaps = []
+    for i in range(COUNT):
+        plain, close = wide.generate(i), tight.generate(i)
+        assert (close.robot_pose, close.garage_pose, close.obstacles) == \
+            (plain.robot_pose, plain.garage_pose, plain.obstacles)
+        x0, x1, y0, y1 = _outermost(close, config)
+        room = close.room
+        walls = (x0 - (room.centre_x - room.size_x / 2), room.centre_x + room.size_x / 2 - x1,
+                 y0 - (room.centre_y - room.size_y / 2), room.centre_y + room.size_y / 2 - y1)
+        assert all(low - 1e-5 <= gap <= high + 1e-5 for gap in walls), walls
+        gaps += walls
+        assert is_solvable(close, config,
+                           wall_clearance=config.generator.tight_room_clearance)
+        write_world(close, tmp_path / "w.yaml")
+        assert load_world(tmp_path / "w.yaml", config).room == close.room
+    assert max(gaps) - min(gaps) > (high - low) / 2  # drawn wall by wall, not one margin
+
+
+def test_the_wall_clearance_closes_a_way_the_bare_disc_squeezes_through(config):
+    """A room wall 0.4 m in front of the entrance: the disc stands there and turns in, but
+    not 5 cm clear of the wall."""
+    world = world_from("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.9, 0, 0]}\n"
+                       "room: {size: [3.2, 3.0], centre: [0.95, 0]}\n")
+    assert is_solvable(world, config)
+    assert not is_solvable(world, config, wall_clearance=0.05)

@@ -14,7 +14,9 @@ import math
 import time
 from collections import Counter
 from dataclasses import dataclass, field
+from pathlib import Path
 
+import cv2
 import numpy as np
 
 from franklin_bt.core.config import Config
@@ -23,7 +25,7 @@ from franklin_bt.robot.sim.generator import WorldGenerator
 from franklin_bt.robot.sim.rendering import MATERIALS
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World
-from franklin_bt.skills.perception import Perception
+from franklin_bt.skills.perception import Detections, Perception
 
 _ARENA = tuple(MATERIALS.index(m) for m in ("floor", "room_wall", "background", "yellow",
                                              "violet"))
@@ -34,7 +36,7 @@ class ClutterFigures:
     frames: int = 0
     with_obstacle_picture_only: int = 0  # frames where the picture alone reports one
     with_obstacle_with_cloud: int = 0  # frames where the colour and the cloud report one
-    with_placed_obstacle: int = 0  # ... and place it on the floor (it would enter the map)
+    with_placed_obstacle: int = 0  # ... and place it whole on the floor (it enters the map)
     times_ms: list[float] = field(default_factory=list)  # with the cloud
     rejected: Counter = field(default_factory=Counter)  # rule -> blobs, with the cloud
     rejected_picture_only: Counter = field(default_factory=Counter)
@@ -59,7 +61,9 @@ def _view_of_clutter(world: World, sim: SimulatedTurtlebot, rng: np.random.Gener
     return None
 
 
-def clutter_figures(config: Config, frames: int, seed: int) -> ClutterFigures:
+def clutter_figures(config: Config, frames: int, seed: int,
+                    pictures: Path | None = None) -> ClutterFigures:
+    """The figures over `frames` frames; with `pictures`, the first frames drawn there."""
     perception = Perception(config)
     generator = WorldGenerator(2, seed, config, clutter=tuple(config.bench.clutter_items))
     rng = np.random.default_rng([seed, 20])
@@ -85,6 +89,29 @@ def clutter_figures(config: Config, frames: int, seed: int) -> ClutterFigures:
         full = perception.detect(frame.bgr, cloud)
         out.times_ms.append((time.perf_counter() - start) * 1000.0)
         out.with_obstacle_with_cloud += bool(full.obstacles)
-        out.with_placed_obstacle += any(o.placed for o in full.obstacles)
+        out.with_placed_obstacle += any(o.placed and o.whole for o in full.obstacles)
         out.rejected.update(r.rule for r in full.rejected)
+        if pictures is not None and out.frames <= config.bench.clutter_pictures:
+            pictures.mkdir(parents=True, exist_ok=True)
+            cv2.imwrite(str(pictures / f"frame-{out.frames:03d}.png"), verdicts(frame.bgr, full))
+    return out
+
+
+def verdicts(bgr: np.ndarray, detections: Detections) -> np.ndarray:
+    """The frame with every blob of a task colour boxed: rejected ones in white with their
+    rule, accepted obstacles in black ("placed" or "seen")."""
+    out = bgr.copy()
+    labelled = [(r.blob.box, (255, 255, 255), r.rule) for r in detections.rejected] + \
+        [(o.blob.box, (0, 0, 0), f"{o.colour} obstacle, {'placed' if o.placed else 'seen'}")
+         for o in detections.obstacles]
+    font, scale = cv2.FONT_HERSHEY_SIMPLEX, 0.42
+    for k, ((u0, v0, u1, v1), colour, text) in enumerate(labelled):
+        cv2.rectangle(out, (u0, v0), (u1 - 1, v1 - 1), colour, 2)
+        (w, h), _ = cv2.getTextSize(text, font, scale, 1)
+        # labels stack down from the top left, on a plate of the other shade
+        x, y = 4, 16 + k * (h + 8)
+        plate = tuple(255 - c for c in colour)
+        cv2.rectangle(out, (x - 2, y - h - 3), (x + w + 2, y + 4), plate, -1)
+        cv2.putText(out, text, (x, y), font, scale, colour, 1, cv2.LINE_AA)
+        cv2.line(out, (x + w + 2, y - h // 2), (u0, v0), colour, 1, cv2.LINE_AA)
     return out

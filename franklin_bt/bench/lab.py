@@ -209,8 +209,7 @@ def map_error_turning(config: Config, compensated: bool, *, distance: float,
         if reader.detections_time == last_seen or not turning:
             continue
         last_seen = reader.detections_time
-        whole = [o for o in reader.detections.obstacles
-                 if not perceive.perception.cut_by_border(o.blob)]
+        whole = [o for o in reader.detections.obstacles if o.whole]
         views += bool(whole)
         placed += any(o.placed for o in whole)
     truth = world.obstacles[0]

@@ -35,11 +35,12 @@ class Case:
     index: int | None = None
     fault: str | None = None  # a fault of this kind is added to the world (fault suite)
     clutter: tuple[int, int] | None = None  # distractors round a generated arena, per world
+    tight_room: bool = False  # the generated arena's room walls close in
 
     @property
     def label(self) -> str:
         name = self.world_file or f"variant {self.variant} seed {self.seed} #{self.index}" + (
-            " + clutter" if self.clutter else "")
+            " + clutter" if self.clutter else "") + (" + tight room" if self.tight_room else "")
         return f"{name} + {self.fault}" if self.fault else name
 
 
@@ -66,8 +67,8 @@ def run_case(case: Case) -> dict[str, Any]:
     if case.world_file:
         world = load_world(case.world_file, config)
     else:
-        world = WorldGenerator(case.variant, case.seed, config,
-                               clutter=case.clutter).generate(case.index)
+        world = WorldGenerator(case.variant, case.seed, config, clutter=case.clutter,
+                               tight_room=case.tight_room).generate(case.index)
     if case.fault:
         from franklin_bt.bench.fault_suite import with_fault
         from franklin_bt.robot.sim.faults import KINDS

@@ -61,6 +61,9 @@ def _suite_options(b: argparse.ArgumentParser) -> None:
     b.add_argument("--clutter", type=clutter_count, default=None, metavar="N|LO-HI",
                    help="with --variant: N distractors round each arena, or LO to HI drawn "
                    "per world, and the day's light (franklin worlds generate --clutter)")
+    b.add_argument("--tight-room", action="store_true",
+                   help="with --variant: the room's walls close in on the arena (franklin "
+                   "worlds generate --tight-room)")
     b.add_argument("--fault", default=None, help="with --variant: add one fault of this kind "
                    "to every world (docs/world-faults.md), or `all`: each kind in turn")
     where = b.add_mutually_exclusive_group()
@@ -176,13 +179,15 @@ def _suite(args: argparse.Namespace, config: Config):
                              "1 or more")
         faults = _fault_kinds(args.fault)
         cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind,
-                      clutter=args.clutter)
+                      clutter=args.clutter, tight_room=args.tight_room)
                  for kind in faults for i in range(args.count)]
         title = getattr(args, "title", None) or f"variant {args.variant}" + (
             f" + {args.fault}" if args.fault else "") + (
-            f" + clutter {args.clutter[0]}-{args.clutter[1]}" if args.clutter else "")
+            f" + clutter {args.clutter[0]}-{args.clutter[1]}" if args.clutter else "") + (
+            " + tight room" if args.tight_room else "")
     else:
-        for flag, value in (("--fault", args.fault), ("--clutter", args.clutter)):
+        for flag, value in (("--fault", args.fault), ("--clutter", args.clutter),
+                            ("--tight-room", args.tight_room or None)):
             if value is not None:
                 raise InputError("franklin bench", flag, "only with --variant: a world file "
                                  "says its own")

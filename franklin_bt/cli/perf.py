@@ -8,6 +8,7 @@ import json
 import os
 import statistics
 import time
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -36,6 +37,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                               "clutter with no cylinder in view: what it takes for one")
     clutter.add_argument("--frames", type=int, default=200, help="frames to judge")
     clutter.add_argument("--seed", type=int, default=5, help="seed of the generated worlds")
+    clutter.add_argument("--pictures", type=Path, default=None, metavar="DIR",
+                         help="write the first frames (bench.clutter_pictures) as PNGs, each "
+                         "blob boxed with its verdict (with the cloud)")
     clutter.set_defaults(handler=bench_clutter)
     lab = psub.add_parser("lab", help="missions through the lab adapter and a robolab that "
                           "behaves like the real one: tick time, cloud conversion, watchdog")
@@ -172,7 +176,7 @@ def bench_clutter(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.bench.clutter_frames import clutter_figures
 
     one_core()
-    f = clutter_figures(config, args.frames, args.seed)
+    f = clutter_figures(config, args.frames, args.seed, args.pictures)
 
     def share(n: int) -> str:
         return f"{n} of {f.frames} ({100.0 * (f.frames - n) / f.frames:.1f} % clean)"
@@ -182,7 +186,7 @@ def bench_clutter(args: argparse.Namespace, config: Config) -> int:
     print(f"obstacle reported, picture only: {share(f.with_obstacle_picture_only)}  "
           "(target >= 95 % clean)")
     print(f"obstacle reported, with cloud:   {share(f.with_obstacle_with_cloud)}")
-    print(f"obstacle placed, with cloud:     {share(f.with_placed_obstacle)}")
+    print(f"obstacle mapped, with cloud:     {share(f.with_placed_obstacle)}")
     print(f"perception time median:     {statistics.median(f.times_ms):.2f} ms per frame "
           "with its cloud  (target <= 10)")
     for label, counts in (("rejected, picture only", f.rejected_picture_only),

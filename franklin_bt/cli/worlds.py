@@ -27,6 +27,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     gen.add_argument("--clutter", type=clutter_count, default=None, metavar="N|LO-HI",
                      help="add N distractors round each arena (chairs, tables, people, tape, "
                      "boxes, robots), or LO to HI drawn per world, and the day's light")
+    gen.add_argument("--tight-room", action="store_true",
+                     help="the room's walls close in: each generator.tight_room_margin "
+                     "beyond the outermost object, the way in kept generator."
+                     "tight_room_clearance from them")
     gen.set_defaults(handler=generate)
     show = wsub.add_parser("show", help="the arena from above beside the first camera view")
     show.add_argument("world", help="world file (.yaml), or the name of a packaged world")
@@ -61,7 +65,8 @@ def generate(args: argparse.Namespace, config: Config) -> int:
 
     require_folder(args.out, "--out")
     args.out.mkdir(parents=True, exist_ok=True)
-    generator = WorldGenerator(args.variant, args.seed, config, clutter=args.clutter)
+    generator = WorldGenerator(args.variant, args.seed, config, clutter=args.clutter,
+                               tight_room=args.tight_room)
     rejected = 0
     for i in range(args.count):
         world, unsolvable = generator.draw_solvable(i)

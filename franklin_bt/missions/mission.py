@@ -14,10 +14,11 @@ from franklin_bt.bt.tree_file import load_tree
 from franklin_bt.core.config import Config, robot_only
 from franklin_bt.robot.interface import Turtlebot
 from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
-from franklin_bt.robot.sim.scoring import phantom_landmarks
+from franklin_bt.robot.sim.scoring import landmarks_off, phantom_landmarks
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
 from franklin_bt.skills.frozen_camera import FrameCounts
+from franklin_bt.skills.mapping import HAZARD
 from franklin_bt.viz.run_figures import Title, map_figure, trajectory_figure
 
 
@@ -195,16 +196,24 @@ def frame_counts(outcome: RunOutcome) -> dict[str, int]:
 
 
 def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
-    """The obstacles in the robot's final map, and how many of them are phantoms: farther
-    than `bench.phantom_distance` from every real cylinder (a chair, a tape or a person's
-    legs taken for one)."""
+    """The coloured obstacles in the robot's final map; how many are phantoms, placed
+    farther than `bench.phantom_distance` from every real cylinder (a chair, a tape or a
+    person's legs taken for one); how many more are that far off at the end only, carried
+    off by odometry drift since they were last seen; and the emergency stop's hazards (what
+    the cloud found in the way, of no colour)."""
     world_map, pose = outcome.board.get("map"), outcome.board.get("pose")
     if world_map is None or pose is None:
-        return {"obstacles": 0, "phantoms": 0}
-    landmarks = [(lm.x, lm.y) for lm in world_map.obstacles]
-    return {"obstacles": len(landmarks),
-            "phantoms": phantom_landmarks(sim.world, sim.pose, pose, landmarks,
-                                          sim.config.bench.phantom_distance)}
+        return {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0}
+    coloured = [lm for lm in world_map.obstacles if lm.colour != HAZARD]
+    distance = sim.config.bench.phantom_distance
+    placed_off = [phantom_landmarks(sim.world, sim.pose_in_trajectory, [(
+        lm.x, lm.y, sim.time if lm.seen_at is None else lm.seen_at, lm.seen_from or pose)],
+        distance) for lm in coloured]
+    off_at_end = [landmarks_off(sim.world, sim.pose, pose, [(lm.x, lm.y)], distance)
+                  for lm in coloured]
+    return {"obstacles": len(coloured), "phantoms": sum(placed_off),
+            "drifted": sum(1 for p, e in zip(placed_off, off_at_end, strict=True) if e and not p),
+            "hazards": len(world_map.obstacles) - len(coloured)}
 
 
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:

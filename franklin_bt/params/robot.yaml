@@ -115,9 +115,12 @@ perception:
   pillar_merge: {value: 0.12, unit: m,
       why: "two violet blobs placed closer than this are one pillar (the pillars stand 0.535 m
       apart)"}
+  garage_clearance: {min: 0.0, max: 0.5, value: 0.25, unit: m,
+      why: "the task's cylinders stand at least 0.5 m from the garage: an obstacle placed nearer
+      than half that to the walls seen in the same view has their depth, not its own"}
   border_margin: {value: 2, unit: px,
-      why: "a pillar blob this close to the image's left or right edge is cut by it and is not
-      placed"}
+      why: "a blob this close to the image's left or right edge is cut by it: a pillar is not
+      placed, an obstacle only updates the landmark it matches"}
   object_height: {min: 0.05, max: 2.0, value: 0.35, unit: m,
       why: "the task's cylinders and the garage's pillars are this tall: without a cloud, a blob
       standing on the floor must span the rows such an object spans at its range"}
@@ -318,8 +321,8 @@ mapping:
       why: "ground farther than this counts as unviewed: obstacles are placed within 1-2 cm up to 2
       m"}
   view_fov_margin: {min: 0.0, max: 20.0, value: 3.0, unit: deg,
-      why: "a cylinder cut by the image edge is not placed: the viewed wedge keeps this far inside
-      the 55 deg view"}
+      why: "a cylinder cut by the image edge starts no landmark: the viewed wedge keeps this far
+      inside the 55 deg view"}
   view_tracking_margin: {min: 0.0, max: 0.3, value: 0.02, unit: m,
       why: "the robot strays this far from its path: an unseen obstacle this much beyond touching
       range still matters"}

@@ -148,6 +148,15 @@ generator:
   room_margin: {value: 1.2, unit: m,
       why: "room walls stand this far beyond the outermost object: the task sets no walls, so they
       are kept out of the way"}
+  tight_room_margin: {value: [0.25, 0.6], unit: m,
+      why: "a tight room (--tight-room): each wall stands this far beyond the outermost object's
+      edge, drawn wall by wall, as the lab's walls and furniture close round its arena"}
+  tight_room_clearance: {value: 0.05, unit: m,
+      why: "a tight room is kept only where the robot still reaches a parked pose this far from
+      its walls: walls that close are a test of avoiding them, not of squeezing past"}
+  tight_room_draws: {min: 1, max: 1000, value: 20, unit: count,
+      why: "draws of a tight room's walls round one arena before the arena is thrown away: a
+      wall that closes a way for the robot is drawn again, and few arenas need more than two"}
   v1_distance: {value: [0.8, 2.5], unit: m,
       why: "variant 1: entrance distance from the robot, near enough that the pillars are big in the
       image"}
@@ -255,6 +264,9 @@ bench:
   clutter_min_pixels: {min: 0, max: 307200, value: 3000, unit: px,
       why: "franklin perf clutter: a frame counts when the clutter fills at least this much of it
       (1 % of the image), so every frame tests something"}
+  clutter_pictures: {min: 0, max: 1000, value: 4, unit: frames,
+      why: "franklin perf clutter --pictures: the first frames drawn with their verdicts, enough
+      to show each kind of rejection in a report"}
   phantom_distance: {min: 0.0, max: 1.0, value: 0.1, unit: m,
       why: "a map obstacle farther than this from every real cylinder is a phantom: a real one is
       mapped within a few centimetres"}

@@ -34,6 +34,8 @@ class Landmark:
     missed: int = 0
     variance: float = 0.0  # m^2, of the position in the odometry frame, per axis
     odometer: float = 0.0  # m the robot had driven when it was last seen
+    seen_at: float | None = None  # s, the capture time of the view that last placed it
+    seen_from: Pose2D | None = None  # the robot's pose (odometry frame) at that view
     disagreeing: list[tuple[float, float]] = field(default_factory=list)  # views in a row
 
 
@@ -114,9 +116,14 @@ class WorldMap:
         self._hazards_taken = self._looks_taken = 0  # of the reports seen so far
 
     def add_view(self, detections: Detections, pose: Pose2D,
-                 garage: Pose2D | None = None) -> None:
-        """Fuse one view's placed obstacles, seen from the robot at `pose`, with the
-        garage believed at `garage` (its walls hide what stands behind them).
+                 garage: Pose2D | None = None, seen_at: float | None = None) -> None:
+        """Fuse one view's placed obstacles, seen from the robot at `pose` at time
+        `seen_at`, with the garage believed at `garage` (its walls hide what stands behind
+        them). Each landmark keeps the time and pose of the view that last placed it. An
+        obstacle cut by the image's side updates the landmark it matches and starts none:
+        the side hides its width and often its top, so a sliver of a box or of a person's
+        leg looks like a cylinder's, while a cylinder close beside the robot is often seen
+        there alone.
 
         Each landmark is a Kalman filter of a point that stands still in the world but
         drifts in the odometry frame: its variance grows by `landmark_drift`^2 per metre
@@ -132,19 +139,23 @@ class WorldMap:
             if not ob.placed:
                 continue
             x, y = pose.transform(ob.x, ob.y)
-            placed.append((x, y))
             best, best_d = None, self.m.association_gate
             for k, lm in enumerate(self.obstacles):
                 d = math.hypot(lm.x - x, lm.y - y)
                 if lm.colour == ob.colour and d < best_d and k not in matched:
                     best, best_d = k, d
+            if best is None and not ob.whole:
+                continue  # a blob cut by the image's side may be a sliver of anything
+            placed.append((x, y))
             if best is None:
                 self.obstacles.append(Landmark(ob.colour, x, y, variance=measured,
-                                               odometer=self.odometer))
+                                               odometer=self.odometer, seen_at=seen_at,
+                                               seen_from=pose))
                 matched.add(len(self.obstacles) - 1)
                 self.version += 1
                 continue
             self._update(self.obstacles[best], x, y, measured)
+            self.obstacles[best].seen_at, self.obstacles[best].seen_from = seen_at, pose
             matched.add(best)
             if best_d > self.m.resolution:
                 self.version += 1

@@ -10,7 +10,7 @@ not on it; NaN, missing or misregistered clouds degrade to "seen, not placed".
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import cv2
 import numba
@@ -43,6 +43,7 @@ class Placed:
     x: float | None = None
     y: float | None = None
     colour: str = ""
+    whole: bool = True  # False: cut by the image's side, it only updates a known landmark
 
     @property
     def placed(self) -> bool:
@@ -147,9 +148,13 @@ class Perception:
             mask = self.mask(bits, colour)
             for blob, sampled, beside in self._standing(self.blobs(mask), mask, robot_cloud,
                                                         colour, result.rejected):
-                result.obstacles.extend(self._place_each(blob, sampled, beside, colour))
+                whole = not self.cut_by_border(blob)
+                result.obstacles.extend(replace(o, whole=whole) for o in
+                                        self._place_each(blob, sampled, beside, colour))
         if robot_cloud is not None and walls:
             result.garage_points = self._garage_points(yellow, robot_cloud)
+            result.obstacles = [self._off_the_walls(o, result.garage_points)
+                                for o in result.obstacles]
         return result
 
     # -- helpers -------------------------------------------------------------------
@@ -163,7 +168,9 @@ class Perception:
         `rejected`. Points that do not stand in front of what is beside the blob
         (`_stands_out`) may be what is behind it, seen through a misregistered cloud, or
         the floor around a flat blob, and `standing_check` says when they still count. The
-        garage's walls fill much of the view: their points are taken as theirs."""
+        garage's walls fill much of the view: their points are taken as theirs. A pillar
+        cut by the image's side comes without points: its median would not be its centre,
+        and a wrong gate is worse than none."""
         core = self._core(mask) if blobs and cloud is not None else mask
         kept = []
         for blob, contour in blobs:
@@ -174,7 +181,7 @@ class Perception:
             rule = self.standing.rule_broken(blob.box, blob.area, points, own, colour)
             if rule is not None:
                 rejected.append(Rejected(blob, colour, rule))
-            elif colour == GARAGE:
+            elif colour == GARAGE or (colour == "violet" and self.cut_by_border(blob)):
                 kept.append((blob, None, beside))
             else:
                 kept.append((blob, self._sampled_points(contour, core, cloud), beside))
@@ -191,11 +198,7 @@ class Perception:
         accepted: list[Placed] = []
         for blob, sampled, _ in self._standing(self.blobs(violet), violet, cloud, "violet",
                                                rejected):
-            # A pillar cut by the image's side is seen but not placed: its median is not its
-            # centre, and a wrong gate is worse than none. An obstacle is always placed: a
-            # part of one is still in the way.
-            pillar = Placed(blob, colour="violet") if self.cut_by_border(blob) else \
-                self._place(blob, sampled, "violet", self.p.pillar_half_depth)
+            pillar = self._place(blob, sampled, "violet", self.p.pillar_half_depth)
             if pillar.placed and any(p.placed and math.hypot(p.x - pillar.x, p.y - pillar.y)
                                      < self.p.pillar_merge for p in accepted):
                 continue
@@ -300,6 +303,19 @@ class Perception:
         disagree (misregistered at the edge, or captured apart while the robot moved in a
         way odometry did not see). With neither side in the cloud, nothing tells."""
         return not beside or any(side - distance > self.p.depth_gap for side in beside)
+
+    def _off_the_walls(self, obstacle: Placed, walls: np.ndarray) -> Placed:
+        """The obstacle, unplaced where it lies nearer than `perception.garage_clearance` to
+        the garage's walls seen in the same view. The task's cylinders stand at least 0.5 m
+        from the garage, so its points there have the walls' depth, carried across the
+        colour edge by a cloud further off the colour frame than `edge_bleed` (carried
+        1.4 deg short at a turn's start, in one generated arena): a cylinder seen just past
+        the end of a wall."""
+        if not obstacle.placed or not len(walls):
+            return obstacle
+        nearest = float(np.min(np.hypot(walls[:, 0] - obstacle.x, walls[:, 1] - obstacle.y)))
+        return obstacle if nearest >= self.p.garage_clearance else \
+            Placed(obstacle.blob, colour=obstacle.colour)
 
     def _one_cylinder(self, points: np.ndarray) -> bool:
         """Whether the points can be one cylinder's face: across the line of sight it spans

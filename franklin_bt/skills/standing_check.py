@@ -17,9 +17,9 @@ where its points are:
 - points that do not stand in front of what is beside the blob are what is behind it,
   and the picture judges the blob; the rules below hold for an object's own points;
 - its highest points must stay below `object_height` by `standing_height_tolerance`,
-  and so must the top of the view at its range when it leaves the view there: a
-  person's legs are taller (not the garage's yellow: the walls rise over the view close
-  up);
+  and so must its top row at the points' range (the top of the view where the blob leaves
+  it there): a person's legs are taller, even where only a sliver of their top is in view
+  (not the garage's yellow: the walls rise over the view close up);
 - an obstacle's points must span no more than `standing_max_footprint` across the line
   of sight: a box or a board is wider than a cylinder.
 
@@ -35,8 +35,8 @@ height and pitch:
   legs are too tall. A blob is too flat when its box spans less than
   `standing_min_height_share` of those rows, or its columns do on average (area over
   width): a tape on the floor, straight across or receding at a slant. A blob cut by the
-  image's side may be a sliver of a face, as high as the cut lets it be, and is not judged
-  flat;
+  image's side and no wider than such an object is tall may be a sliver of a face, as high
+  as the cut lets it be, and is not judged flat;
 - at that range a cylinder is a known number of columns wide; a blob wider than
   `standing_max_widths` cylinders is a box, a board or a table's edge.
 
@@ -141,20 +141,20 @@ class StandingCheck:
         if low > self.max_bottom and box[3] - 1 < self.camera.height - 1 - self.margin:
             return ABOVE_THE_FLOOR
         tallest = self.height * (1.0 + self.tolerance)
-        if colour != GARAGE and (high > tallest or (box[1] <= self.margin and self._view_top(
-                points) > tallest)):
+        if colour != GARAGE and (high > tallest or self._height_of_row(points, box[1]) > tallest):
             return TALLER
         if colour not in (GARAGE, "violet") and \
                 across_line_of_sight(points, self.camera)[0] > self.max_footprint:
             return WIDER
         return None
 
-    def _view_top(self, points: np.ndarray) -> float:
-        """How high the top of the view reaches at the points' median range (m): a blob cut
-        by the image's top edge rises at least this high."""
+    def _height_of_row(self, points: np.ndarray, row: int) -> float:
+        """How high the ray through image row `row` is at the points' median range (m): the
+        blob's top row rises this high, however few of its points the cloud kept there (the
+        top of a leg thins to a sliver at the image's side, and the core erodes it away)."""
         cam = self.camera
         rng = float(np.median(np.hypot(points[:, 0] - cam.mount_x, points[:, 1] - cam.mount_y)))
-        return cam.mount_z + rng * math.tan(math.atan(cam.cy / cam.fy) - cam.pitch)
+        return cam.mount_z + rng * math.tan(math.atan((cam.cy - row) / cam.fy) - cam.pitch)
 
     def rule_broken_in_picture(self, box: tuple[int, int, int, int], area: float,
                                colour: str) -> str | None:
@@ -175,11 +175,13 @@ class StandingCheck:
         seen = bottom_row - top
         width = right - left
         # contourArea runs through the edge pixels' centres: (width - 1) by the column height.
-        # A blob cut by the image's side may be a sliver of a face, as high as the cut lets
-        # it be: how flat it is says nothing there.
-        cut_by_side = left <= self.margin or right >= self.camera.width - self.margin
-        if not cut_by_side and (seen < self.flat * expected or
-                                area / max(width - 1, 1) < self.flat * expected):
+        # A narrow blob cut by the image's side may be a sliver of a face, as high as the cut
+        # lets it be: how flat it is says nothing there. One wider than an object is tall is
+        # no sliver: a tape running out of the view.
+        sliver = (left <= self.margin or right >= self.camera.width - self.margin) and \
+            width <= expected
+        if not sliver and (seen < self.flat * expected or
+                           area / max(width - 1, 1) < self.flat * expected):
             return TOO_FLAT
         if colour == GARAGE:
             return None

@@ -18,7 +18,7 @@ BGR = {"red": (40, 40, 220), "green": (60, 170, 60), "blue": (200, 90, 30),
        "clutter": (175, 190, 200), "clutter_above": (120, 140, 150)}
 # Clutter whose bottom is higher than this is drawn as an outline (a seat, a table top):
 # the floor under it is free.
-_RAISED = 0.1  # m
+RAISED = 0.1  # m
 
 
 class TopDownCanvas:
@@ -91,7 +91,7 @@ class TopDownCanvas:
         """Every item's solids from above: those on the floor filled, raised ones outlined."""
         solids = [s for item in self.world.clutter for s in item.solids()]
         for s in sorted(solids, key=lambda s: -s.z0):
-            filled = s.z0 <= _RAISED
+            filled = s.z0 <= RAISED
             colour = BGR["clutter"] if filled else BGR["clutter_above"]
             if s.shape == "cylinder":
                 cv2.circle(self.image, self.px(s.frame.x, s.frame.y),

@@ -19,7 +19,7 @@ from franklin_bt.robot.sim.world import World
 COLOURS = {"red": "#d62828", "green": "#2a9d3f", "blue": "#1f5fbf", "yellow": "#e9c227",
            "violet": "#6a2c91", "driven": "#1f77b4", "planned": "#ff7f0e",
            "start": "#8c8c8c", "parked": "#2a9d3f", "failed": "#c0392b", "room": "#555555",
-           "contact": "#000000", "goal": "#c0392b"}
+           "contact": "#000000", "goal": "#c0392b", "clutter": "#afbec8"}
 
 
 @dataclass
@@ -116,8 +116,30 @@ def _draw_world(ax, world: World) -> None:
         xs = [r.centre_x + sx * r.size_x / 2 for sx in (-1, 1, 1, -1, -1)]
         ys = [r.centre_y + sy * r.size_y / 2 for sy in (-1, -1, 1, 1, -1)]
         ax.plot(xs, ys, color=COLOURS["room"], lw=1, label="room walls")
+    _clutter(ax, world)
     _garage(ax, world.garage, world.garage_pose, "garage")
     _obstacles(ax, [(o.x, o.y, o.radius, o.colour) for o in world.obstacles], "obstacles")
+
+
+def _clutter(ax, world: World) -> None:
+    """The lab's clutter from above: what stands on the floor filled, what is raised above
+    it (a seat, a table top) outlined, as `franklin worlds show` draws it."""
+    import matplotlib.patches as mpatches
+
+    from franklin_bt.viz.arena_drawing import RAISED
+
+    labelled: set[bool] = set()
+    solids = [s for item in world.clutter for s in item.solids()]
+    for s in sorted(solids, key=lambda s: -s.z0):
+        on_floor = s.z0 <= RAISED
+        label = None if on_floor in labelled else \
+            ("clutter on the floor" if on_floor else "clutter above the floor")
+        labelled.add(on_floor)
+        style = {"color": COLOURS["clutter"], "fill": on_floor, "lw": 1, "label": label}
+        if s.shape == "cylinder":
+            ax.add_patch(mpatches.Circle((s.frame.x, s.frame.y), s.half_x, **style))
+        else:
+            ax.add_patch(mpatches.Polygon(s.rectangle().corners(), closed=True, **style))
 
 
 def _garage(ax, shape: GarageShape, pose: Pose2D, label: str) -> None:

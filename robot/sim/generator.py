@@ -25,14 +25,16 @@ class WorldGenerator:
     """Draws worlds of one variant from a seed; the same seed gives the same worlds."""
 
     def __init__(self, variant: int, seed: int, config: Config | None = None,
-                 clutter: tuple[int, int] | None = None) -> None:
+                 clutter: tuple[int, int] | None = None, tight_room: bool = False) -> None:
         """`clutter`: each world gets this many distractors (at least, at most; drawn per
-        world) round the same arena it has without them."""
+        world) round the same arena it has without them. `tight_room`: the room's walls
+        close in on the arena (`generator.tight_room_margin`)."""
         if variant not in (1, 2, 3):
             raise ValueError(f"variant must be 1, 2 or 3, got {variant}")
         self.variant = variant
         self.seed = seed
         self.clutter = clutter
+        self.tight_room = tight_room
         self.config = config or load_config()
         self.camera = CameraModel.from_config(self.config)
         defaults = world_defaults()
@@ -57,9 +59,38 @@ class WorldGenerator:
             if world is None:
                 continue  # not of this variant (v1: the entrance out of view)
             if is_solvable(world, self.config):
-                return self._cluttered(world, index), rejected
+                world = self._tightened(world, index) if self.tight_room else world
+                if world is not None:
+                    return self._cluttered(world, index), rejected
             rejected += 1
         raise RuntimeError(f"no solvable variant-{self.variant} world after {gen.attempts} draws")
+
+    def _tightened(self, world: World, index: int) -> World | None:
+        """The arena in a tight room: each wall `generator.tight_room_margin` beyond the
+        outermost object's edge (robot, garage, cylinders), drawn wall by wall from a
+        stream of its own, so the arena is the one the same seed gives in a wide room. Kept
+        only where the robot can still park keeping `generator.tight_room_clearance` from
+        the walls; None when no draw of them leaves that."""
+        gen = self.config.generator
+        rng = np.random.default_rng([self.seed, self.variant, index, 2])
+        robot, reach = world.robot_pose, self.config.robot.radius
+        corners = self.shape.footprint(world.garage_pose).corners()
+        edges = np.vstack([corners, [(robot.x - reach, robot.y - reach),
+                                     (robot.x + reach, robot.y + reach)],
+                           *([(o.x - o.radius, o.y - o.radius), (o.x + o.radius, o.y + o.radius)]
+                             for o in world.obstacles)])
+        (low_x, low_y), (high_x, high_y) = edges.min(axis=0), edges.max(axis=0)
+        for _ in range(int(gen.tight_room_draws)):
+            left, right, bottom, top = (float(m) for m in rng.uniform(*gen.tight_room_margin,
+                                                                      size=4))
+            x0, x1 = float(low_x) - left, float(high_x) + right
+            y0, y1 = float(low_y) - bottom, float(high_y) + top
+            room = Room(round(x1 - x0, 6), round(y1 - y0, 6), round((x0 + x1) / 2, 6),
+                        round((y0 + y1) / 2, 6))
+            tight = replace(world, room=room, name=f"{world.name}-tight")
+            if is_solvable(tight, self.config, wall_clearance=gen.tight_room_clearance):
+                return tight
+        return None
 
     def _cluttered(self, world: World, index: int) -> World:
         """The arena with its distractors, from a stream of their own: the arena is the one

@@ -10,6 +10,7 @@ step where their event happens, as ROS would deliver them.
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections import deque
 from collections.abc import Callable
@@ -171,6 +172,20 @@ class SimulatedTurtlebot(Turtlebot):
         """The true pose at time `t` of the last moments (the oldest kept, if older)."""
         back = self.step_index - round(t / self.dt)
         return self._poses[-1 - min(max(back, 0), len(self._poses) - 1)]
+
+    def pose_in_trajectory(self, t: float) -> Pose2D:
+        """The true pose at any past time `t`, interpolated between the trajectory's rows
+        (kept every few physics steps: a turn at 1 rad/s moves the yaw a few degrees
+        between them, and interpolation follows it to a small fraction of that)."""
+        times = [row[0] for row in self.trajectory]
+        k = bisect.bisect_right(times, t)
+        if k == 0 or k == len(times):
+            _, x, y, yaw = self.trajectory[min(k, len(times) - 1)]
+            return Pose2D(x, y, yaw)
+        (t0, x0, y0, a0), (t1, x1, y1, a1) = self.trajectory[k - 1], self.trajectory[k]
+        f = (t - t0) / (t1 - t0)
+        return Pose2D(x0 + f * (x1 - x0), y0 + f * (y1 - y0),
+                      wrap_angle(a0 + f * wrap_angle(a1 - a0)))
 
     def _trajectory_row(self) -> tuple[float, float, float, float]:
         return (self.time, self.pose.x, self.pose.y, self.pose.yaw)

@@ -70,9 +70,9 @@ def _rectangle_gap(rect, gx: np.ndarray, gy: np.ndarray) -> np.ndarray:
 
 
 def free_space(world: World, disc_radius: float, resolution: float,
-               config: Config | None = None) -> FreeSpace:
+               config: Config | None = None, wall_clearance: float = 0.0) -> FreeSpace:
     """Where a disc of `disc_radius` may stand: clear of obstacles, garage walls, the
-    clutter's bodies and room walls."""
+    clutter's bodies, and room walls by `wall_clearance` more."""
     x0, y0, w, h = _extent(world, disc_radius)
     gx, gy = _centres(x0, y0, (math.ceil(h / resolution), math.ceil(w / resolution)),
                       resolution)
@@ -88,8 +88,9 @@ def free_space(world: World, disc_radius: float, resolution: float,
             reach = _rectangle_gap(solid.rectangle(), gx, gy)
         blocked |= reach < disc_radius
     if world.room is not None:
-        blocked |= (gx - x0 < disc_radius) | (x0 + w - gx < disc_radius)
-        blocked |= (gy - y0 < disc_radius) | (y0 + h - gy < disc_radius)
+        off = disc_radius + wall_clearance
+        blocked |= (gx - x0 < off) | (x0 + w - gx < off)
+        blocked |= (gy - y0 < off) | (y0 + h - gy < off)
     return FreeSpace(~blocked, x0, y0, resolution)
 
 
@@ -110,11 +111,13 @@ def reachable(space: FreeSpace, x: float, y: float) -> np.ndarray:
     return connected(space.free, *start)
 
 
-def is_solvable(world: World, config: Config | None = None) -> bool:
-    """The robot's disc can drive from its start to a parked pose without touching."""
+def is_solvable(world: World, config: Config | None = None,
+                wall_clearance: float = 0.0) -> bool:
+    """The robot's disc can drive from its start to a parked pose without touching, and
+    keeping `wall_clearance` more from the room's walls."""
     config = config or load_config()
     gen = config.generator
     disc = config.robot.radius + gen.clearance_margin
-    space = free_space(world, disc, gen.grid_resolution, config)
+    space = free_space(world, disc, gen.grid_resolution, config, wall_clearance)
     return bool(np.any(reachable(space, world.robot_pose.x, world.robot_pose.y)
                        & parked_cells(world, space, disc)))
