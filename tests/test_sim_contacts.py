@@ -94,7 +94,7 @@ def test_turning_while_touching_is_allowed(make_sim):
 def test_a_map_obstacle_away_from_every_cylinder_is_a_phantom(config):
     """The robot believes itself 0.2 m and 90 deg off where it is: the world's cylinders are
     carried into its frame before the map's obstacles are matched to them."""
-    from franklin_bt.robot.sim.scoring import landmarks_off
+    from franklin_bt.robot.sim.scoring import off_every_cylinder
 
     world = parse_world_text("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3, 0, 0]}\n"
                              "obstacles: [{position: [1.0, 0.5], colour: red}]\n", "w.yaml",
@@ -103,24 +103,22 @@ def test_a_map_obstacle_away_from_every_cylinder_is_a_phantom(config):
     cylinder = believed.transform(1.0, 0.5)  # where the robot's map has the real cylinder
     near = (cylinder[0] + 0.05, cylinder[1])
     chair = believed.transform(1.0, -1.5)  # a chair seat taken for one
-    assert landmarks_off(world, true_pose, believed, [near], 0.1) == 0
-    assert landmarks_off(world, true_pose, believed, [near, chair, (1.0, 0.5)], 0.1) == 2
+    assert [off_every_cylinder(world, true_pose, believed, p, 0.1)
+            for p in (near, chair, (1.0, 0.5))] == [False, True, True]
 
 
 def test_a_landmark_is_judged_as_the_odometry_frame_stood_when_it_was_last_seen(config):
     """Placed on its cylinder at t = 1 s; the odometry then drifts 0.3 m: off at the end,
     but no phantom. One placed 0.5 m off its cylinder at that view is one."""
-    from franklin_bt.robot.sim.scoring import phantom_landmarks
+    from franklin_bt.robot.sim.scoring import off_every_cylinder
 
     world = parse_world_text("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3, 0, 0]}\n"
                              "obstacles: [{position: [1.0, 0.5], colour: red}]\n", "w.yaml",
                              config)
-    true_at = {1.0: Pose2D(0.0, 0.0, 0.0), 9.0: Pose2D(1.0, 0.0, 0.0)}
+    true_then, true_at_end = Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0)
     believed_then = Pose2D(0.0, 0.0, 0.0)
-    on_cylinder = (1.0, 0.5, 1.0, believed_then)
-    off_cylinder = (1.0, 1.0, 1.0, believed_then)
-    assert phantom_landmarks(world, true_at.__getitem__, [on_cylinder], 0.1) == 0
-    assert phantom_landmarks(world, true_at.__getitem__, [on_cylinder, off_cylinder], 0.1) == 1
-    from franklin_bt.robot.sim.scoring import landmarks_off
+    on_cylinder, off_cylinder = (1.0, 0.5), (1.0, 1.0)
+    assert not off_every_cylinder(world, true_then, believed_then, on_cylinder, 0.1)
+    assert off_every_cylinder(world, true_then, believed_then, off_cylinder, 0.1)
     drifted_end = Pose2D(1.3, 0.0, 0.0)  # the robot believes itself 0.3 m further on
-    assert landmarks_off(world, true_at[9.0], drifted_end, [(1.0, 0.5)], 0.1) == 1
+    assert off_every_cylinder(world, true_at_end, drifted_end, on_cylinder, 0.1)

@@ -99,10 +99,11 @@ def clutter_figures(config: Config, frames: int, seed: int,
 
 def verdicts(bgr: np.ndarray, detections: Detections) -> np.ndarray:
     """The frame with every blob of a task colour boxed: rejected ones in white with their
-    rule, accepted obstacles in black ("placed" or "seen")."""
+    rule, accepted obstacles in black ("placed" where they enter the map, else "seen")."""
     out = bgr.copy()
     labelled = [(r.blob.box, (255, 255, 255), r.rule) for r in detections.rejected] + \
-        [(o.blob.box, (0, 0, 0), f"{o.colour} obstacle, {'placed' if o.placed else 'seen'}")
+        [(o.blob.box, (0, 0, 0),
+          f"{o.colour} obstacle, {'placed' if o.placed and o.whole else 'seen'}")
          for o in detections.obstacles]
     font, scale = cv2.FONT_HERSHEY_SIMPLEX, 0.42
     for k, ((u0, v0, u1, v1), colour, text) in enumerate(labelled):

@@ -14,7 +14,7 @@ from franklin_bt.bt.tree_file import load_tree
 from franklin_bt.core.config import Config, robot_only
 from franklin_bt.robot.interface import Turtlebot
 from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
-from franklin_bt.robot.sim.scoring import landmarks_off, phantom_landmarks
+from franklin_bt.robot.sim.scoring import off_every_cylinder
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
 from franklin_bt.skills.frozen_camera import FrameCounts
@@ -206,13 +206,15 @@ def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
         return {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0}
     coloured = [lm for lm in world_map.obstacles if lm.colour != HAZARD]
     distance = sim.config.bench.phantom_distance
-    placed_off = [phantom_landmarks(sim.world, sim.pose_in_trajectory, [(
-        lm.x, lm.y, sim.time if lm.seen_at is None else lm.seen_at, lm.seen_from or pose)],
-        distance) for lm in coloured]
-    off_at_end = [landmarks_off(sim.world, sim.pose, pose, [(lm.x, lm.y)], distance)
-                  for lm in coloured]
-    return {"obstacles": len(coloured), "phantoms": sum(placed_off),
-            "drifted": sum(1 for p, e in zip(placed_off, off_at_end, strict=True) if e and not p),
+    phantoms = drifted = 0
+    for lm in coloured:
+        true_then = sim.pose_in_trajectory(sim.time if lm.seen_at is None else lm.seen_at)
+        if off_every_cylinder(sim.world, true_then, lm.seen_from or pose, (lm.x, lm.y),
+                              distance):
+            phantoms += 1
+        elif off_every_cylinder(sim.world, sim.pose, pose, (lm.x, lm.y), distance):
+            drifted += 1
+    return {"obstacles": len(coloured), "phantoms": phantoms, "drifted": drifted,
             "hazards": len(world_map.obstacles) - len(coloured)}
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,23 +56,13 @@ def is_parked(world: World, pose: Pose2D, speed: float, contact_kinds: Iterable[
             and not forbidden.intersection(contact_kinds))
 
 
-def landmarks_off(world: World, true_pose: Pose2D, believed_pose: Pose2D,
-                  landmarks: Iterable[tuple[float, float]], distance: float) -> int:
-    """How many of the robot's map obstacles (odometry frame) lie farther than `distance`
-    from every real cylinder: the world's cylinders are carried into the odometry frame
-    by where the robot is and where it believes it is at one moment."""
-    real = [believed_pose.transform(*true_pose.inverse_transform(ob.x, ob.y))
-            for ob in world.obstacles]
-    return sum(1 for x, y in landmarks
-               if all(math.hypot(x - rx, y - ry) > distance for rx, ry in real))
-
-
-def phantom_landmarks(world: World, true_pose_at: Callable[[float], Pose2D],
-                      landmarks: Iterable[tuple[float, float, float, Pose2D]],
-                      distance: float) -> int:
-    """How many map obstacles (x, y, seen_at, seen_from) were placed where no cylinder
-    stands: farther than `distance` from every real one as the odometry frame stood at the
-    view that last placed each. Odometry drifts after that view and carries a landmark off
-    its cylinder; that is the odometry's error, counted apart (`landmarks_off` at the end)."""
-    return sum(landmarks_off(world, true_pose_at(seen_at), seen_from, [(x, y)], distance)
-               for x, y, seen_at, seen_from in landmarks)
+def off_every_cylinder(world: World, true_pose: Pose2D, believed_pose: Pose2D,
+                       landmark: tuple[float, float], distance: float) -> bool:
+    """Whether a map obstacle (odometry frame) lies farther than `distance` from every real
+    cylinder: the world's cylinders are carried into the odometry frame by where the robot
+    is and where it believes it is at one moment. Judged at the view that last placed it,
+    that is a phantom; judged at the end only, the odometry's drift since."""
+    x, y = landmark
+    return all(math.hypot(x - rx, y - ry) > distance
+               for rx, ry in (believed_pose.transform(*true_pose.inverse_transform(ob.x, ob.y))
+                              for ob in world.obstacles))
