@@ -26,7 +26,7 @@ class BumperGuard(py_trees.decorators.Decorator):
                     default="config:behaviours.bumper_back_off_distance"),
               Param("back_off_speed", float, "m/s", "how fast to back up",
                     default="config:behaviours.reverse_speed"))
-    READS = ("bumper", "pose", "map")
+    READS = ("bumper", "pose", "map", "garage")
     WRITES = ("cmd_vel", "failure_reason")
 
     def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
@@ -86,7 +86,8 @@ class BumperGuard(py_trees.decorators.Decorator):
         world_map, pose = read_or(self.bb, "map"), read_or(self.bb, "pose")
         if world_map is None or pose is None:
             return True  # no map yet: nothing is known behind
-        return world_map.clear_behind(pose, distance)
+        garage = read_or(self.bb, "garage")
+        return world_map.clear_behind(pose, distance, garage.pose if garage is not None else None)
 
     def update(self) -> Status:
         if self.backing_until is None and self._pressed():

@@ -40,14 +40,14 @@ class BackUp(FranklinBehaviour):
     PARAMS = (Param("distance", float, "m", "how far to reverse",
                     default="config:behaviours.back_up_distance"),
               Param("speed", float, "m/s", "how fast", default="config:behaviours.reverse_speed"))
-    READS = ("pose", "map")
+    READS = ("pose", "map", "garage")
     WRITES = ("cmd_vel",)
 
     def initialise(self) -> None:
         self.start = self.bb.pose
-        world_map = read_or(self.bb, "map")
+        world_map, garage = read_or(self.bb, "map"), read_or(self.bb, "garage")
         self.blocked = world_map is not None and not world_map.clear_behind(
-            self.start, self.params["distance"])
+            self.start, self.params["distance"], garage.pose if garage is not None else None)
 
     def update(self) -> Status:
         p = self.bb.pose

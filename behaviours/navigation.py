@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from py_trees.common import Status
 
 from franklin_bt.behaviours.base import FranklinBehaviour, gate_known, read_or
@@ -16,6 +17,9 @@ from franklin_bt.core.geometry import wrap_angle
 from franklin_bt.skills.goals import approach_goal, way_in
 from franklin_bt.skills.navigator import Navigator, NavStatus, garage_clearance
 from franklin_bt.skills.step_turner import StepTurner
+
+# Navigator failures that mean the map shows no way to this goal, not that driving failed.
+UNREACHED = ("no path", "goal unreachable")
 
 TOLERANCE = Param("tolerance", float, "m", "success this close to the goal",
                   default="config:behaviours.arrival_tolerance")
@@ -94,7 +98,10 @@ class GoToGoal(_Navigating):
 @register
 class DriveAroundGarage(_Navigating):
     """Circle the garage in steps, facing it after each, until both pillars have shown the
-    gate; goes the short way round toward where the entrance is believed to be."""
+    gate; goes the short way round toward where the entrance is believed to be. A leg
+    whose goal the map shows no way to (a wall beside the garage), or only one longer than
+    `behaviours.circle_detour` times the straight line (the other way round), is skipped
+    for the next one round; where no leg can be reached, there is no way round."""
 
     PARAMS = (Param("radius", float, "m", "distance kept from the garage centre",
                     default="config:behaviours.circle_radius"),
@@ -109,6 +116,8 @@ class DriveAroundGarage(_Navigating):
         self.turner = None
         self.travelled = 0.0
         self.direction = None
+        self.angle = 0.0  # rad, of the last leg's goal about the garage centre
+        self.legs_driven = 0
 
     def update(self) -> Status:
         garage = read_or(self.bb, "garage")
@@ -125,29 +134,48 @@ class DriveAroundGarage(_Navigating):
             self.turner = None
         if self.nav is None:
             if self.travelled >= 2 * math.pi + 1e-6:
-                return self.fail("went all the way round without seeing the entrance")
+                return self.fail("went all the way round without seeing the entrance"
+                                 if self.legs_driven else "no way round the garage")
             self._next_leg(pose, garage)
         status = self.nav.step(pose, self.now(), self.bb.map, garage)
         self.report(status)
+        if status.failure in UNREACHED or self._detour(pose):
+            self.nav = None  # the next leg round, from here
+            self.drive(0.0, 0.0)
+            return Status.RUNNING
         if status.failure:
             return self.fail(status.failure)
         self.drive(status.command.linear, status.command.angular)
         if status.arrived:
             self.nav = None
+            self.legs_driven += 1
             g = garage.pose
             self.turner = StepTurner(self.config, self.params["settle"])
             self.turner.begin_heading(math.atan2(g.y - pose.y, g.x - pose.x))
         return Status.RUNNING
 
+    def _detour(self, pose) -> bool:
+        """The leg's path, as first planned, goes the long way round."""
+        path = self.nav.path
+        if path is None or self._leg_checked:
+            return False
+        self._leg_checked = True
+        length = float(np.sum(np.hypot(*np.diff(path, axis=0).T)))
+        straight = max(math.dist((pose.x, pose.y), self.nav.reachable), self.params["tolerance"])
+        return length > self.config.behaviours.circle_detour * straight
+
     def _next_leg(self, pose, garage) -> None:
+        """The leg one step round from the last leg's goal (from the robot at the start)."""
         g = garage.pose
         here = math.atan2(pose.y - g.y, pose.x - g.x)
         if self.direction is None:
             self.direction = 1.0 if wrap_angle(g.yaw - here) >= 0 else -1.0
+            self.angle = here
         step = math.radians(self.params["step"])
-        angle = here + self.direction * step
+        self.angle += self.direction * step
         self.travelled += step
         r = self.params["radius"]
         self.nav = Navigator(self.config, self.params["tolerance"], self.params["replan_period"],
                              look=self.params["look"])
-        self.nav.set_goal((g.x + r * math.cos(angle), g.y + r * math.sin(angle)))
+        self._leg_checked = False
+        self.nav.set_goal((g.x + r * math.cos(self.angle), g.y + r * math.sin(self.angle)))

@@ -70,7 +70,7 @@ class Perceive(FranklinBehaviour):
         super().setup(**kwargs)
         camera = CameraModel.from_config(self.config, self.robot.get_rgb_K())
         self.perception = Perception(self.config, camera)
-        self.map = WorldMap(self.config)
+        self.map = WorldMap(self.config, camera=camera)
         self.garage = GarageEstimator(self.config)
         self.bb.map = self.map
         self.bb.garage = None
@@ -111,7 +111,7 @@ class Perceive(FranklinBehaviour):
         detections = self.perception.detect(image, cloud)
         known = read_or(self.bb, "garage")  # the garage hides what stands behind it
         self.map.add_view(detections, view_pose, known.pose if known is not None else None,
-                          seen_at=captured)
+                          seen_at=captured, cloud=cloud)
         pillars, points = detections.placed_in(view_pose)
         self.bb.garage = self.garage.add_view(pillars, points, view_pose)
         if detections.yellow_u is not None:  # remembered for when the view has turned away

@@ -73,13 +73,14 @@ def test_go_to_goal_replans_when_the_map_changes(config):
 
 def test_go_to_goal_fails_with_no_path(config):
     h = Harness(node("GoToGoal"), config)
-    ring = [("red", 2.0 + 0.3 * math.cos(a), 0.3 * math.sin(a))
+    # Closed, and no cell outside it within mapping.goal_search of the goal.
+    ring = [("red", 2.0 + 0.45 * math.cos(a), 0.45 * math.sin(a))
             for a in np.linspace(0, 2 * math.pi, 12, endpoint=False)]
     with_map(h, ring)
     h.writer.garage = None
     h.writer.goal = (2.0, 0.0)
     assert h.run() == Status.FAILURE
-    assert h.behaviour.feedback_message in ("no path", "goal unreachable")
+    assert h.behaviour.feedback_message == "goal unreachable"
 
 
 def test_an_uncertain_garage_is_passed_farther_off(config):

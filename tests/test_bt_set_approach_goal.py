@@ -74,3 +74,34 @@ def test_a_garage_walled_in_on_the_map_has_no_way_in(config):
     assert h.writer.failure_reason == "no way into the garage"
     with_map(h, ring[1:])  # one cylinder fewer: a gap to pass through
     assert h.tick() == Status.SUCCESS
+
+
+def test_legs_of_no_colour_before_the_gate_move_the_staging_point_in(config):
+    """Two chair legs in the depth layer on the axis 0.55 m out: the staging point moves
+    in between them and the gate, as for a cylinder."""
+    h = Harness(node("SetApproachGoal"), config)
+    h.writer.garage = GATE
+    world_map = with_map(h)
+    legs_x = FRONT - 0.55
+    for y in (-0.02, 0.02):
+        world_map.add_hazard(legs_x, y)
+    assert h.tick() == Status.SUCCESS
+    gx, gy = h.writer.goal
+    assert abs(gy) < 1e-6 and legs_x < gx <= FRONT - config.goals.nearest_staging + 1e-6
+    assert gx - legs_x >= config.robot.radius + config.mapping.obstacle_margin - 0.01
+
+
+def test_a_room_wall_close_before_the_gate_leaves_a_staging_point_close_in(config):
+    """A wall 0.55 m before the gate, room for the robot to come along it with 6 cm to
+    spare: the staging point stands between, clear of the wall."""
+    h = Harness(node("SetApproachGoal"), config)
+    h.writer.garage = GATE
+    world_map = with_map(h)
+    wall_x = FRONT - 0.55
+    for y in np.arange(-1.5, 1.5, world_map.layer.res):
+        world_map.add_hazard(wall_x, float(y))
+    h.writer.pose = Pose2D(FRONT - 0.3, 0.8, 0.0)  # beside the gate, along the wall
+    assert h.tick() == Status.SUCCESS
+    gx, _ = h.writer.goal
+    assert gx - wall_x >= config.robot.radius + config.mapping.obstacle_margin - 0.01
+    assert FRONT - gx < config.goals.staging_distance  # moved in from where it would be

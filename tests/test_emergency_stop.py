@@ -3,6 +3,7 @@ robot that drives straight at a cylinder, whatever the map says."""
 
 from __future__ import annotations
 
+import numpy as np
 import py_trees
 import pytest
 from py_trees.common import Status
@@ -95,8 +96,9 @@ def test_the_robot_stops_short_of_a_cylinder_and_maps_it(make_sim, config):
     assert guard.stops > 0
     gap = 1.2 - 0.0265 - config.robot.radius - sim.pose.x
     assert 0.0 < gap < 0.2
-    hazards = [lm for lm in board.map.obstacles if lm.colour == "hazard"]
-    assert hazards and min(abs(lm.x - 1.17) for lm in hazards) < 0.06
+    assert board.map.layer.hazards > 0  # the spot it stopped for, in the depth layer
+    cells = board.map.layer.occupied_points()
+    assert np.min(np.hypot(cells[:, 0] - 1.17, cells[:, 1])) < 0.06
 
 
 def test_without_fresh_frames_the_robot_holds_still(make_sim, config):

@@ -4,6 +4,9 @@ A handful per variant here; `franklin bench` runs the hundreds."""
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pytest
 
 from franklin_bt.missions.mission import run_simulated
@@ -63,3 +66,30 @@ def test_a_fault_while_driving_in_still_parks_without_contact(config, kind, seed
     assert (d["frames"]["frozen"] > 0) == (kind == "camera_freeze")
     lateral, depth, yaw = d["garage_offset"]
     assert abs(lateral) < 0.03 and abs(depth) < 0.03 and abs(yaw) < 5
+
+
+@pytest.mark.parametrize("index", range(2))
+def test_in_a_tight_room_the_walls_are_seen_and_never_touched(config, index):
+    """The room's walls 0.25-0.6 m beyond the arena: the depth layer maps them, and the
+    robot parks touching nothing, walls included."""
+    world = WorldGenerator(3, seed=2026, config=config, tight_room=True).generate(index)
+    result = run_simulated(TREES[3], f"<tight #{index}>", config, world=world)
+    d = result.data
+    assert d["contacts"] == []
+    assert d["outcome"] == "parked", d["reason"]
+    cells = result.outcome.board["map"].layer.occupied_points()
+    assert len(cells) > 50
+    # In the world, through the start pose (where odometry began): the cells are on a
+    # wall, a cylinder or the garage, to within the odometry's drift and depth noise.
+    start, room = world.robot_pose, world.room
+    footprint = world.garage.footprint(world.garage_pose)
+    gaps = []
+    for x, y in start.transform_points(cells):
+        walls = min(abs(x - (room.centre_x + sx * room.size_x / 2)) for sx in (-1, 1))
+        walls = min(walls, *(abs(y - (room.centre_y + sy * room.size_y / 2)) for sy in (-1, 1)))
+        cylinders = min((math.hypot(x - o.x, y - o.y) - o.radius for o in world.obstacles),
+                        default=math.inf)
+        gaps.append(min(walls, cylinders, footprint.distance(x, y)))
+    median, high = np.percentile(gaps, [50, 95])
+    assert median < 0.03 and high < 0.08
+    assert result.sim.commands[-1][1:] == (0.0, 0.0)

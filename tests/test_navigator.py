@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from franklin_bt.core.geometry import Pose2D, wrap_angle
 from franklin_bt.skills.garage_estimation import GarageEstimate
 from franklin_bt.skills.mapping import Landmark, WorldMap
@@ -48,7 +50,8 @@ def test_it_drives_to_the_goal_round_an_obstacle_on_the_straight_line(config):
 
 
 def test_a_goal_walled_in_is_a_failure_with_its_reason(config):
-    """A ring of obstacles 0.5 m round the goal, 20 cm apart: free inside, no way in."""
+    """A ring of obstacles 0.5 m round the goal, 20 cm apart: free inside, no way in, and
+    outside the ring farther than `mapping.goal_search` from the goal."""
     world_map = WorldMap(config)
     ring = [(2.0 + 0.5 * math.cos(a / 16 * math.tau), 0.5 * math.sin(a / 16 * math.tau))
             for a in range(16)]
@@ -56,7 +59,7 @@ def test_a_goal_walled_in_is_a_failure_with_its_reason(config):
     nav = navigator(config)
     nav.set_goal((2.0, 0.0))
     _, status = drive(nav, world_map, Pose2D(0.0, 0.0, 0.0), steps=5)
-    assert status.failure == "no path"
+    assert status.failure == "goal unreachable"  # nor any cell the robot reaches near it
     assert (status.command.linear, status.command.angular) == (0.0, 0.0)
 
 
@@ -75,3 +78,52 @@ def test_it_plans_again_when_the_garage_estimate_moves_beyond_the_threshold(conf
     far = GarageEstimate(Pose2D(3.0 + 2.0 * moved, 1.0, 0.0), 0.01, 0.01, "pillars", 1, 1)
     nav.step(pose, 0.2, world_map, far)
     assert nav._planned_at == 0.2
+
+
+def wall(world_map, x: float, y0: float, y1: float) -> None:
+    """A wall of no colour along x, in the obstacle layer, cell by cell."""
+    for y in np.arange(y0, y1, world_map.layer.res):
+        world_map.add_hazard(x, float(y))
+
+
+def test_it_drives_round_a_wall_the_depth_layer_holds(config):
+    world_map = WorldMap(config)
+    wall(world_map, 1.0, -0.5, 0.6)
+    nav = navigator(config)
+    nav.set_goal((2.0, 0.0))
+    poses, status = drive(nav, world_map, Pose2D(0.0, 0.0, 0.0))
+    assert status.arrived
+    keep = config.robot.radius + config.mapping.obstacle_margin - world_map.layer.res
+    cells = world_map.layer.occupied_points()
+    assert min(np.min(np.hypot(cells[:, 0] - p.x, cells[:, 1] - p.y)) for p in poses) >= keep
+
+
+def test_a_wall_seen_across_the_path_replans_at_once(config):
+    world_map = WorldMap(config)
+    nav = navigator(config)
+    nav.set_goal((2.0, 0.0))
+    pose = Pose2D(0.0, 0.0, 0.0)
+    nav.step(pose, 0.0, world_map, None)
+    assert np.all(np.abs(nav.path[:, 1]) < 1e-6)  # straight at the goal
+    wall(world_map, 1.0, -0.3, 0.3)
+    nav.step(pose, 0.1, world_map, None)  # well inside the replan period
+    assert np.max(np.abs(nav.path[:, 1])) > 0.3  # round the wall's end
+
+
+def test_a_goal_in_a_pocket_moves_to_the_nearest_cell_the_robot_reaches(config):
+    """The goal stands in a free pocket walled off from the robot: the nearest free cell
+    is in the pocket, the goal moves out of it to where the robot can go."""
+    world_map = WorldMap(config)
+    res = world_map.layer.res
+    for y in np.arange(-0.35, 0.35 + res, res):
+        world_map.add_hazard(1.6, float(y))  # a box of walls round the goal
+        world_map.add_hazard(2.2, float(y))
+    for x in np.arange(1.6, 2.2 + res, res):
+        world_map.add_hazard(float(x), 0.35)
+        world_map.add_hazard(float(x), -0.35)
+    nav = navigator(config)
+    nav.set_goal((1.9, 0.0))  # inside the pocket, free there
+    poses, status = drive(nav, world_map, Pose2D(0.0, 0.0, 0.0))
+    assert status.arrived
+    assert poses[-1].x < 1.6 and math.hypot(poses[-1].x - 1.9, poses[-1].y) <= \
+        config.mapping.goal_search

@@ -248,17 +248,16 @@ def test_a_tight_room_closes_in_on_the_same_arena_and_leaves_a_way_in(config, tm
                  y0 - (room.centre_y - room.size_y / 2), room.centre_y + room.size_y / 2 - y1)
         assert all(low - 1e-5 <= gap <= high + 1e-5 for gap in walls), walls
         gaps += walls
-        assert is_solvable(close, config,
-                           wall_clearance=config.generator.tight_room_clearance)
+        assert is_solvable(close, config, clearance=config.generator.tight_room_clearance)
         write_world(close, tmp_path / "w.yaml")
         assert load_world(tmp_path / "w.yaml", config).room == close.room
     assert max(gaps) - min(gaps) > (high - low) / 2  # drawn wall by wall, not one margin
 
 
-def test_the_wall_clearance_closes_a_way_the_bare_disc_squeezes_through(config):
+def test_the_clearance_closes_a_way_the_bare_disc_squeezes_through(config):
     """A room wall 0.4 m in front of the entrance: the disc stands there and turns in, but
-    not 5 cm clear of the wall."""
+    cannot get there 5 cm clear of both the wall and the garage's corners."""
     world = world_from("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [1.9, 0, 0]}\n"
                        "room: {size: [3.2, 3.0], centre: [0.95, 0]}\n")
     assert is_solvable(world, config)
-    assert not is_solvable(world, config, wall_clearance=0.05)
+    assert not is_solvable(world, config, clearance=0.05)

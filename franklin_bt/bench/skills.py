@@ -20,6 +20,7 @@ from franklin_bt.skills.danger_zone import DangerZone
 from franklin_bt.skills.garage_alignment import align_to_walls
 from franklin_bt.skills.goals import staging_point
 from franklin_bt.skills.mapping import Landmark, WorldMap
+from franklin_bt.skills.obstacle_layer import ObstacleLayer
 from franklin_bt.skills.perception import Perception
 from franklin_bt.skills.planning import HEURISTICS, astar_cells, plan_on_grid, proximity_penalty
 from franklin_bt.skills.pose_history import PoseHistory
@@ -36,6 +37,7 @@ class AccuracyFigures:
     view_mark_ms: list[float]  # the viewed area's update with one frame
     view_check_ms: list[float]  # the navigator's check for unviewed ground ahead
     motion_check_ms: list[float]  # the unseen-motion check of one frame against the last
+    layer_update_ms: list[float]  # the obstacle layer's update with one frame's cloud
 
 
 def random_view(world: World, rng: np.random.Generator, sim: SimulatedTurtlebot) -> Pose2D | None:
@@ -65,6 +67,7 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
     mark_times: list[float] = []
     check_times: list[float] = []
     motion_times: list[float] = []
+    layer_times: list[float] = []
     unseen = UnseenMotion(config, perception.camera, perception.band_bits)
     history = PoseHistory(config.estimation.pose_history)
     done = 0
@@ -73,6 +76,7 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
         world = generator.generate(index)
         index += 1
         sim = SimulatedTurtlebot(world, config)
+        layer = ObstacleLayer(config, perception.camera)  # one per world, as per mission
         truth = [("violet", *p) for p in world.garage.pillar_centres(world.garage_pose)]
         truth += [(o.colour, o.x, o.y) for o in world.obstacles]
         for _ in range(10):
@@ -102,6 +106,9 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
             t0 = time.perf_counter()
             unseen.check(frame.bgr, captured, history)
             motion_times.append(1000 * (time.perf_counter() - t0))
+            t0 = time.perf_counter()
+            layer.add_view(frame.cloud(), pose, float(done))
+            layer_times.append(1000 * (time.perf_counter() - t0))
             done += 1
             found = [("violet", p) for p in detections.pillars] + \
                 [(p.colour, p) for p in detections.obstacles]
@@ -124,7 +131,7 @@ def perception_accuracy(config: Config, views: int, seed: int) -> AccuracyFigure
             if done >= views:
                 break
     return AccuracyFigures(done, errors, times, stop_times, mark_times, check_times,
-                           motion_times)
+                           motion_times, layer_times)
 
 
 @dataclass

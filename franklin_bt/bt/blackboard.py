@@ -37,11 +37,12 @@ KEYS: dict[str, Key] = {
     "detections": Key("Detections", "Perceive", "what the newest frame shows"),
     "detections_time": Key("float", "Perceive",
                            "capture time (s) of the frame behind `detections`"),
-    "map": Key("WorldMap", "Perceive", "obstacles remembered over the mission, and the "
-               "area the camera has looked at; changed in place (its `version` counts)"),
+    "map": Key("WorldMap", "Perceive", "obstacles remembered over the mission, the depth "
+               "layer and the area the camera has looked at; changed in place (its and the "
+               "layer's `version` count)"),
     "hazards": Key("tuple[tuple[float, float], ...]", "EmergencyStop",
                    "where the emergency stop found something in the way (odometry frame): "
-                   "Perceive puts them in the map"),
+                   "Perceive puts them in the map's depth layer"),
     "looks": Key("tuple[Pose2D, ...]", "the active leaf (GoToGoal, DriveAroundGarage)",
                  "poses at rest after a turn to look: Perceive marks them in the viewed area"),
     "frames": Key("FrameCounts", "Perceive", "new colour frames so far: fresh, repeated, and "

@@ -148,6 +148,9 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
     print(f"viewed area:                {statistics.median(acc.view_mark_ms):.2f} ms per frame "
           f"to mark, {statistics.median(acc.view_check_ms):.2f} ms per tick to check 1.5 m "
           "of path")
+    layer = acc.layer_update_ms
+    print(f"obstacle layer update:      median {statistics.median(layer):.2f} ms, 90th pct "
+          f"{percentile(layer, 0.9):.2f} ms per frame's cloud  (target <= 3)")
     for band, target in (("<= 2 m", 0.03), ("2-3.5 m", 0.06)):
         errs = acc.errors[band]
         med = statistics.median(errs) * 100 if errs else float("nan")

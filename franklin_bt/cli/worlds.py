@@ -29,8 +29,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      "boxes, robots), or LO to HI drawn per world, and the day's light")
     gen.add_argument("--tight-room", action="store_true",
                      help="the room's walls close in: each generator.tight_room_margin "
-                     "beyond the outermost object, the way in kept generator."
-                     "tight_room_clearance from them")
+                     "beyond the outermost object, the way to the entrance kept "
+                     "generator.tight_room_clearance from everything")
     gen.set_defaults(handler=generate)
     show = wsub.add_parser("show", help="the arena from above beside the first camera view")
     show.add_argument("world", help="world file (.yaml), or the name of a packaged world")

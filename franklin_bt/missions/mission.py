@@ -18,7 +18,6 @@ from franklin_bt.robot.sim.scoring import off_every_cylinder
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
 from franklin_bt.skills.frozen_camera import FrameCounts
-from franklin_bt.skills.mapping import HAZARD
 from franklin_bt.viz.run_figures import Title, map_figure, trajectory_figure
 
 
@@ -184,7 +183,9 @@ def map_picture(result: MissionResult, config: Config, path: Path) -> bool:
                obstacles=[(lm.x, lm.y, world_map.obstacle_radius, lm.colour)
                           for lm in world_map.obstacles],
                garage_pose=garage.pose if garage else None, robot=pose,
-               robot_radius=config.robot.radius, goal=goal, planned=board.get("path"))
+               robot_radius=config.robot.radius, goal=goal, planned=board.get("path"),
+               layer=world_map.layer_points(garage.pose if garage else None),
+               layer_cell=world_map.layer.res)
     return True
 
 
@@ -204,7 +205,7 @@ def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
     world_map, pose = outcome.board.get("map"), outcome.board.get("pose")
     if world_map is None or pose is None:
         return {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0}
-    coloured = [lm for lm in world_map.obstacles if lm.colour != HAZARD]
+    coloured = world_map.obstacles
     distance = sim.config.bench.phantom_distance
     phantoms = drifted = 0
     for lm in coloured:
@@ -215,7 +216,7 @@ def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
         elif off_every_cylinder(sim.world, sim.pose, pose, (lm.x, lm.y), distance):
             drifted += 1
     return {"obstacles": len(coloured), "phantoms": phantoms, "drifted": drifted,
-            "hazards": len(world_map.obstacles) - len(coloured)}
+            "hazards": world_map.layer.hazards}
 
 
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:

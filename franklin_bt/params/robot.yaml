@@ -330,6 +330,35 @@ mapping:
       why: "path checked for unviewed ground before driving on: the corridor's edges (0.22 m out)
       enter the view 0.56 m ahead, so nearer ground may be unseen"}
 
+# What stands on the floor, whatever its colour (franklin_bt/skills/obstacle_layer.py): room walls,
+# furniture, feet; a grid in the odometry frame beside the coloured landmarks.
+obstacle_layer:
+  resolution: {min: 0.01, max: 0.2, value: 0.03, unit: m,
+      why: "cells of the layer: finer than the 5 cm clearance kept, coarse enough that a chair leg
+      2 m away gets several of a view's points in its cell"}
+  extent: {min: 2.0, max: 100.0, value: 16.0, unit: m,
+      why: "side of the layer's square centred on the start, as the viewed area's: arenas with
+      their rooms are at most about 8 m across"}
+  cloud_stride: {min: 1, max: 16, value: 4, unit: px,
+      why: "every 4th row and column of the cloud: 1.3 cm apart at 2 m, finer than a cell"}
+  max_range: {min: 0.5, max: 6.0, value: 2.5, unit: m,
+      why: "points farther than this neither mark nor clear: the D435's depth noise there nears the
+      floor band's 4 cm"}
+  min_points: {min: 1, max: 100, value: 3, unit: count,
+      why: "hits one view needs in a cell to mark it: one or two are flying pixels at depth edges"}
+  clear_views: {min: 1, max: 20, value: 2, unit: views,
+      why: "views that see through a marked cell before it is free: one noisy view does not open a
+      wall, a person who walked away is gone within a fifth of a second"}
+  bearing_step: {min: 0.1, max: 5.0, value: 0.5, unit: deg,
+      why: "rays traced per view, one per this much bearing: 4.4 cm apart at 2.5 m, so a ray passes
+      every other cell"}
+  forget_distance: {min: 0.1, max: 100.0, value: 6.0, unit: m,
+      why: "a cell not hit again for this much driving is forgotten: odometry drifts about 1 cm a
+      metre, and a lap round the garage is 5 m, so walls behind the robot are kept a lap"}
+  garage_exclusion: {min: 0.0, max: 1.0, value: 0.15, unit: m,
+      why: "cells this near the believed garage are its walls, drawn from the garage model: a
+      walls-only estimate is up to 10 cm off, and the task keeps cylinders 0.5 m from the garage"}
+
 # Garage model (franklin_bt/skills/garage_estimation.py).
 garage_model:
   pillar_gap_tolerance: {value: 0.08, unit: m,
@@ -390,10 +419,10 @@ goals:
   staging_distance: {value: 0.65, unit: m,
       why: "point on the garage axis in front of the entrance: from here the camera (0.05 m ahead of
       the centre, 55 deg wide) has both pillars, 0.535 m apart, in view with 3 deg to spare"}
-  nearest_staging: {min: 0.1, max: 1.0, value: 0.20, unit: m,
-      why: "an obstacle may stand 0.5 m in front of the entrance, so the staging point may move in
-      to here: the robot still turns in place clear of the pillars, and its camera is 0.3 m from
-      each, beyond the D435's 0.2 m minimum depth"}
+  nearest_staging: {min: 0.0, max: 1.0, value: 0.08, unit: m,
+      why: "an obstacle may stand 0.5 m in front of the entrance and a room wall 0.35 m, so the
+      staging point may move in to here: in front of the gate line the robot still turns in place
+      clear of the pillars, 0.27 m to each side"}
   slow_zone: {value: 0.30, unit: m,
       why: "the final approach at final_speed starts when the robot centre is this far in front of
       the gate (its front 12 cm short of it)"}
@@ -457,6 +486,10 @@ behaviours:
       footprint half-diagonal + robot + margin + room to see both pillars"}
   circle_step: {min: 5.0, max: 120.0, value: 45.0, unit: deg,
       why: "drive-around-garage advances this far around the garage between looks"}
+  circle_detour: {min: 1.0, max: 20.0, value: 2.5, unit: ratio,
+      why: "a leg round the garage planned longer than this times the straight line to its goal
+      goes the other way round, back over legs driven (a wall closes the way on): it is skipped
+      as one with no way to it; round a corner of the garage a leg is at most 1.5 times"}
   close_to_garage: {min: 0.0, max: 5.0, value: 0.65, unit: m,
       why: "closer than this to the garage, drive around it instead of at it: a wall this close
       fills the view"}

@@ -152,8 +152,9 @@ generator:
       why: "a tight room (--tight-room): each wall stands this far beyond the outermost object's
       edge, drawn wall by wall, as the lab's walls and furniture close round its arena"}
   tight_room_clearance: {value: 0.05, unit: m,
-      why: "a tight room is kept only where the robot still reaches a parked pose this far from
-      its walls: walls that close are a test of avoiding them, not of squeezing past"}
+      why: "a tight room is kept only where the robot reaches the entrance this far from
+      everything it passes, and parks: walls that close are a test of avoiding them, not of
+      squeezing past"}
   tight_room_draws: {min: 1, max: 1000, value: 20, unit: count,
       why: "draws of a tight room's walls round one arena before the arena is thrown away: a
       wall that closes a way for the robot is drawn again, and few arenas need more than two"}

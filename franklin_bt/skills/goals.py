@@ -34,8 +34,9 @@ def way_in(garage: Pose2D, shape: GarageShape, config: Config, grid: Grid,
     """The staging point for the gate at `garage`: the farthest point on the axis, from
     `goals.staging_distance` in to `goals.nearest_staging`, that the robot can reach on
     `grid` and from which the axis into the garage passes no mapped obstacle's keep-out
-    disc. An obstacle standing 0.5 m in front of the entrance leaves such a point between
-    it and the gate, reached from the side. None: the map shows no way into the garage."""
+    disc, nor a cell of the depth layer (a chair's legs before the gate). An obstacle
+    standing 0.5 m in front of the entrance leaves such a point between it and the gate,
+    reached from the side. None: the map shows no way into the garage."""
     g, res = config.goals, config.mapping.resolution
     reached = grid.reachable_from(robot[0], robot[1], config.mapping.goal_search)
     inside = np.array(shape.interior_centre(garage))
@@ -45,7 +46,8 @@ def way_in(garage: Pose2D, shape: GarageShape, config: Config, grid: Grid,
         if not (0 <= i < reached.shape[0] and 0 <= j < reached.shape[1] and reached[i, j]):
             continue
         axis = densify(np.array([point, inside]), res)
-        if world_map.obstacle_on(axis, config.mapping.obstacle_margin) is None:
+        if world_map.obstacle_on(axis, config.mapping.obstacle_margin) is None and \
+                not world_map.path_blocked(axis, garage):
             return point
     return None
 
@@ -73,9 +75,11 @@ def approach_goal(robot: Pose2D, config: Config, pillars: list[tuple[float, floa
     return None
 
 
-def free_goal(goal: tuple[float, float], grid: Grid, config: Config) -> tuple[float, float] | None:
-    """The goal, or the nearest free cell to it; None if nothing is free nearby."""
-    return grid.nearest_free(goal[0], goal[1], config.mapping.goal_search)
+def free_goal(goal: tuple[float, float], grid: Grid, config: Config,
+              among: np.ndarray | None = None) -> tuple[float, float] | None:
+    """The goal, or the nearest free cell to it (of `among`, where given); None if
+    nothing is free nearby."""
+    return grid.nearest_free(goal[0], goal[1], config.mapping.goal_search, among)
 
 
 def parking_approach(garage: Pose2D, shape: GarageShape, config: Config) -> np.ndarray:

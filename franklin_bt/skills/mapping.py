@@ -4,8 +4,10 @@ The write-up rebuilt its map from each single view and so forgot what it had see
 detections are fused into landmarks that persist when out of view; an obstacle is cleared
 only when it should be in view, close, and is missed several times running. The planning
 grid is rasterised from the landmarks and the garage estimate, inflated by the robot's
-radius plus a margin, over an extent that grows with what is known. Beside it, the area
-the camera has looked at (`viewed_area`): the map knows nothing of the rest.
+radius plus a margin, over an extent that grows with what is known, together with the
+depth obstacle layer (`obstacle_layer`: walls, furniture, feet, what the emergency stop
+found), less its cells on the believed garage. Beside it, the area the camera has looked
+at (`viewed_area`): the map knows nothing of the rest.
 """
 
 from __future__ import annotations
@@ -16,13 +18,13 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
+from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.garage_model import GarageShape, default_shape
 from franklin_bt.core.geometry import Pose2D, half_view_angle
+from franklin_bt.skills.obstacle_layer import ObstacleLayer
 from franklin_bt.skills.perception import Detections
 from franklin_bt.skills.viewed_area import ViewedArea
-
-HAZARD = "hazard"  # the colour of a landmark the emergency stop put there
 
 
 @dataclass
@@ -64,14 +66,17 @@ class Grid:
         return 0 <= i < self.free.shape[0] and 0 <= j < self.free.shape[1] and \
             bool(self.free[i, j])
 
-    def nearest_free(self, x: float, y: float, search: float) -> tuple[float, float] | None:
-        """The free cell nearest to (x, y) within `search` metres, or None."""
-        if self.is_free(x, y):
-            return x, y
+    def nearest_free(self, x: float, y: float, search: float,
+                     among: np.ndarray | None = None) -> tuple[float, float] | None:
+        """The free cell nearest to (x, y) within `search` metres, or None; `among`: only
+        of these cells (a mask, such as those the robot can reach)."""
+        allowed = self.free if among is None else among
         i, j = self.cell(x, y)
+        if 0 <= i < allowed.shape[0] and 0 <= j < allowed.shape[1] and allowed[i, j]:
+            return x, y
         k = int(math.ceil(search / self.resolution))
         i0, j0 = max(0, i - k), max(0, j - k)
-        window = self.free[i0:i + k + 1, j0:j + k + 1]
+        window = allowed[i0:i + k + 1, j0:j + k + 1]
         ii, jj = np.nonzero(window)
         if ii.size == 0:
             return None
@@ -101,7 +106,8 @@ def connected(free: np.ndarray, i: int, j: int) -> np.ndarray:
 class WorldMap:
     """Obstacles remembered across views; the garage estimate is kept beside it."""
 
-    def __init__(self, config: Config, garage: GarageShape | None = None) -> None:
+    def __init__(self, config: Config, garage: GarageShape | None = None,
+                 camera: CameraModel | None = None) -> None:
         self.config = config
         self.m = config.mapping
         self.robot_radius = config.robot.radius
@@ -113,17 +119,22 @@ class WorldMap:
         self._last_pose: Pose2D | None = None
         self.half_fov = half_view_angle(config.camera)
         self.viewed = ViewedArea(config)
+        self.layer = ObstacleLayer(config, camera)
+        self.garage_exclusion = float(config.obstacle_layer.garage_exclusion)
+        self._layer_cache: tuple | None = None  # (layer version, garage pose, points)
         self._hazards_taken = self._looks_taken = 0  # of the reports seen so far
 
     def add_view(self, detections: Detections, pose: Pose2D,
-                 garage: Pose2D | None = None, seen_at: float | None = None) -> None:
+                 garage: Pose2D | None = None, seen_at: float | None = None,
+                 cloud: np.ndarray | None = None) -> None:
         """Fuse one view's placed obstacles, seen from the robot at `pose` at time
         `seen_at`, with the garage believed at `garage` (its walls hide what stands behind
-        them). Each landmark keeps the time and pose of the view that last placed it. An
-        obstacle cut by the image's side updates the landmark it matches and starts none:
-        the side hides its width and often its top, so a sliver of a box or of a person's
-        leg looks like a cylinder's, while a cylinder close beside the robot is often seen
-        there alone.
+        them); its `cloud`, as at the same moment, goes into the obstacle layer. Each
+        landmark keeps the time and pose of the view that last placed it. An obstacle cut
+        by the image's side updates the landmark it matches and starts none: the side
+        hides its width and often its top, so a sliver of a box or of a person's leg looks
+        like a cylinder's, while a cylinder close beside the robot is often seen there
+        alone.
 
         Each landmark is a Kalman filter of a point that stands still in the world but
         drifts in the odometry frame: its variance grows by `landmark_drift`^2 per metre
@@ -161,6 +172,8 @@ class WorldMap:
                 self.version += 1
         self._clear_missed(pose, matched, garage)
         self.viewed.add_view(pose, placed)
+        if cloud is not None:
+            self.layer.add_view(cloud, pose, self.odometer)
 
     def _update(self, lm: Landmark, x: float, y: float, measured: float) -> None:
         """The Kalman update of one landmark by one view at (x, y), unless the views show
@@ -198,25 +211,66 @@ class WorldMap:
         """The squared innovation over its variance (chi-square, 2 degrees of freedom)."""
         return ((point[0] - lm.x) ** 2 + (point[1] - lm.y) ** 2) / spread > self.m.reset_gate
 
-    def clear_behind(self, pose: Pose2D, distance: float) -> bool:
+    def clear_behind(self, pose: Pose2D, distance: float,
+                     garage_pose: Pose2D | None = None) -> bool:
         """Nothing known in the strip the robot sweeps reversing `distance`: the camera
-        looks ahead, so the map is all there is to go on behind."""
-        reach = self.obstacle_radius + self.robot_radius + self.m.obstacle_margin
+        looks ahead, so the map is all there is to go on behind. The layer's cells on the
+        garage believed at `garage_pose` are its walls, which a robot inside backs out
+        between."""
+        reach = self.robot_radius + self.m.obstacle_margin + self.obstacle_radius
         for lm in self.obstacles:
             x, y = pose.inverse_transform(lm.x, lm.y)
             if -distance - reach < x < reach and abs(y) < reach:
                 return False
-        return True
+        # A cell is a piece of a wall or a leg, not a whole object: only those behind the
+        # robot's centre count, or the wall it just bumped into would forbid backing away.
+        reach = self.robot_radius + self.m.obstacle_margin
+        cells = pose.inverse_transform_points(self.layer_points(garage_pose))
+        return not np.any((cells[:, 0] > -distance - reach) & (cells[:, 0] < 0.0) &
+                          (np.abs(cells[:, 1]) < reach))
+
+    def path_blocked(self, path: np.ndarray, garage_pose: Pose2D | None) -> bool:
+        """The obstacle layer has a cell nearer the path than the planner keeps (the
+        robot's radius and the margin): a wall or a leg seen since it was planned."""
+        cells = self.layer_points(garage_pose)
+        if not len(cells) or path is None or not len(path):
+            return False
+        reach = self.robot_radius + self.m.obstacle_margin
+        lo, hi = path.min(axis=0) - reach, path.max(axis=0) + reach
+        cells = cells[np.all((cells >= lo) & (cells <= hi), axis=1)]
+        if not len(cells):
+            return False
+        points = path[::max(1, int(self.layer.res / self.m.resolution))]
+        gaps = np.hypot(points[:, None, 0] - cells[None, :, 0],
+                        points[:, None, 1] - cells[None, :, 1])
+        return bool(gaps.min() < reach)
+
+    def layer_points(self, garage_pose: Pose2D | None) -> np.ndarray:
+        """Where the obstacle layer's occupied cells were hit (N, 2), less those within
+        `garage_exclusion` of the garage believed at `garage_pose`: its walls, which the
+        garage model draws."""
+        key = (self.layer.version, garage_pose)
+        if self._layer_cache is not None and self._layer_cache[:2] == key:
+            return self._layer_cache[2]
+        points = self.layer.occupied_points()
+        if garage_pose is not None and len(points):
+            f = self.garage_shape.footprint(garage_pose)
+            local = np.abs(Pose2D(f.cx, f.cy, f.yaw).inverse_transform_points(points))
+            outside = np.hypot(np.maximum(local[:, 0] - f.half_x, 0.0),
+                               np.maximum(local[:, 1] - f.half_y, 0.0))
+            points = points[outside > self.garage_exclusion]
+        self._layer_cache = (*key, points)
+        return points
 
     def obstacle_on(self, path: np.ndarray, clearance: float) -> Landmark | None:
         """A coloured obstacle that the path, from the robot at its first point, passes
         nearer than `clearance` beyond touching and nearer than the robot stands now: where
         the robot must keep to a fixed line (into the garage) and cannot go round, but may
         leave an obstacle it stands close to. The emergency stop's cloud points are left
-        out: near the garage they may be its own walls."""
+        out (they are in the obstacle layer): near the garage they may be its own walls."""
         reach = self.obstacle_radius + self.robot_radius + clearance
         for lm in self.obstacles:
-            if lm.colour == HAZARD or not len(path):
+            if not len(path):
                 continue
             d = np.hypot(path[:, 0] - lm.x, path[:, 1] - lm.y)
             if d.min() < min(reach, d[0]):
@@ -235,18 +289,14 @@ class WorldMap:
 
     def add_hazard(self, x: float, y: float) -> None:
         """Something the raw cloud found in the robot's way (the emergency stop): an obstacle
-        of no known colour. Perception cannot re-detect it, so views do not clear it."""
-        for lm in self.obstacles:
-            if lm.colour == HAZARD and math.hypot(lm.x - x, lm.y - y) < self.m.association_gate:
-                return
-        self.obstacles.append(Landmark(HAZARD, x, y))
-        self.version += 1
+        of no known colour, in the obstacle layer, which clears it once seen through."""
+        self.layer.add_hazard(x, y, self.odometer)
 
     def _clear_missed(self, pose: Pose2D, matched: set[int], garage: Pose2D | None) -> None:
         keep = []
         margin = math.radians(self.m.clear_fov_margin)
         for k, lm in enumerate(self.obstacles):
-            if k not in matched and lm.colour != HAZARD:
+            if k not in matched:
                 lx, ly = pose.inverse_transform(lm.x, lm.y)
                 expected = lx > 0.5 and math.hypot(lx, ly) < self.m.clear_range and \
                     abs(math.atan2(ly, lx)) < self.half_fov - margin and \
@@ -317,10 +367,25 @@ class WorldMap:
         for lm in self.obstacles:
             centre = (int(round((lm.x - x0) / res)), int(round((lm.y - y0) / res)))
             cv2.circle(blocked, centre, int(math.ceil(reach / res)), 1, -1)
+        self._draw_layer(blocked, garage_pose, x0, y0, res)
         if garage_pose is not None:
             margin = self.m.garage_margin if garage_margin is None else garage_margin
             self._draw_garage(blocked, garage_pose, x0, y0, res, self.robot_radius + margin)
         return Grid(blocked == 0, x0, y0, res)
+
+    def _draw_layer(self, blocked, garage_pose, x0, y0, res) -> None:
+        """The layer's cells, each grown by the robot's radius and the obstacle margin (a
+        distance transform: walls are thousands of cells)."""
+        h, w = blocked.shape
+        cells = np.round((self.layer_points(garage_pose) - [x0, y0]) / res).astype(np.int64)
+        cells = cells[(cells[:, 0] >= 0) & (cells[:, 0] < w) & (cells[:, 1] >= 0) &
+                      (cells[:, 1] < h)]
+        if not len(cells):
+            return
+        empty = np.ones((h, w), dtype=np.uint8)
+        empty[cells[:, 1], cells[:, 0]] = 0
+        gap = cv2.distanceTransform(empty, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * res
+        blocked[gap <= self.robot_radius + self.m.obstacle_margin] = 1
 
     def _draw_garage(self, blocked, garage_pose, x0, y0, res, inflate) -> None:
         """Each wall piece grown by `inflate` (rounded corners), so the interior stays open

@@ -14,7 +14,7 @@ from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.control import Command, PathFollower, StraightTo, TurnInPlace
 from franklin_bt.skills.garage_estimation import GarageEstimate
 from franklin_bt.skills.goals import free_goal
-from franklin_bt.skills.mapping import WorldMap
+from franklin_bt.skills.mapping import WorldMap, connected
 from franklin_bt.skills.planning import plan
 
 
@@ -46,7 +46,8 @@ class Look:
 
 class Navigator:
     """Plans with A* on the mission map and follows with the PI controller; replans when
-    the map or the garage estimate changes, periodically, or when the path is blocked.
+    the map or the garage estimate changes, periodically, or when the obstacle layer
+    blocks the path.
     Before driving over ground the camera has not looked at (beside the robot at a start,
     round a sharp bend) it turns to look, so the map knows what stands there. A robot found
     deep inside a keep-out disc drives straight out of it before following the path."""
@@ -65,6 +66,7 @@ class Navigator:
         self.follower: PathFollower | None = None
         self._planned_at = -math.inf
         self._map_version = -1
+        self._layer_version = -1
         self._garage_pose: Pose2D | None = None
         self.look: Look | None = None
         self.looks = 0
@@ -82,7 +84,7 @@ class Navigator:
             return NavStatus(Command(0.0, 0.0, False), failure="no goal")
         if self._distance(pose, self.reachable) <= self.tolerance:
             return NavStatus(Command(0.0, 0.0, True), arrived=True)
-        if self._replan_due(now, world_map, garage):
+        if self._replan_due(pose, now, world_map, garage):
             failure = self._replan(pose, now, world_map, garage)
             if failure:
                 return NavStatus(Command(0.0, 0.0, False), failure=failure)
@@ -136,15 +138,29 @@ class Navigator:
             self.look = None
         return Command(0.0, 0.0, False)
 
+    def _ahead(self, pose: Pose2D) -> np.ndarray:
+        """The path from its point nearest the robot on, less what lies within the
+        planner's clearance of the robot: a wall it stands beside is no news."""
+        path = self.path
+        near = np.hypot(path[:, 0] - pose.x, path[:, 1] - pose.y)
+        ahead = path[int(np.argmin(near)):]
+        keep = self.config.robot.radius + self.config.mapping.obstacle_margin
+        return ahead[np.hypot(ahead[:, 0] - pose.x, ahead[:, 1] - pose.y) > keep]
+
     @staticmethod
     def _distance(pose: Pose2D, point: tuple[float, float]) -> float:
         return math.hypot(point[0] - pose.x, point[1] - pose.y)
 
-    def _replan_due(self, now: float, world_map: WorldMap, garage: GarageEstimate | None) -> bool:
+    def _replan_due(self, pose: Pose2D, now: float, world_map: WorldMap,
+                    garage: GarageEstimate | None) -> bool:
         if self.path is None or now - self._planned_at >= self.replan_period:
             return True
         if world_map.version != self._map_version:
             return True
+        if world_map.layer.version != self._layer_version:
+            self._layer_version = world_map.layer.version
+            if world_map.path_blocked(self._ahead(pose), self._garage_pose):
+                return True
         if garage is None:
             return False
         return self._garage_pose is None or math.hypot(
@@ -155,17 +171,20 @@ class Navigator:
                 garage: GarageEstimate | None) -> str:
         self._planned_at = now
         self._map_version = world_map.version
+        self._layer_version = world_map.layer.version
         self._garage_pose = garage.pose if garage is not None else None
         grid = world_map.grid(pose, self._garage_pose, extra_points=(self.goal,),
                               garage_margin=garage_clearance(self.config, garage,
                                                              self.garage_margin))
-        goal = free_goal(self.goal, grid, self.config)
-        if goal is None:
-            return "goal unreachable"
-        self.reachable = goal
         start = free_goal((pose.x, pose.y), grid, self.config)
         if start is None:
             return "robot boxed in"
+        # Out of a forbidden cell, to the nearest cell the robot can reach: the nearest
+        # free one may be a pocket between a wall and the garage.
+        goal = free_goal(self.goal, grid, self.config, connected(grid.free, *grid.cell(*start)))
+        if goal is None:
+            return "goal unreachable"
+        self.reachable = goal
         p = self.config.planning
         result = plan(grid, start, goal, p.heuristic, comfort=p.comfort_distance,
                       proximity_cost=p.proximity_cost)

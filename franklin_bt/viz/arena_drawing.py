@@ -15,7 +15,8 @@ BGR = {"red": (40, 40, 220), "green": (60, 170, 60), "blue": (200, 90, 30),
        "yellow": (40, 200, 230), "violet": (150, 50, 110), "robot": (90, 90, 90),
        "room": (120, 120, 120), "trajectory": (200, 120, 0), "path": (0, 140, 255),
        "fov": (180, 180, 180), "grid": (235, 235, 235), "unviewed": (242, 228, 218),
-       "clutter": (175, 190, 200), "clutter_above": (120, 140, 150)}
+       "clutter": (175, 190, 200), "clutter_above": (120, 140, 150),
+       "layer": (77, 77, 77)}
 # Clutter whose bottom is higher than this is drawn as an outline (a seat, a table top):
 # the floor under it is free.
 RAISED = 0.1  # m

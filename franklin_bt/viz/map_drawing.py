@@ -19,11 +19,16 @@ def draw_map(world_map: WorldMap, grid: Grid, robot: Pose2D,
              goal: tuple[float, float] | None = None,
              path: np.ndarray | None = None,
              trail: Sequence[tuple[float, float]] = (), scale: int = 1) -> np.ndarray:
-    """The grid (forbidden cells grey, ground the camera has not looked at tinted) with
-    obstacles, garage, robot, goal and path; world y points up in the picture."""
+    """The grid (forbidden cells grey, ground the camera has not looked at tinted,
+    the obstacle layer's cells dark) with obstacles, garage, robot, goal and path; world y
+    points up in the picture."""
     image = np.full((*grid.free.shape, 3), 255, dtype=np.uint8)
     image[~world_map.viewed_cells(grid)] = BGR["unviewed"]
     image[~grid.free] = (215, 215, 215)
+    cells = world_map.layer_points(garage.pose if garage is not None else None)
+    if len(cells):
+        image[cell_squares(cells, world_map.layer.res, (grid.x0, grid.y0), grid.resolution,
+                           grid.free.shape)] = BGR["layer"]
 
     def px(x: float, y: float) -> tuple[int, int]:
         i, j = grid.cell(x, y)
@@ -56,3 +61,18 @@ def draw_map(world_map: WorldMap, grid: Grid, robot: Pose2D,
     if scale != 1:
         image = cv2.resize(image, None, fx=scale, fy=scale, interpolation=cv2.INTER_NEAREST)
     return image
+
+
+def cell_squares(centres: np.ndarray, cell: float, origin: tuple[float, float],
+                  resolution: float, shape: tuple[int, int]) -> np.ndarray:
+    """A mask of the picture's pixels inside squares `cell` wide about `centres`."""
+    mask = np.zeros(shape, dtype=bool)
+    half = max(0, int(round(cell / resolution / 2 - 0.5)))
+    j = np.round((centres[:, 0] - origin[0]) / resolution).astype(np.int64)
+    i = np.round((centres[:, 1] - origin[1]) / resolution).astype(np.int64)
+    for di in range(-half, half + 1):
+        for dj in range(-half, half + 1):
+            ii, jj = i + di, j + dj
+            ok = (ii >= 0) & (ii < shape[0]) & (jj >= 0) & (jj < shape[1])
+            mask[ii[ok], jj[ok]] = True
+    return mask

@@ -14,12 +14,14 @@ import numpy as np
 from franklin_bt.core.garage_model import GarageShape
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.robot.sim.world import World
+from franklin_bt.viz.map_drawing import cell_squares
 
 # Matplotlib colours, one meaning each across both pictures.
 COLOURS = {"red": "#d62828", "green": "#2a9d3f", "blue": "#1f5fbf", "yellow": "#e9c227",
            "violet": "#6a2c91", "driven": "#1f77b4", "planned": "#ff7f0e",
            "start": "#8c8c8c", "parked": "#2a9d3f", "failed": "#c0392b", "room": "#555555",
-           "contact": "#000000", "goal": "#c0392b", "clutter": "#afbec8"}
+           "contact": "#000000", "goal": "#c0392b", "clutter": "#afbec8",
+           "layer": "#4d4d4d"}
 
 
 @dataclass
@@ -69,10 +71,12 @@ def map_figure(path: Path, title: Title, *, garage_shape: GarageShape,
                resolution: float, obstacles: Sequence[tuple[float, float, float, str]],
                garage_pose: Pose2D | None, robot: Pose2D, robot_radius: float,
                goal: tuple[float, float] | None = None,
-               planned: np.ndarray | None = None) -> list[str]:
+               planned: np.ndarray | None = None,
+               layer: np.ndarray | None = None, layer_cell: float = 0.0) -> list[str]:
     """The robot's map (odometry frame): forbidden cells, ground the camera has not seen,
-    obstacles as believed, the garage estimate, the robot, its goal and path; returns the
-    legend's entries."""
+    obstacles as believed, the obstacle layer's cells (`layer`, centres, `layer_cell`
+    wide), the garage estimate, the robot, its goal and path; returns the legend's
+    entries."""
     import matplotlib.patches as mpatches
 
     fig, ax = _axes()
@@ -83,9 +87,15 @@ def map_figure(path: Path, title: Title, *, garage_shape: GarageShape,
     layers = np.ones((rows, cols, 3))
     layers[~viewed] = (0.85, 0.89, 0.95)
     layers[~free] = (0.78, 0.78, 0.78)
+    seen_in_depth = layer is not None and len(layer) > 0
+    if seen_in_depth:
+        layers[cell_squares(layer, layer_cell, origin, resolution, free.shape)] = \
+            _rgb(COLOURS["layer"])
     ax.imshow(layers, origin="lower", extent=extent, interpolation="nearest", zorder=0)
     handles = [mpatches.Patch(color=(0.78, 0.78, 0.78), label="forbidden (inflated)"),
                mpatches.Patch(color=(0.85, 0.89, 0.95), label="not yet seen")]
+    if seen_in_depth:
+        handles.append(mpatches.Patch(color=COLOURS["layer"], label="seen in depth"))
     if garage_pose is not None:
         _garage(ax, garage_shape, garage_pose, "garage (estimate)")
     _obstacles(ax, obstacles, "obstacles (believed)")
@@ -98,6 +108,10 @@ def map_figure(path: Path, title: Title, *, garage_shape: GarageShape,
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     return _finish(fig, ax, title, path, [], extra_handles=handles, limits_set=True)
+
+
+def _rgb(colour: str) -> tuple[float, float, float]:
+    return tuple(int(colour[k:k + 2], 16) / 255.0 for k in (1, 3, 5))
 
 
 def _axes():

@@ -69,8 +69,9 @@ class WorldGenerator:
         """The arena in a tight room: each wall `generator.tight_room_margin` beyond the
         outermost object's edge (robot, garage, cylinders), drawn wall by wall from a
         stream of its own, so the arena is the one the same seed gives in a wide room. Kept
-        only where the robot can still park keeping `generator.tight_room_clearance` from
-        the walls; None when no draw of them leaves that."""
+        only where the robot can still reach the entrance keeping
+        `generator.tight_room_clearance` from everything, and park; None when no draw of
+        them leaves that."""
         gen = self.config.generator
         rng = np.random.default_rng([self.seed, self.variant, index, 2])
         robot, reach = world.robot_pose, self.config.robot.radius
@@ -88,7 +89,7 @@ class WorldGenerator:
             room = Room(round(x1 - x0, 6), round(y1 - y0, 6), round((x0 + x1) / 2, 6),
                         round((y0 + y1) / 2, 6))
             tight = replace(world, room=room, name=f"{world.name}-tight")
-            if is_solvable(tight, self.config, wall_clearance=gen.tight_room_clearance):
+            if is_solvable(tight, self.config, clearance=gen.tight_room_clearance):
                 return tight
         return None
 

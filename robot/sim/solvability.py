@@ -111,13 +111,22 @@ def reachable(space: FreeSpace, x: float, y: float) -> np.ndarray:
     return connected(space.free, *start)
 
 
-def is_solvable(world: World, config: Config | None = None,
-                wall_clearance: float = 0.0) -> bool:
-    """The robot's disc can drive from its start to a parked pose without touching, and
-    keeping `wall_clearance` more from the room's walls."""
+def is_solvable(world: World, config: Config | None = None, clearance: float = 0.0) -> bool:
+    """The robot's disc can drive from its start to a parked pose without touching. With
+    a `clearance`, it reaches the entrance's centre keeping that much more from
+    everything it passes (room walls, obstacles, clutter, the garage's outside), and from
+    there a parked pose: the garage is only 6 cm a side wider than the disc, so inside it
+    no clearance is asked."""
     config = config or load_config()
     gen = config.generator
     disc = config.robot.radius + gen.clearance_margin
-    space = free_space(world, disc, gen.grid_resolution, config, wall_clearance)
-    return bool(np.any(reachable(space, world.robot_pose.x, world.robot_pose.y)
-                       & parked_cells(world, space, disc)))
+    space = free_space(world, disc, gen.grid_resolution, config)
+    start = world.robot_pose
+    parked = parked_cells(world, space, disc)
+    if clearance <= 0.0:
+        return bool(np.any(reachable(space, start.x, start.y) & parked))
+    wide = free_space(world, disc + clearance, gen.grid_resolution, config)
+    gate = world.garage.entrance_centre(world.garage_pose)
+    cell = wide.cell(*gate)
+    return cell is not None and bool(reachable(wide, start.x, start.y)[cell]) and \
+        bool(np.any(reachable(space, *gate) & parked))
