@@ -87,6 +87,14 @@ class Rectangle:
         dy = max(abs(ly) - self.half_y, 0.0)
         return math.hypot(dx, dy)
 
+    def distances(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """`distance` for arrays of points: grids of cell centres, clouds of hits."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        lx = c * (x - self.cx) + s * (y - self.cy)
+        ly = -s * (x - self.cx) + c * (y - self.cy)
+        return np.hypot(np.maximum(np.abs(lx) - self.half_x, 0.0),
+                        np.maximum(np.abs(ly) - self.half_y, 0.0))
+
     def closest_point(self, x: float, y: float) -> tuple[float, float]:
         lx, ly = self.local(x, y)
         lx = min(max(lx, -self.half_x), self.half_x)

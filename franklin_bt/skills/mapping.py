@@ -254,10 +254,8 @@ class WorldMap:
             return self._layer_cache[2]
         points = self.layer.occupied_points()
         if garage_pose is not None and len(points):
-            f = self.garage_shape.footprint(garage_pose)
-            local = np.abs(Pose2D(f.cx, f.cy, f.yaw).inverse_transform_points(points))
-            outside = np.hypot(np.maximum(local[:, 0] - f.half_x, 0.0),
-                               np.maximum(local[:, 1] - f.half_y, 0.0))
+            outside = self.garage_shape.footprint(garage_pose).distances(points[:, 0],
+                                                                         points[:, 1])
             points = points[outside > self.garage_exclusion]
         self._layer_cache = (*key, points)
         return points

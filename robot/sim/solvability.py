@@ -61,14 +61,6 @@ def _extent(world: World, reach: float) -> tuple[float, float, float, float]:
     return min(xs) - pad, min(ys) - pad, max(xs) - min(xs) + 2 * pad, max(ys) - min(ys) + 2 * pad
 
 
-def _rectangle_gap(rect, gx: np.ndarray, gy: np.ndarray) -> np.ndarray:
-    c, s = math.cos(rect.yaw), math.sin(rect.yaw)
-    lx = c * (gx - rect.cx) + s * (gy - rect.cy)
-    ly = -s * (gx - rect.cx) + c * (gy - rect.cy)
-    return np.hypot(np.maximum(np.abs(lx) - rect.half_x, 0),
-                    np.maximum(np.abs(ly) - rect.half_y, 0))
-
-
 def free_space(world: World, disc_radius: float, resolution: float,
                config: Config | None = None, wall_clearance: float = 0.0) -> FreeSpace:
     """Where a disc of `disc_radius` may stand: clear of obstacles, garage walls, the
@@ -80,12 +72,12 @@ def free_space(world: World, disc_radius: float, resolution: float,
     for ob in world.obstacles:
         blocked |= np.hypot(gx - ob.x, gy - ob.y) < ob.radius + disc_radius
     for rect in world.garage_parts().values():
-        blocked |= _rectangle_gap(rect, gx, gy) < disc_radius
+        blocked |= rect.distances(gx, gy) < disc_radius
     for solid, _ in bodies(world.clutter, config or load_config()):
         if solid.shape == "cylinder":
             reach = np.hypot(gx - solid.frame.x, gy - solid.frame.y) - solid.half_x
         else:
-            reach = _rectangle_gap(solid.rectangle(), gx, gy)
+            reach = solid.rectangle().distances(gx, gy)
         blocked |= reach < disc_radius
     if world.room is not None:
         off = disc_radius + wall_clearance
