@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from py_trees.common import Status
 
 from franklin_bt.core.garage_model import default_shape
@@ -72,3 +73,22 @@ def test_a_garage_walled_in_all_round_has_no_way_round(config):
     h.writer.garage = GarageEstimate(Pose2D(2.5, 0.0, 0.0), 0.05, 0.1, "wall")
     assert h.run(max_ticks=3000) == Status.FAILURE
     assert h.behaviour.feedback_message == "no way round the garage"
+
+
+@pytest.mark.parametrize("off_axis", [0.0, 22.5])
+def test_from_the_circle_both_pillars_fit_in_one_view(config, off_axis):
+    """A leg ends `circle_radius` from the garage centre, facing it, at most half a step
+    (22.5 deg) off the entrance's axis: the camera must hold both pillars there, placed,
+    or no look of the round shows the gate."""
+    from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
+    from franklin_bt.skills.perception import Perception
+    from tests.conftest import FIRST_FRAMES, world_from
+
+    r = config.behaviours.circle_radius
+    world = world_from(f"version: 1\nrobot: {{pose: [0, 0, 0]}}\n"
+                       f"garage: {{pose: [{r}, 0, {180 + off_axis}]}}\n")
+    sim = SimulatedTurtlebot(world, config, seed=1)
+    sim.advance(FIRST_FRAMES)
+    pillars = Perception(config).detect(sim.get_rgb_image(), sim.get_point_cloud()).pillars
+    assert len(pillars) == 2 and all(p.placed for p in pillars), \
+        [(p.blob.box, p.placed) for p in pillars]

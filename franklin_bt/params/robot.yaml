@@ -481,9 +481,11 @@ behaviours:
   wiggle_count: {min: 1, max: 10, value: 2, unit: count,
       why: "turns each way looking for the second pillar: 10 deg each side covers a pillar just out
       of view"}
-  circle_radius: {min: 0.4, max: 3.0, value: 0.75, unit: m,
-      why: "drive-around-garage keeps the robot centre this far from the garage centre: 0.29 m
-      footprint half-diagonal + robot + margin + room to see both pillars"}
+  circle_radius: {min: 0.4, max: 3.0, value: 0.95, unit: m,
+      why: "drive-around-garage keeps the robot centre this far from the garage centre: from here
+      the camera's 55 deg holds both pillars in one view on the entrance's axis and off it by
+      more than the 22.5 deg a 45 deg step can leave; at 0.75 m the pillars fall out of the
+      picture within 45 deg of the axis. Where a wall is nearer, the leg's goal moves in"}
   circle_step: {min: 5.0, max: 120.0, value: 45.0, unit: deg,
       why: "drive-around-garage advances this far around the garage between looks"}
   circle_detour: {min: 1.0, max: 20.0, value: 2.5, unit: ratio,

@@ -15,11 +15,11 @@ points. Elsewhere it stays NaN.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.geometry import Pose2D
+from franklin_bt.core.lazy_jit import compiled
 
 
 def carried_to(cloud: np.ndarray, camera: CameraModel, motion: Pose2D,
@@ -52,7 +52,7 @@ def _optical_motion(camera: CameraModel, motion: Pose2D) -> tuple[np.ndarray, np
     return rotation.astype(np.float32), translation.astype(np.float32)
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy", boundscheck=False)
+@compiled(cache=True, nogil=True, error_model="numpy", boundscheck=False)
 def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out):  # pragma: no cover - compiled
     """Row by row: first every point's new position and target pixel (a loop without
     stores to unknown places, which the compiler vectorises), then the z-buffered stores.
@@ -89,7 +89,7 @@ def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out):  # pragma: no cover - compile
             ox[k] = oy[k] = oz[k] = np.nan
 
 
-@numba.njit(cache=True, nogil=True)
+@compiled(cache=True, nogil=True)
 def _fill_pinholes(planes, gap):  # pragma: no cover - compiled
     """In place; each pixel is judged from its neighbours as carried, before any fill: the
     rows above and at the pixel are read from copies taken before their fills."""

@@ -35,6 +35,7 @@ import numpy as np
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D, half_view_angle
+from franklin_bt.core.lazy_jit import compiled
 
 
 class ObstacleLayer:
@@ -64,6 +65,15 @@ class ObstacleLayer:
         self.bins = int(math.ceil(2 * self.half_fov / self.bearing_step)) + 1
         self.step = self.res / 2.0  # along each ray
         self.steps = np.arange(0.0, self.max_range + self.step, self.step)
+        ray_angle = (np.arange(self.bins) + 0.5) * self.bearing_step - self.half_fov
+        self._ray_cos, self._ray_sin = np.cos(ray_angle), np.sin(ray_angle)
+        # Scratch of the compiled update: the view that last cleared each cell (a ray
+        # clears a cell once a view), and one view's hits per cell, zeroed after use.
+        self._views = 0
+        self._cleared_in = np.zeros((n, n), dtype=np.int64)
+        self._count = np.zeros((n, n), dtype=np.int64)
+        self._sum_x = np.zeros((n, n), dtype=np.float64)
+        self._sum_y = np.zeros((n, n), dtype=np.float64)
         self.version = 0  # bumped whenever a cell turns occupied or free
         self._checked_at = 0.0  # odometer at the last look for cells to forget
         self.hazards = 0  # cells the emergency stop marked
@@ -73,19 +83,20 @@ class ObstacleLayer:
         after `odometer` metres driven: clear what it sees through, then mark its hits."""
         changed = self._forget(odometer) | self._clear_disc(pose)
         k = self.stride
-        sample = self.camera.optical_to_robot(cloud[::k, ::k]).reshape(-1, 3)
-        sample = sample[np.isfinite(sample[:, 2])]
-        fx, lx = sample[:, 0] - self.camera.mount_x, sample[:, 1] - self.camera.mount_y
-        reach = np.hypot(fx, lx)
-        keep = (reach <= self.max_range) & (fx > 0.0)
-        sample, fx, lx, reach = sample[keep], fx[keep], lx[keep], reach[keep]
-        up = sample[:, 2]
-        hit = (up > self.floor) & (up < self.top)
-        bearing = np.clip(np.floor((np.arctan2(lx, fx) + self.half_fov) / self.bearing_step),
-                          0, self.bins - 1).astype(np.int64)
-        changed |= self._clear_rays(pose, bearing, reach, hit, up <= self.floor)
-        changed |= self._mark(pose.transform_points(sample[hit, :2]), odometer,
-                              self.min_points)
+        sample = cloud[::k, ::k]
+        real = sample.dtype.type  # the camera's constants in the cloud's own precision
+        cam = self.camera
+        tilt = np.array([math.sin(cam.pitch), math.cos(cam.pitch)], dtype=sample.dtype)
+        mount = np.array([cam.mount_x, cam.mount_y, cam.mount_z], dtype=sample.dtype)
+        self._views += 1
+        changed |= _add_view(
+            sample, tilt, mount, real(self.half_fov), real(self.bearing_step),
+            real(self.step), real(self.max_range), real(self.floor), real(self.top),
+            self.bins, self.steps, self._ray_cos, self._ray_sin, cam.mount_x, cam.mount_y,
+            pose.x, pose.y, math.cos(pose.yaw), math.sin(pose.yaw), self.half, self.res,
+            self.min_points, self.hold, odometer, self._views, self.evidence,
+            self.hit_odometer, self.hit_x, self.hit_y, self._cleared_in, self._count,
+            self._sum_x, self._sum_y)
         if changed:
             self.version += 1
 
@@ -125,38 +136,6 @@ class ObstacleLayer:
         self.hit_x[ci, cj], self.hit_y[ci, cj] = mean_x, mean_y
         return was_free
 
-    def _clear_rays(self, pose: Pose2D, bearing: np.ndarray, reach: np.ndarray,
-                    hit: np.ndarray, floor: np.ndarray) -> bool:
-        """Per bearing bin, from the nearest measured point to the farthest floor point,
-        but short of the nearest hit by a cell: one step of evidence less. The ranges are
-        taken in ray steps, as a table of which steps of which bin hold a point of each
-        kind. Whether a cell turned free."""
-        step = np.minimum(np.round(reach / self.step).astype(np.int64), len(self.steps) - 1)
-        table = np.zeros((3, self.bins, len(self.steps)), dtype=bool)
-        table[0, bearing, step] = True
-        table[1, bearing[floor], step[floor]] = True
-        table[2, bearing[hit], step[hit]] = True
-        seen = table.any(axis=2)
-        last = len(self.steps) - 1
-        near = np.where(seen[0], np.argmax(table[0], axis=1), last + 1)
-        far = np.where(seen[1], last - np.argmax(table[1, :, ::-1], axis=1), -1)
-        first_hit = np.where(seen[2], np.argmax(table[2], axis=1), last + 1)
-        end = np.minimum(far, first_hit - 2)  # a cell (two steps) short of the hit
-        rays = np.flatnonzero(end > near)
-        if not len(rays):
-            return False
-        angle = (rays + 0.5) * self.bearing_step - self.half_fov
-        index = np.arange(len(self.steps))[None, :]
-        on = (index >= near[rays, None]) & (index <= end[rays, None])
-        along = self.steps[None, :]
-        fx = self.camera.mount_x + along * np.cos(angle)[:, None]
-        lx = self.camera.mount_y + along * np.sin(angle)[:, None]
-        xy = pose.transform_points(np.column_stack((fx[on], lx[on])))
-        i, j, _ = self._cells(xy)
-        before = self.evidence[i, j]
-        self.evidence[i, j] = np.maximum(before - 1, 0)
-        return bool(np.any(before == 1))
-
     def _clear_disc(self, pose: Pose2D) -> bool:
         """The robot's own disc is free; whether a cell there was not."""
         r = self.own_radius
@@ -183,3 +162,89 @@ class ObstacleLayer:
         stale = marked[odometer - self.hit_odometer.flat[marked] > self.forget_distance]
         self.evidence.flat[stale] = 0
         return bool(len(stale))
+
+
+@compiled(cache=True, nogil=True, error_model="numpy")
+def _add_view(sample, tilt, mount, half_fov, bearing_step, ray_step,
+              max_range, floor, top, bins, steps, ray_cos, ray_sin, ray_x0, ray_y0,
+              pose_x, pose_y, cos_yaw, sin_yaw, half, res, min_points, hold, odometer,
+              view, evidence, hit_odometer, hit_x, hit_y, cleared_in, count, sum_x,
+              sum_y):  # pragma: no cover - compiled
+    """The view's update, point by point in the cloud's precision: the optical frame to
+    the robot's, each point's bearing bin and ray step; then per bin the ray from the
+    nearest point to the farthest floor point, short of the nearest hit by two steps,
+    takes one step of evidence from each cell it crosses once; then cells with
+    `min_points` hits are marked at their hits' mean. Whether a cell turned free or
+    occupied."""
+    n = evidence.shape[0]
+    last = len(steps) - 1
+    near = np.full(bins, last + 1)
+    far = np.full(bins, -1)
+    first_hit = np.full(bins, last + 1)
+    hits_x = np.empty(sample.shape[0] * sample.shape[1])
+    hits_y = np.empty(sample.shape[0] * sample.shape[1])
+    n_hits = 0
+    s, c = tilt[0], tilt[1]
+    for r in range(sample.shape[0]):
+        for q in range(sample.shape[1]):
+            xo, yo, zo = sample[r, q, 0], sample[r, q, 1], sample[r, q, 2]
+            up = (-s * zo - c * yo) + mount[2]
+            if not np.isfinite(up):
+                continue
+            x = (c * zo - s * yo) + mount[0]
+            y = -xo + mount[1]
+            fx, lx = x - mount[0], y - mount[1]
+            reach = np.hypot(fx, lx)
+            if not (reach <= max_range and fx > 0.0):
+                continue
+            b = int(np.floor((np.arctan2(lx, fx) + half_fov) / bearing_step))
+            b = min(max(b, 0), bins - 1)
+            k = min(int(np.round(reach / ray_step)), last)
+            near[b] = min(near[b], k)
+            if up <= floor:
+                far[b] = max(far[b], k)
+            elif up < top:
+                first_hit[b] = min(first_hit[b], k)
+                px, py = float(x), float(y)
+                hits_x[n_hits] = pose_x + cos_yaw * px - sin_yaw * py
+                hits_y[n_hits] = pose_y + sin_yaw * px + cos_yaw * py
+                n_hits += 1
+    changed = False
+    for b in range(bins):
+        end = min(far[b], first_hit[b] - 2)
+        if end <= near[b]:
+            continue
+        for k in range(near[b], end + 1):
+            fx = ray_x0 + steps[k] * ray_cos[b]
+            lx = ray_y0 + steps[k] * ray_sin[b]
+            i = int(np.floor((pose_x + cos_yaw * fx - sin_yaw * lx + half) / res))
+            j = int(np.floor((pose_y + sin_yaw * fx + cos_yaw * lx + half) / res))
+            if i < 0 or i >= n or j < 0 or j >= n or cleared_in[i, j] == view:
+                continue
+            cleared_in[i, j] = view
+            if evidence[i, j] > 0:
+                changed |= evidence[i, j] == 1
+                evidence[i, j] -= 1
+    cells = np.empty(n_hits, dtype=np.int64)
+    n_cells = 0
+    for h in range(n_hits):
+        i = int(np.floor((hits_x[h] + half) / res))
+        j = int(np.floor((hits_y[h] + half) / res))
+        if i < 0 or i >= n or j < 0 or j >= n:
+            continue
+        if count[i, j] == 0:
+            cells[n_cells] = i * n + j
+            n_cells += 1
+        count[i, j] += 1
+        sum_x[i, j] += hits_x[h]
+        sum_y[i, j] += hits_y[h]
+    for m in range(n_cells):
+        i, j = cells[m] // n, cells[m] % n
+        if count[i, j] >= min_points:
+            changed |= evidence[i, j] == 0
+            evidence[i, j] = hold
+            hit_odometer[i, j] = odometer
+            hit_x[i, j] = sum_x[i, j] / count[i, j]
+            hit_y[i, j] = sum_y[i, j] / count[i, j]
+        count[i, j], sum_x[i, j], sum_y[i, j] = 0, 0.0, 0.0
+    return changed

@@ -13,13 +13,13 @@ import math
 from dataclasses import dataclass, field, replace
 
 import cv2
-import numba
 import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.geometry import Pose2D
+from franklin_bt.core.lazy_jit import compiled
 from franklin_bt.skills.standing_check import GARAGE, StandingCheck, across_line_of_sight
 
 OBSTACLE_COLOURS = ("red", "green", "blue")
@@ -442,7 +442,7 @@ def _band_tables(bands_by_colour: dict[str, list]) -> tuple[np.ndarray, dict[str
     return lut, colour_bits
 
 
-@numba.njit(cache=True, nogil=True)
+@compiled(cache=True, nogil=True)
 def _band_bits(hsv: np.ndarray, lut: np.ndarray) -> np.ndarray:  # pragma: no cover
     h, w = hsv.shape[:2]
     out = np.empty((h, w), dtype=np.uint8)

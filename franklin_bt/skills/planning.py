@@ -17,15 +17,16 @@ import math
 from dataclasses import dataclass
 
 import cv2
-import numba
 import numpy as np
+
+from franklin_bt.core.lazy_jit import compiled
 
 HEURISTICS = {"none": 0, "euclidean": 1, "manhattan": 2, "chebyshev": 3, "octile": 4}
 ADMISSIBLE = ("none", "euclidean", "chebyshev", "octile")
 _SQRT2 = math.sqrt(2.0)
 
 
-@numba.njit(cache=True)
+@compiled(cache=True)
 def _heuristic(kind: int, di: int, dj: int) -> float:
     di, dj = abs(di), abs(dj)
     if kind == 1:
@@ -39,7 +40,7 @@ def _heuristic(kind: int, di: int, dj: int) -> float:
     return 0.0
 
 
-@numba.njit(cache=True)
+@compiled(cache=True)
 def astar_cells(free: np.ndarray, penalty: np.ndarray, start_i: int, start_j: int,
                 goal_i: int, goal_j: int, heuristic: int) -> np.ndarray:
     """Cells (k, 2) from start to goal through free cells; an empty array when none.

@@ -10,17 +10,18 @@ pixel): it gives the real paint's colour statistics without costing a frame's bu
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from statistics import NormalDist
 
 import cv2
-import numba
 import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D
+from franklin_bt.core.lazy_jit import compiled
 from franklin_bt.robot.sim.clutter import Colour, palette
 from franklin_bt.robot.sim.world import World
 
@@ -266,11 +267,19 @@ class Renderer:
         azimuth = math.radians(sim.light_azimuth)
         self.light = (math.cos(azimuth), math.sin(azimuth))
         self.ambient = sim.ambient
-        self.noise_bank = self._noise_bank(int(sim.noise_bank_size), shape, sensors, rng)
-        # Sensor noise of the colour image: no two real frames are the same pixel for pixel.
-        self.colour_noise_bank = _grain_bank(int(sim.noise_bank_size), (*shape, 3),
-                                             sim.colour_noise, rng)
+        self._bank_rng = rng
         self.set_world(world)
+
+    @functools.cached_property
+    def _banks(self) -> tuple[np.ndarray, np.ndarray]:
+        """The depth noise and the colour image's grain (no two real frames are the same
+        pixel for pixel), drawn at the first render, not before a run's first tick."""
+        sim, shape = self._config.simulator, (self.camera.height, self.camera.width)
+        depth = self._noise_bank(int(sim.noise_bank_size), shape, self.world.sensors,
+                                 self._bank_rng)
+        colour = _grain_bank(int(sim.noise_bank_size), (*shape, 3), sim.colour_noise,
+                             self._bank_rng)
+        return depth, colour
 
     def set_world(self, world: World) -> None:
         """The objects to draw (a fault may add one mid-run); textures and noise stay."""
@@ -363,15 +372,16 @@ class Renderer:
         material = np.empty(shape, dtype=np.uint8)
         gain = np.empty(shape, dtype=np.uint8)
         rng = np.random.default_rng([self.seed, 2, index])
-        pick = rng.integers(len(self.noise_bank), size=2)
-        brighter, darker = self.colour_noise_bank[pick[1]]
+        depth_noise, colour_noise = self._banks
+        pick = rng.integers(len(depth_noise), size=2)
+        brighter, darker = colour_noise[pick[1]]
         grain_row = int(rng.integers(cam.height))
         _cast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
               self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
               self._floor_light(ox, oy, pose.yaw), boxes, cylinders, cam.mount_z,
               self.light[0], self.light[1], self.ambient, distance, material, gain)
         shot = _Shot(material, gain, distance, self.textures, (brighter, darker, grain_row),
-                     self.noise_bank[pick[0]], float(self.world.sensors.depth_max), cam,
+                     depth_noise[pick[0]], float(self.world.sensors.depth_max), cam,
                      self.world.sensors.registration_shift)
         return Frame(index, time, None, None, cam, shot.shift, shot=shot)
 
@@ -498,7 +508,7 @@ _FLOOR, _ROOM_WALL, _BACKGROUND = range(3)
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _cast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_floor_row,
           walls, floor_light, boxes, cylinders, oz, light_x, light_y, ambient, depth, material,
           gain):  # pragma: no cover - compiled; covered by its callers
@@ -515,7 +525,7 @@ def _cast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_flo
                   depth, material, gain)
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _paint_pixels(material, gain, textures, bgr):  # pragma: no cover - compiled
     h, w = material.shape
     for v in range(h):
@@ -529,7 +539,7 @@ def _paint_pixels(material, gain, textures, bgr):  # pragma: no cover - compiled
                     bgr[v, u, ch] = (np.uint32(textures[m, v, u, ch]) * np.uint32(g) + 127) // 255
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _measured_depth(distance, noise, depth_max, depth):  # pragma: no cover - compiled
     """The sensor's depth: noise growing with the square of the distance, none beyond
     its range. Row views and a select, so the compiler vectorises the row."""
@@ -542,7 +552,7 @@ def _measured_depth(distance, noise, depth_max, depth):  # pragma: no cover - co
             depth_row[u] = noisy if d <= depth_max else np.float32(np.nan)
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_floor_row,
                     walls, depth, material, gain):  # pragma: no cover - compiled
     """A room wall's inverse depth is affine in the ray's components; the wall a ray leaves
@@ -569,7 +579,7 @@ def _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_f
             gain[v, u] = 255
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _floor_gradient(ray_fwd, ray_left, t_floor, first_floor_row, floor_light, material,
                     gain):  # pragma: no cover - compiled
     """The floor darker along the light's gradient, from the world's origin on."""
@@ -585,7 +595,7 @@ def _floor_gradient(ray_fwd, ray_left, t_floor, first_floor_row, floor_light, ma
                 gain[v, u] = int(255.0 * light)
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _between(z0, z1, oz, up):  # pragma: no cover - compiled
     """Ray parameters between which a ray from height `oz` rising by `up` is between the
     heights z0 and z1 (empty, lo > hi, when a level ray passes above or below)."""
@@ -595,7 +605,7 @@ def _between(z0, z1, oz, up):  # pragma: no cover - compiled
     return min(t_a, t_b), max(t_a, t_b)
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _box(b, ray_fwd, ray_left, ray_up, oz, depth, material, gain):  # pragma: no cover
     """Slab test in the box's own frame; the slab that set the entry is the face hit.
     Branch-free (every store is a select), so the compiler vectorises the row."""
@@ -634,7 +644,7 @@ def _box(b, ray_fwd, ray_left, ray_up, oz, depth, material, gain):  # pragma: no
             material_row[u] = paint if hit else material_row[u]
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth, material,
               gain):  # pragma: no cover - compiled
     """Ray against the circle in the floor plane, clipped to the cylinder's heights."""
@@ -669,7 +679,7 @@ def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth
                 material[v, u] = int(c[11])
 
 
-@numba.njit(**_JIT)
+@compiled(**_JIT)
 def _cloud_planes(depth, xn, yn, du, dv, planes):  # pragma: no cover - compiled
     """The organised cloud from the depth image: the point behind colour pixel (u, v) sits
     at (u + du, v + dv), offset by the registration shift."""
