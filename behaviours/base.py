@@ -11,6 +11,7 @@ from py_trees.common import Status
 from franklin_bt.bt.blackboard import declare, read_or
 from franklin_bt.bt.node_spec import Param
 from franklin_bt.core.config import Config
+from franklin_bt.core.geometry import Pose2D
 
 
 class FranklinBehaviour(py_trees.behaviour.Behaviour):
@@ -65,6 +66,12 @@ class FranklinBehaviour(py_trees.behaviour.Behaviour):
     def terminate(self, new_status: Status) -> None:
         if "cmd_vel" in self.WRITES:
             self.bb.cmd_vel = (0.0, 0.0)
+
+
+def garage_pose(bb) -> Pose2D | None:
+    """Where the garage estimate puts the garage; None before there is one."""
+    garage = read_or(bb, "garage")
+    return garage.pose if garage is not None else None
 
 
 def gate_known(bb) -> bool:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import py_trees
 from py_trees.common import Status
 
-from franklin_bt.behaviours.base import read_or
+from franklin_bt.behaviours.base import garage_pose, read_or
 from franklin_bt.bt.blackboard import declare
 from franklin_bt.bt.node_spec import Param
 from franklin_bt.bt.registry import register
@@ -86,8 +86,7 @@ class BumperGuard(py_trees.decorators.Decorator):
         world_map, pose = read_or(self.bb, "map"), read_or(self.bb, "pose")
         if world_map is None or pose is None:
             return True  # no map yet: nothing is known behind
-        garage = read_or(self.bb, "garage")
-        return world_map.clear_behind(pose, distance, garage.pose if garage is not None else None)
+        return world_map.clear_behind(pose, distance, garage_pose(self.bb))
 
     def update(self) -> Status:
         if self.backing_until is None and self._pressed():

@@ -7,7 +7,7 @@ from typing import ClassVar
 
 from py_trees.common import Status
 
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.behaviours.base import FranklinBehaviour, garage_pose, read_or
 from franklin_bt.bt.node_spec import Param
 from franklin_bt.bt.registry import register
 from franklin_bt.skills.control import TurnInPlace
@@ -45,9 +45,9 @@ class BackUp(FranklinBehaviour):
 
     def initialise(self) -> None:
         self.start = self.bb.pose
-        world_map, garage = read_or(self.bb, "map"), read_or(self.bb, "garage")
+        world_map = read_or(self.bb, "map")
         self.blocked = world_map is not None and not world_map.clear_behind(
-            self.start, self.params["distance"], garage.pose if garage is not None else None)
+            self.start, self.params["distance"], garage_pose(self.bb))
 
     def update(self) -> Status:
         p = self.bb.pose

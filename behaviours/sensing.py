@@ -8,7 +8,7 @@ import math
 import numpy as np
 from py_trees.common import Status
 
-from franklin_bt.behaviours.base import FranklinBehaviour, read_or
+from franklin_bt.behaviours.base import FranklinBehaviour, garage_pose, read_or
 from franklin_bt.bt.registry import register
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.robot.interface import Stamp
@@ -109,9 +109,9 @@ class Perceive(FranklinBehaviour):
         self._note_unseen_motion(image, captured, history)
         view_pose, cloud = self._view(pose, captured, history)
         detections = self.perception.detect(image, cloud)
-        known = read_or(self.bb, "garage")  # the garage hides what stands behind it
-        self.map.add_view(detections, view_pose, known.pose if known is not None else None,
-                          seen_at=captured, cloud=cloud)
+        # the garage believed so far hides what stands behind it
+        self.map.add_view(detections, view_pose, garage_pose(self.bb), seen_at=captured,
+                          cloud=cloud)
         pillars, points = detections.placed_in(view_pose)
         self.bb.garage = self.garage.add_view(pillars, points, view_pose)
         if detections.yellow_u is not None:  # remembered for when the view has turned away

@@ -174,17 +174,17 @@ def map_picture(result: MissionResult, config: Config, path: Path) -> bool:
     if world_map is None or pose is None:
         return False
     garage, goal = board.get("garage"), board.get("goal")
-    grid = world_map.grid(pose, garage.pose if garage else None,
-                          extra_points=(goal,) if goal else ())
+    garage_pose = garage.pose if garage else None
+    grid = world_map.grid(pose, garage_pose, extra_points=(goal,) if goal else ())
     map_figure(path, _title(result, "the robot's map, odometry frame"),
                garage_shape=world_map.garage_shape, free=grid.free,
                viewed=world_map.viewed_cells(grid),
                origin=(grid.x0, grid.y0), resolution=grid.resolution,
                obstacles=[(lm.x, lm.y, world_map.obstacle_radius, lm.colour)
                           for lm in world_map.obstacles],
-               garage_pose=garage.pose if garage else None, robot=pose,
+               garage_pose=garage_pose, robot=pose,
                robot_radius=config.robot.radius, goal=goal, planned=board.get("path"),
-               layer=world_map.layer_points(garage.pose if garage else None),
+               layer=world_map.layer_points(garage_pose),
                layer_cell=world_map.layer.res)
     return True
 

@@ -78,6 +78,7 @@ def map_figure(path: Path, title: Title, *, garage_shape: GarageShape,
     wide), the garage estimate, the robot, its goal and path; returns the legend's
     entries."""
     import matplotlib.patches as mpatches
+    from matplotlib.colors import to_rgb
 
     fig, ax = _axes()
     rows, cols = free.shape
@@ -90,7 +91,7 @@ def map_figure(path: Path, title: Title, *, garage_shape: GarageShape,
     seen_in_depth = layer is not None and len(layer) > 0
     if seen_in_depth:
         layers[cell_squares(layer, layer_cell, origin, resolution, free.shape)] = \
-            _rgb(COLOURS["layer"])
+            to_rgb(COLOURS["layer"])
     ax.imshow(layers, origin="lower", extent=extent, interpolation="nearest", zorder=0)
     handles = [mpatches.Patch(color=(0.78, 0.78, 0.78), label="forbidden (inflated)"),
                mpatches.Patch(color=(0.85, 0.89, 0.95), label="not yet seen")]
@@ -108,10 +109,6 @@ def map_figure(path: Path, title: Title, *, garage_shape: GarageShape,
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     return _finish(fig, ax, title, path, [], extra_handles=handles, limits_set=True)
-
-
-def _rgb(colour: str) -> tuple[float, float, float]:
-    return tuple(int(colour[k:k + 2], 16) / 255.0 for k in (1, 3, 5))
 
 
 def _axes():

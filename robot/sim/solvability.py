@@ -62,9 +62,9 @@ def _extent(world: World, reach: float) -> tuple[float, float, float, float]:
 
 
 def free_space(world: World, disc_radius: float, resolution: float,
-               config: Config | None = None, wall_clearance: float = 0.0) -> FreeSpace:
+               config: Config | None = None) -> FreeSpace:
     """Where a disc of `disc_radius` may stand: clear of obstacles, garage walls, the
-    clutter's bodies, and room walls by `wall_clearance` more."""
+    clutter's bodies and room walls."""
     x0, y0, w, h = _extent(world, disc_radius)
     gx, gy = _centres(x0, y0, (math.ceil(h / resolution), math.ceil(w / resolution)),
                       resolution)
@@ -80,7 +80,7 @@ def free_space(world: World, disc_radius: float, resolution: float,
             reach = solid.rectangle().distances(gx, gy)
         blocked |= reach < disc_radius
     if world.room is not None:
-        off = disc_radius + wall_clearance
+        off = disc_radius
         blocked |= (gx - x0 < off) | (x0 + w - gx < off)
         blocked |= (gy - y0 < off) | (y0 + h - gy < off)
     return FreeSpace(~blocked, x0, y0, resolution)
