@@ -79,7 +79,7 @@ class Perceive(FranklinBehaviour):
         self.bb.detections_time = None
         self.compensate = bool(self.config.perception.latency_compensation)
         self.cloud_timeout = float(self.config.safety.camera_timeout)
-        self.unseen = UnseenMotion(self.config, camera, self.perception.band_bits)
+        self.unseen = UnseenMotion(self.config, camera)
         self._unseen_between: list[tuple[float, float]] = []  # captures a push came between
         self.frozen_camera = FrozenCamera(self.config)
         self.bb.frames = self.frozen_camera.counts
@@ -106,9 +106,10 @@ class Perceive(FranklinBehaviour):
         history = read_or(self.bb, "pose_history")
         if history is not None and not len(history):
             history = None
-        self._note_unseen_motion(image, captured, history)
+        bands = self.perception.colour_bands(image)
+        self._note_unseen_motion(bands, captured, history)
         view_pose, cloud = self._view(pose, captured, history)
-        detections = self.perception.detect(image, cloud)
+        detections = self.perception.detect(image, cloud, bands)
         # the garage believed so far hides what stands behind it
         self.map.add_view(detections, view_pose, garage_pose(self.bb), seen_at=captured,
                           cloud=cloud)
@@ -128,11 +129,11 @@ class Perceive(FranklinBehaviour):
         self._last_image, self._last_stamp = image, stamp
         return not seen
 
-    def _note_unseen_motion(self, image: np.ndarray, captured: float,
+    def _note_unseen_motion(self, bands: np.ndarray, captured: float,
                             history: PoseHistory | None) -> None:
         if history is None:
             return
-        between = self.unseen.check(image, captured, history)
+        between = self.unseen.check(bands, captured, history)
         if between is not None:
             self._unseen_between.append(between)
         self._unseen_between = [b for b in self._unseen_between

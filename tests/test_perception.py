@@ -291,7 +291,7 @@ def test_a_nearer_neighbours_depth_bled_into_a_blob_is_not_a_second_cylinder(con
             "obstacles:\n  - {position: [0.6, 0.0], colour: blue}\n"
             "  - {position: [1.3, -0.07], colour: red}\n")
     _, image, cloud = frame_of(config, text + NOISELESS)
-    bits = perception.band_bits(cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_BGR2HSV))
+    bits = perception.colour_bands(image)
     red_mask = perception.mask(bits, "red") > 0
     bled = np.array(cloud, dtype=np.float32)
     blue_depth = float(np.nanmedian(bled[..., 2][perception.mask(bits, "blue") > 0]))

@@ -21,7 +21,7 @@ EMPTY = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [-2.0, 0.0, 0]}\n"
 
 def _checker(config) -> UnseenMotion:
     camera = CameraModel.from_config(config)
-    return UnseenMotion(config, camera, Perception(config, camera).band_bits)
+    return UnseenMotion(config, camera)
 
 
 def _history(*poses: tuple[float, Pose2D]) -> PoseHistory:
@@ -36,8 +36,9 @@ def _check_pair(config, text: str, before: Pose2D, after: Pose2D, odometry_after
     that says the robot went from `before` to `odometry_after`."""
     from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     sim = SimulatedTurtlebot(world_from(text + NOISELESS), config)
-    first, second = (sim.renderer.render(before, 30, 1.0).bgr,
-                     sim.renderer.render(after, 33, 1.1).bgr)
+    perception = Perception(config, sim.renderer.camera)
+    first, second = (perception.colour_bands(sim.renderer.render(before, 30, 1.0).bgr),
+                     perception.colour_bands(sim.renderer.render(after, 33, 1.1).bgr))
     checker = _checker(config)
     history = _history((1.0, before), (1.1, odometry_after))
     assert checker.check(first, 1.0, history) is None  # nothing to compare with yet

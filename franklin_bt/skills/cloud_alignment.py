@@ -32,9 +32,10 @@ def carried_to(cloud: np.ndarray, camera: CameraModel, motion: Pose2D,
     rotation, translation = _optical_motion(camera, motion)
     source = np.asarray(cloud, dtype=np.float32)
     planes = np.empty((3, *cloud.shape[:2]), dtype=np.float32)
-    _carry(source[..., 0], source[..., 1], source[..., 2], rotation, translation,
-           camera.fx, camera.fy, camera.cx, camera.cy, planes)
-    _fill_pinholes(planes, np.float32(fill_gap))
+    holes = np.empty(cloud.shape[0] * cloud.shape[1], dtype=np.int64)
+    count = _carry(source[..., 0], source[..., 1], source[..., 2], rotation, translation,
+                   camera.fx, camera.fy, camera.cx, camera.cy, planes, holes)
+    _fill_pinholes(planes, np.float32(fill_gap), holes[:count])
     out = np.moveaxis(planes, 0, -1)
     out.flags.writeable = False
     return out
@@ -53,10 +54,11 @@ def _optical_motion(camera: CameraModel, motion: Pose2D) -> tuple[np.ndarray, np
 
 
 @compiled(cache=True, nogil=True, error_model="numpy", boundscheck=False)
-def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out):  # pragma: no cover - compiled
+def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out, holes):  # pragma: no cover - compiled
     """Row by row: first every point's new position and target pixel (a loop without
     stores to unknown places, which the compiler vectorises), then the z-buffered stores.
-    `out` (3, h, w) holds the z-buffer in its z plane until the end."""
+    `out` (3, h, w) holds the z-buffer in its z plane until the end. The pixels nothing
+    landed on go to `holes`, in order; returns their number."""
     h, w = zs.shape
     flat = out.reshape(3, h * w)  # a pixel by one index: no division per point
     ox, oy, oz = flat[0], flat[1], flat[2]
@@ -84,37 +86,39 @@ def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out):  # pragma: no cover - compile
                 oz[k] = new_z[u]
                 ox[k] = new_x[u]
                 oy[k] = new_y[u]
+    count = 0
     for k in range(h * w):
         if oz[k] == np.inf:
             ox[k] = oy[k] = oz[k] = np.nan
+            holes[count] = k
+            count += 1
+    return count
 
 
 @compiled(cache=True, nogil=True)
-def _fill_pinholes(planes, gap):  # pragma: no cover - compiled
-    """In place; each pixel is judged from its neighbours as carried, before any fill: the
-    rows above and at the pixel are read from copies taken before their fills."""
+def _fill_pinholes(planes, gap, holes):  # pragma: no cover - compiled
+    """In place, at the `holes` only (flat indices, in order). Each is judged from its
+    neighbours as carried, before any fill: every source is found first, then copied, and
+    a source is never a hole, so no copy changes what another hole reads."""
     h, w = planes.shape[1:]
-    above = np.empty((3, w), dtype=planes.dtype)
-    here = np.empty((3, w), dtype=planes.dtype)
-    for c in range(3):
-        above[c] = planes[c, 0]
-        here[c] = planes[c, 1]
-    for v in range(1, h - 1):
-        for u in range(1, w - 1):
-            if not np.isnan(here[2, u]):
-                continue
-            best = np.inf
-            # left and right, then above and below: the nearer of two on one surface
-            za, zb = here[2, u - 1], here[2, u + 1]
-            if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap:
-                best = min(za, zb)
-                src = u - 1 if za <= zb else u + 1
-                for c in range(3):
-                    planes[c, v, u] = here[c, src]
-            za, zb = above[2, u], planes[2, v + 1, u]
-            if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap and min(za, zb) < best:
-                for c in range(3):
-                    planes[c, v, u] = above[c, u] if za <= zb else planes[c, v + 1, u]
-        above, here = here, above
-        for c in range(3):
-            here[c] = planes[c, v + 1]
+    flat = planes.reshape(3, h * w)
+    z = flat[2]
+    sources = np.full(len(holes), -1, dtype=np.int64)
+    for i in range(len(holes)):
+        k = holes[i]
+        v, u = k // w, k % w
+        if v < 1 or v >= h - 1 or u < 1 or u >= w - 1:
+            continue
+        best = np.inf
+        # left and right, then above and below: the nearer of two on one surface
+        za, zb = z[k - 1], z[k + 1]
+        if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap:
+            best = min(za, zb)
+            sources[i] = k - 1 if za <= zb else k + 1
+        za, zb = z[k - w], z[k + w]
+        if not (np.isnan(za) or np.isnan(zb)) and abs(za - zb) <= gap and min(za, zb) < best:
+            sources[i] = k - w if za <= zb else k + w
+    for i in range(len(holes)):
+        if sources[i] >= 0:
+            for c in range(3):
+                flat[c, holes[i]] = flat[c, sources[i]]

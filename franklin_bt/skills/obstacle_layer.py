@@ -108,8 +108,8 @@ class ObstacleLayer:
 
     def occupied_points(self) -> np.ndarray:
         """Where the occupied cells were hit (N, 2), odometry frame."""
-        i, j = np.nonzero(self.evidence)
-        return np.column_stack((self.hit_x[i, j], self.hit_y[i, j])).astype(float)
+        cells = np.flatnonzero(self.evidence)  # one pass, in the same row-major order
+        return np.column_stack((self.hit_x.flat[cells], self.hit_y.flat[cells])).astype(float)
 
     def _cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Row and column of each point (rows are x, columns y) and which fall inside."""

@@ -105,6 +105,11 @@ class Perception:
         self._band_lut, self._colour_bits = _band_tables(
             {name: getattr(p, name) for name in ("yellow", "violet", *OBSTACLE_COLOURS)})
 
+    def colour_bands(self, bgr: np.ndarray) -> np.ndarray:
+        """Every pixel's colour bands (`band_bits`) of a BGR frame: per pixel, so a
+        strided view of it is the bands of the same stride of the frame."""
+        return self.band_bits(cv2.cvtColor(np.ascontiguousarray(bgr), cv2.COLOR_BGR2HSV))
+
     def band_bits(self, hsv: np.ndarray) -> np.ndarray:
         """Every pixel's colour bands in one pass: an HSV band is a box, so a pixel is in it
         when each channel is in the band's range; a lookup per channel gives the bands
@@ -131,9 +136,10 @@ class Perception:
         out.sort(key=lambda item: -item[0].area)
         return out
 
-    def detect(self, bgr: np.ndarray, cloud: np.ndarray | None = None) -> Detections:
-        hsv = cv2.cvtColor(np.ascontiguousarray(bgr), cv2.COLOR_BGR2HSV)
-        bits = self.band_bits(hsv)
+    def detect(self, bgr: np.ndarray, cloud: np.ndarray | None = None,
+               bits: np.ndarray | None = None) -> Detections:
+        """`bits`: the frame's `colour_bands`, where the caller has them already."""
+        bits = self.colour_bands(bgr) if bits is None else bits
         robot_cloud = self._robot_cloud(cloud)
         result = Detections()
         yellow = self.mask(bits, "yellow")
@@ -345,8 +351,7 @@ class Perception:
             return None
         inside = np.zeros((v1 - v0, u1 - u0), dtype=np.uint8)
         cv2.fillConvexPoly(inside, box - np.array([u0, v0], dtype=np.int32), 1)
-        pts = cloud[v0:v1, u0:u1][inside.astype(bool) & (core[v0:v1, u0:u1] > 0)]
-        pts = pts[np.isfinite(pts[:, 2])]
+        pts = _finite_points(cloud, inside.astype(bool) & (core[v0:v1, u0:u1] > 0), v0, u0, 1)
         if len(pts) > self.p.max_points:  # an even subsample keeps the median's precision
             pts = pts[:: len(pts) // int(self.p.max_points) + 1]
         if len(pts) < self._enough:
@@ -365,8 +370,7 @@ class Perception:
         inside = np.zeros((h, w), np.uint8)
         cv2.drawContours(inside, [contour - np.array([x, y], dtype=contour.dtype)], -1, 1, -1)
         picked = (inside[::step, ::step] > 0) & (core[y:y + h:step, x:x + w:step] > 0)
-        pts = cloud[y:y + h:step, x:x + w:step][picked]
-        pts = pts[np.isfinite(pts[:, 2])]
+        pts = _finite_points(cloud, picked, y, x, step)
         if len(pts) < self._enough:
             return None
         return self.camera.optical_to_robot(pts.astype(np.float64))
@@ -403,9 +407,7 @@ class Perception:
         # are projected (a 1 cm map needs no more).
         while np.count_nonzero(yellow[::s, ::s]) > self.p.max_garage_pixels:
             s += 1
-        picked = yellow[::s, ::s] > 0
-        pts = cloud[::s, ::s][picked]
-        pts = pts[np.isfinite(pts[:, 2])]
+        pts = _finite_points(cloud, yellow[::s, ::s] > 0, 0, 0, s)
         if len(pts) == 0:
             return np.empty((0, 2))
         robot = self.camera.optical_to_robot(pts.astype(np.float64))
@@ -450,3 +452,25 @@ def _band_bits(hsv: np.ndarray, lut: np.ndarray) -> np.ndarray:  # pragma: no co
         for u in range(w):
             out[v, u] = lut[hsv[v, u, 0], 0] & lut[hsv[v, u, 1], 1] & lut[hsv[v, u, 2], 2]
     return out
+
+
+def _finite_points(cloud: np.ndarray, picked: np.ndarray, v0: int, u0: int,
+                   step: int) -> np.ndarray:
+    """The cloud's points with a depth at the picked cells of a grid over it (cell (i, j)
+    is pixel (v0 + i * step, u0 + j * step)), in row order, (N, 3) in the cloud's type."""
+    out = np.empty((int(np.count_nonzero(picked)), 3), dtype=cloud.dtype)
+    return out[:_gather_finite(cloud, picked, v0, u0, step, out)]
+
+
+@compiled(cache=True, nogil=True)
+def _gather_finite(cloud, picked, v0, u0, step, out):  # pragma: no cover - compiled
+    n = 0
+    for i in range(picked.shape[0]):
+        for j in range(picked.shape[1]):
+            if picked[i, j]:
+                v, u = v0 + i * step, u0 + j * step
+                if np.isfinite(cloud[v, u, 2]):
+                    out[n, 0], out[n, 1], out[n, 2] = cloud[v, u, 0], cloud[v, u, 1], \
+                        cloud[v, u, 2]
+                    n += 1
+    return n

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import math
 
-import cv2
 import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
@@ -33,11 +32,9 @@ class UnseenMotion:
     """Feed it every fresh colour frame with its capture time; it says when the camera
     turned, since the previous one, in a way the odometry did not."""
 
-    def __init__(self, config: Config, camera: CameraModel, band_bits) -> None:
-        """`band_bits`: HSV image -> per-pixel colour-band bits (non-zero: in a band)."""
+    def __init__(self, config: Config, camera: CameraModel) -> None:
         p = config.perception
         self.camera = camera
-        self.band_bits = band_bits
         self.stride = int(p.unseen_stride)
         self.limit = math.radians(p.unseen_turn)
         self.search = int(math.ceil(p.unseen_search / self.stride))
@@ -46,12 +43,14 @@ class UnseenMotion:
         self._columns = np.arange(0, camera.width, self.stride, dtype=np.float64)
         self._previous: tuple[float, np.ndarray] | None = None
 
-    def check(self, bgr: np.ndarray, captured: float,
+    def check(self, bands: np.ndarray, captured: float,
               history: PoseHistory) -> tuple[float, float] | None:
         """The two captures (s) between which the view turned more than `unseen_turn`
         beyond the odometry's turn: the previous frame's and this one's (`captured`);
-        None when it did not, or when nothing tells."""
-        profile = self._profile(bgr)
+        None when it did not, or when nothing tells. `bands`: the colour frame's
+        per-pixel colour-band bits (`Perception.colour_bands`; non-zero: in a band)."""
+        s = self.stride
+        profile = (bands[::s, ::s] != 0).mean(axis=0)
         previous, self._previous = self._previous, (captured, profile)
         if previous is None or not 0.0 < captured - previous[0] <= self.max_gap:
             return None
@@ -64,11 +63,6 @@ class UnseenMotion:
         turn = math.atan(abs(shift) * self.stride / self.camera.fx)
         return (previous[0], captured) if match >= self.min_match and turn > self.limit \
             else None
-
-    def _profile(self, bgr: np.ndarray) -> np.ndarray:
-        s = self.stride
-        hsv = cv2.cvtColor(np.ascontiguousarray(bgr[::s, ::s]), cv2.COLOR_BGR2HSV)
-        return (self.band_bits(hsv) != 0).mean(axis=0)
 
     def _turned(self, profile: np.ndarray, back: float) -> np.ndarray:
         """The profile as seen after the robot turned; `back` is the earlier heading seen

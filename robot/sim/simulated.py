@@ -124,6 +124,10 @@ class SimulatedTurtlebot(Turtlebot):
         self._bumper_cbs: list[Callable[[BumperEvent], None]] = []
         self._button_cbs: list[Callable[[ButtonEvent], None]] = []
         self._touching: dict[str, int | None] = {}
+        self._contacts_checked: tuple | None = None  # (x, y, geometry) of the last check
+        self._contact_tolerance = float(sim.contact_tolerance)
+        self._bumper_arc = math.radians(robot.bumper_arc)
+        self._bumper_centre_arc = math.radians(robot.bumper_centre_arc)
         self._pressed: dict[int, int] = {}
         self._button_release_at: dict[int, int] = {}
         self._shutting_down = False
@@ -218,9 +222,13 @@ class SimulatedTurtlebot(Turtlebot):
         self.pose = Pose2D(x, y, new_yaw)
 
     def _update_contacts(self) -> None:
-        tol = self.config.simulator.contact_tolerance
-        robot = self.config.robot
-        arc, centre = math.radians(robot.bumper_arc), math.radians(robot.bumper_centre_arc)
+        """Touches begun and ended since the last step; none where the disc has not moved
+        and the world not changed since (standing still, turning in place)."""
+        checked = (self.pose.x, self.pose.y, self.geometry)
+        if checked == self._contacts_checked:
+            return
+        self._contacts_checked = checked
+        tol, arc, centre = self._contact_tolerance, self._bumper_arc, self._bumper_centre_arc
         now_touching: dict[str, int | None] = {}
         for touch in self.geometry.touches(self.pose.x, self.pose.y, tol):
             if touch.name in self._touching:
