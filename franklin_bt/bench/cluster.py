@@ -59,9 +59,9 @@ def _unpack(shipment: Shipment):
     from franklin_bt.core.config import load_config
 
     if shipment.digest not in _UNPACKED:
-        import cv2
+        from franklin_bt.bench.single_thread import single_threaded
 
-        cv2.setNumThreads(1)  # one mission per worker thread, as in the local pool
+        single_threaded()  # one mission per worker thread, as in the local pool
         folder = Path(tempfile.mkdtemp(prefix=f"franklin-{shipment.digest}-"))
         for name, text in shipment.tree_files:
             (folder / name).write_text(text, encoding="utf-8")

@@ -47,10 +47,10 @@ class Case:
 def _worker_init(config_path: str | None) -> None:
     import signal
 
-    import cv2
+    from franklin_bt.bench.single_thread import single_threaded
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    cv2.setNumThreads(1)  # one mission per core: no thread oversubscription
+    single_threaded()  # one mission per core: no thread oversubscription
     global _CONFIG
     _CONFIG = load_config(config_path)
 

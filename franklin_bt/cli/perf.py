@@ -86,11 +86,11 @@ def _mission_options(parser: argparse.ArgumentParser, count: int, count_help: st
 
 def one_core() -> None:
     """Measure on one core, as the targets are stated."""
-    import cv2
+    from franklin_bt.bench.single_thread import single_threaded
 
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    cv2.setNumThreads(1)
+    single_threaded()
 
 
 def bench_sim(args: argparse.Namespace, config: Config) -> int:
@@ -144,7 +144,7 @@ def bench_skills(args: argparse.Namespace, config: Config) -> int:
     print(f"emergency stop check:       median {statistics.median(stop):.2f} ms, 90th pct "
           f"{percentile(stop, 0.9):.2f} ms per frame at top speed  (target <= 2)")
     print(f"unseen-motion check:        {statistics.median(acc.motion_check_ms):.2f} ms per "
-          "frame, median")
+          "frame, median, from the colour bands perception made")
     print(f"viewed area:                {statistics.median(acc.view_mark_ms):.2f} ms per frame "
           f"to mark, {statistics.median(acc.view_check_ms):.2f} ms per tick to check 1.5 m "
           "of path")
