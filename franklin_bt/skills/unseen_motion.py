@@ -29,8 +29,8 @@ from franklin_bt.skills.pose_history import PoseHistory
 
 
 class UnseenMotion:
-    """Feed it every fresh colour frame with its capture time; it says when the camera
-    turned, since the previous one, in a way the odometry did not."""
+    """Feed it every fresh colour frame's colour bands with its capture time; it says
+    when the camera turned, since the previous one, in a way the odometry did not."""
 
     def __init__(self, config: Config, camera: CameraModel) -> None:
         p = config.perception
