@@ -123,6 +123,8 @@ class Perception:
 
     def blobs(self, mask: np.ndarray) -> list[tuple[Blob, np.ndarray]]:
         """Contours of at least the minimum area, largest first, with their contour."""
+        if not cv2.countNonZero(mask):  # over half the masks; counting costs a fifth of a search
+            return []
         contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
         out = []
         for contour in contours:
