@@ -106,15 +106,12 @@ class Perception:
             {name: getattr(p, name) for name in ("yellow", "violet", *OBSTACLE_COLOURS)})
 
     def colour_bands(self, bgr: np.ndarray) -> np.ndarray:
-        """Every pixel's colour bands (`band_bits`) of a BGR frame: per pixel, so a
-        strided view of it is the bands of the same stride of the frame."""
-        return self.band_bits(cv2.cvtColor(np.ascontiguousarray(bgr), cv2.COLOR_BGR2HSV))
-
-    def band_bits(self, hsv: np.ndarray) -> np.ndarray:
-        """Every pixel's colour bands in one pass: an HSV band is a box, so a pixel is in it
-        when each channel is in the band's range; a lookup per channel gives the bands
-        holding that channel's value (one bit each), and the AND of the three the bands
-        holding the pixel."""
+        """Every pixel's HSV colour bands (one bit each) of a BGR frame, in one pass: a band
+        is a box, so a pixel is in it when each channel is in the band's range; a lookup
+        per channel gives the bands holding that channel's value, and the AND of the three
+        the bands holding the pixel. Per pixel, so a strided view of the result is the
+        bands of the same stride of the frame."""
+        hsv = cv2.cvtColor(np.ascontiguousarray(bgr), cv2.COLOR_BGR2HSV)
         return _band_bits(hsv, self._band_lut)
 
     def mask(self, bits: np.ndarray, colour: str) -> np.ndarray:
@@ -139,9 +136,9 @@ class Perception:
         return out
 
     def detect(self, bgr: np.ndarray, cloud: np.ndarray | None = None,
-               bits: np.ndarray | None = None) -> Detections:
-        """`bits`: the frame's `colour_bands`, where the caller has them already."""
-        bits = self.colour_bands(bgr) if bits is None else bits
+               bands: np.ndarray | None = None) -> Detections:
+        """`bands`: the frame's `colour_bands`, where the caller has them already."""
+        bits = self.colour_bands(bgr) if bands is None else bands
         robot_cloud = self._robot_cloud(cloud)
         result = Detections()
         yellow = self.mask(bits, "yellow")

@@ -80,9 +80,8 @@ def free_space(world: World, disc_radius: float, resolution: float,
             reach = solid.rectangle().distances(gx, gy)
         blocked |= reach < disc_radius
     if world.room is not None:
-        off = disc_radius
-        blocked |= (gx - x0 < off) | (x0 + w - gx < off)
-        blocked |= (gy - y0 < off) | (y0 + h - gy < off)
+        blocked |= (gx - x0 < disc_radius) | (x0 + w - gx < disc_radius)
+        blocked |= (gy - y0 < disc_radius) | (y0 + h - gy < disc_radius)
     return FreeSpace(~blocked, x0, y0, resolution)
 
 
