@@ -15,16 +15,19 @@ from franklin_bt.core.geometry import Pose2D
 
 
 class FranklinBehaviour(py_trees.behaviour.Behaviour):
-    """A leaf with typed parameters (`PARAMS`) and declared keys (`READS`, `WRITES`).
+    """A leaf with typed parameters (`PARAMS`, checked values in `self.params`) and declared
+    keys (`READS`, `OPTIONAL_READS`, `WRITES`, on the blackboard client `self.bb`).
 
-    `setup(robot=..., clock=..., config=...)` hands in the robot; the leaf commands the
-    base by writing `cmd_vel`, which the runner sends after the tick, so a leaf that is
-    halted or finished leaves the robot stopped.
+    `setup(robot=..., clock=..., config=...)` hands in the robot, the mission's clock and
+    the config; the leaf commands the base by writing `cmd_vel`, which the runner sends
+    after the tick, so a leaf that is halted or finished leaves the robot stopped.
+    `docs/writing-behaviours.md` walks through writing one.
     """
 
     KIND = "behaviour"
     PARAMS: tuple[Param, ...] = ()
-    READS: tuple[str, ...] = ()
+    READS: tuple[str, ...] = ()  # the tree must have a writer of each (tree loader)
+    OPTIONAL_READS: tuple[str, ...] = ()  # read with read_or, where some node writes them
     WRITES: tuple[str, ...] = ()
 
     def __init__(self, name: str, params: dict[str, Any] | None = None,
@@ -34,7 +37,7 @@ class FranklinBehaviour(py_trees.behaviour.Behaviour):
         self.bb = self.attach_blackboard_client(name=name)
         writes = self.WRITES if "failure_reason" in self.WRITES else \
             (*self.WRITES, "failure_reason")  # every leaf may say why it failed
-        declare(self.bb, type(self).__name__, self.READS, writes, remap)
+        declare(self.bb, type(self).__name__, self.READS, writes, remap, self.OPTIONAL_READS)
         self.robot = None
         self.clock = None
         self.config: Config | None = None

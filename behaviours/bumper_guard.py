@@ -26,7 +26,8 @@ class BumperGuard(py_trees.decorators.Decorator):
                     default="config:behaviours.bumper_back_off_distance"),
               Param("back_off_speed", float, "m/s", "how fast to back up",
                     default="config:behaviours.reverse_speed"))
-    READS = ("bumper", "pose", "map", "garage")
+    READS = ("bumper",)
+    OPTIONAL_READS = ("pose", "map", "garage")  # what is known behind, where there is a map
     WRITES = ("cmd_vel", "failure_reason")
 
     def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
@@ -34,7 +35,8 @@ class BumperGuard(py_trees.decorators.Decorator):
         super().__init__(name=name, child=child)
         self.params = dict(params or {})
         self.bb = self.attach_blackboard_client(name=name)
-        declare(self.bb, type(self).__name__, self.READS, self.WRITES, remap)
+        declare(self.bb, type(self).__name__, self.READS, self.WRITES, remap,
+                self.OPTIONAL_READS)
         self.robot = None
         self.clock = None
         self.recoveries = 0

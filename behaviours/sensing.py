@@ -63,7 +63,8 @@ class Perceive(FranklinBehaviour):
     the hazards and looks other leaves report go into it first. Succeeds every tick once
     a frame has arrived."""
 
-    READS = ("pose", "pose_history", "hazards", "looks")
+    READS = ("pose", "pose_history")
+    OPTIONAL_READS = ("hazards", "looks")  # reports of EmergencyStop and the moving leaves
     WRITES = ("detections", "detections_time", "map", "garage", "garage_heading", "frames")
 
     def setup(self, **kwargs) -> None:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 from franklin_bt.core.geometry import Pose2D
-from tests.harness import pillars_in_view, seen
+from franklin_bt.testing import pillars_in_view, seen
 
 GARAGE_AT = (2.0, -1.0)  # world point the garage is at
 PILLARS = [(1.8, -0.75), (1.8, -1.25)]

@@ -1,11 +1,7 @@
-"""The sensing leaves on their own against the simulated TurtleBot."""
+"""Worlds for the sensing leaves on their own against the simulated TurtleBot
+(franklin_bt.testing.sensing_tree)."""
 
 from __future__ import annotations
-
-import py_trees
-
-from franklin_bt.behaviours.sensing import Localise, Perceive
-from franklin_bt.bt import blackboard
 
 WORLD = """
 version: 1
@@ -24,15 +20,3 @@ obstacles:
   - {position: [1.6, 0.25], colour: blue}
   - {position: [0.8, 0.35], colour: green}
 """
-
-
-def sensing_tree(config, sim):
-    blackboard.reset()
-    root = py_trees.composites.Sequence("Sense", memory=False,
-                                        children=[Localise("Localise"), Perceive("Perceive")])
-    tree = py_trees.trees.BehaviourTree(root)
-    tree.setup(robot=sim, clock=sim.clock, config=config)
-    reader = py_trees.blackboard.Client(name="reader")
-    for key in ("pose", "garage", "map", "detections", "garage_heading"):
-        reader.register_key(key=key, access=py_trees.common.Access.READ)
-    return tree, root, reader

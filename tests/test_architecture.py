@@ -2,7 +2,8 @@
 to import_module, goes to the module's own layer or one below; no module imports itself
 round a circle.
 
-    core <- skills <- robot <- robot.sim, bt <- behaviours, viz <- missions <- bench <- cli
+    core <- skills <- robot <- robot.sim, bt <- behaviours, viz <- missions, testing
+         <- bench <- cli
 """
 
 from __future__ import annotations
@@ -19,7 +20,8 @@ FOLDERS = {"franklin_bt": "franklin_bt", "behaviours": "franklin_bt.behaviours",
 LAYERS = (  # (package prefix, rank): a module may import ranks up to its own
     ("franklin_bt.core", 0), ("franklin_bt.skills", 1), ("franklin_bt.robot.sim", 3),
     ("franklin_bt.robot", 2), ("franklin_bt.bt", 3), ("franklin_bt.behaviours", 4),
-    ("franklin_bt.viz", 4), ("franklin_bt.missions", 5), ("franklin_bt.bench", 6),
+    ("franklin_bt.viz", 4), ("franklin_bt.missions", 5), ("franklin_bt.testing", 5),
+    ("franklin_bt.bench", 6),
     ("franklin_bt.cli", 7), ("franklin_bt", 0))
 
 
@@ -132,12 +134,15 @@ def test_the_tree_loader_names_no_module_of_the_leaves(module):
 
 def test_each_blackboard_key_is_written_only_by_its_owner():
     """KEYS names each key's writer; no node of the registry writes a key it does not own
-    (`the active leaf` keys excepted: whichever leaf runs writes them, one at a time)."""
+    (`the active leaf` keys excepted: whichever leaf runs writes them, one at a time), and
+    every key a node reads or writes is declared."""
     from franklin_bt.bt.blackboard import KEYS
     from franklin_bt.bt.registry import nodes
 
-    shared = {key for key, spec in KEYS.items() if spec.owner.startswith("the active leaf")}
     strays = [f"{name} writes {key} (owner: {KEYS[key].owner})"
               for name, spec in nodes().items() for key in spec.writes
-              if key not in shared and name not in KEYS[key].owner]
+              if not KEYS[key].written_by(name)]
     assert not strays, strays
+    undeclared = [(name, key) for name, spec in nodes().items()
+                  for key in (*spec.reads, *spec.optional_reads, *spec.writes) if key not in KEYS]
+    assert not undeclared

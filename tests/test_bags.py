@@ -51,6 +51,7 @@ def ticks(path):
     return [json.loads(line) for line in path.read_text().splitlines()]
 
 
+@pytest.mark.slow  # a whole recorded mission, replayed
 def test_rosbags_alone_reads_every_topic_with_its_standard_type(jpeg_bag):
     bag, result = jpeg_bag
     store = get_typestore(Stores.ROS1_NOETIC)  # rosbags' own, none of this project's code
@@ -124,6 +125,7 @@ def test_the_pinhole_fit_leaves_out_points_without_x_or_y(config):
     assert np.allclose(fit_pinhole(cloud), clean, atol=0.01)
 
 
+@pytest.mark.slow  # a whole recorded mission, replayed
 def test_a_replay_of_an_exact_colour_bag_decides_and_detects_as_the_run(png_bag, tmp_path,
                                                                         config):
     bag, _ = png_bag
@@ -149,6 +151,7 @@ def test_a_replay_of_an_exact_colour_bag_decides_and_detects_as_the_run(png_bag,
     assert placed > 50
 
 
+@pytest.mark.slow  # a whole recorded mission, replayed
 def test_a_replay_of_a_jpeg_bag_decides_as_the_run_and_opens_on_a_camera_frame(
         jpeg_bag, tmp_path, config):
     bag, _ = jpeg_bag

@@ -6,7 +6,7 @@ from __future__ import annotations
 from py_trees.common import Status
 
 from franklin_bt.core.geometry import Pose2D
-from tests.harness import check
+from franklin_bt.testing import check
 
 
 def test_at_goal(config):

@@ -5,7 +5,7 @@ from __future__ import annotations
 from py_trees.common import Status
 
 from franklin_bt.core.geometry import Pose2D
-from tests.harness import Harness, node, with_map
+from franklin_bt.testing import Harness, node, with_map
 
 
 def test_back_up_reverses_by_its_distance(config):

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from tests.harness import Harness, node
+from franklin_bt.testing import Harness, node
 
 
 def test_beep_plays_the_named_sound(config):

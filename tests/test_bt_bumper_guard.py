@@ -7,7 +7,7 @@ from py_trees.common import Status
 
 from franklin_bt.behaviours.bumper_guard import BumperGuard
 from franklin_bt.core.geometry import Pose2D
-from tests.harness import Harness, node
+from franklin_bt.testing import Harness, node
 
 
 def guard(config, **params):
@@ -58,7 +58,7 @@ def test_back_off_recovery_reverses_then_restarts_the_child(config):
 
 
 def test_back_off_is_skipped_when_the_map_knows_something_behind(config):
-    from tests.harness import with_map
+    from franklin_bt.testing import with_map
 
     g, _ = guard(config, recovery="back_off", retries=1)
     h = Harness(g, config, Pose2D(0, 0, 0))

@@ -9,7 +9,7 @@ from py_trees.common import Status
 
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.garage_estimation import GarageEstimate
-from tests.harness import check
+from franklin_bt.testing import check
 
 WALLS = GarageEstimate(Pose2D(2.0, 0.0, math.pi), 0.05, 0.1, "walls")
 

@@ -12,7 +12,7 @@ from py_trees.common import Status
 from franklin_bt.core.garage_model import default_shape
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.garage_estimation import GarageEstimate
-from tests.harness import Harness, node, pillars_in_view, seen, with_map
+from franklin_bt.testing import Harness, node, pillars_in_view, seen, with_map
 
 GARAGE = Pose2D(2.5, 0.0, math.pi)  # entrance facing the robot at the origin
 GATE = GarageEstimate(GARAGE, 0.02, 0.05, "pillars", gate_views=1)
@@ -82,7 +82,7 @@ def test_from_the_circle_both_pillars_fit_in_one_view(config, off_axis):
     or no look of the round shows the gate."""
     from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     from franklin_bt.skills.perception import Perception
-    from tests.conftest import FIRST_FRAMES, world_from
+    from franklin_bt.testing import FIRST_FRAMES, world_from
 
     r = config.behaviours.circle_radius
     world = world_from(f"version: 1\nrobot: {{pose: [0, 0, 0]}}\n"

@@ -9,7 +9,7 @@ import numpy as np
 from py_trees.common import Status
 
 from franklin_bt.skills.mapping import Landmark
-from tests.harness import Harness, node, with_map
+from franklin_bt.testing import Harness, node, with_map
 
 
 def test_go_to_goal_drives_around_remembered_obstacles(config):

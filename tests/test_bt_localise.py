@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from tests.conftest import world_from
-from tests.scene_sensing import WORLD, sensing_tree
+from franklin_bt.testing import sensing_tree, world_from
+from tests.scene_sensing import WORLD
 
 
 def test_localise_waits_for_odometry_then_publishes_the_filtered_pose(config):
@@ -34,7 +34,7 @@ def test_the_pose_history_turns_with_the_wheels_at_a_turns_start(config):
 
     from franklin_bt.core.geometry import wrap_angle
     from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
-    from tests.conftest import NOISELESS
+    from franklin_bt.testing import NOISELESS
 
     sim = SimulatedTurtlebot(world_from(WORLD + NOISELESS), config)
     tree, _, _ = sensing_tree(config, sim)

@@ -8,7 +8,7 @@ import math
 from py_trees.common import Status
 
 from franklin_bt.core.geometry import Pose2D, wrap_angle
-from tests.harness import Harness, node, seen
+from franklin_bt.testing import Harness, node, seen
 
 
 def test_look_around_turns_once_round_and_looks_at_every_step(config):

@@ -10,7 +10,7 @@ from py_trees.common import Status
 from franklin_bt.core.garage_model import default_shape
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.garage_estimation import GarageEstimate
-from tests.harness import Harness, node
+from franklin_bt.testing import Harness, node
 
 GARAGE = Pose2D(1.5, 0.3, math.radians(170))
 GATE = GarageEstimate(GARAGE, 0.02, 0.05, "pillars", gate_views=1)
@@ -47,7 +47,7 @@ def test_park_refuses_without_a_known_entrance(config):
 def test_park_refuses_a_way_in_with_an_obstacle_on_it(config):
     """An obstacle 12 cm beside the axis, just in front of the gate: the robot would touch
     it whichever way it steers into the garage, and beside the gate it is out of view."""
-    from tests.harness import with_map
+    from franklin_bt.testing import with_map
 
     x, y = staging(config)
     h = Harness(node("Park"), config, Pose2D(x, y, GARAGE.yaw + math.pi))
@@ -60,7 +60,7 @@ def test_park_refuses_a_way_in_with_an_obstacle_on_it(config):
 
 
 def test_park_passes_an_obstacle_clear_of_its_way_in(config):
-    from tests.harness import with_map
+    from franklin_bt.testing import with_map
 
     x, y = staging(config)
     h = Harness(node("Park"), config, Pose2D(x, y, GARAGE.yaw + math.pi))
@@ -79,7 +79,7 @@ def test_park_joins_the_axis_ahead_and_leaves_an_obstacle_behind_the_staging_poi
     staging point (the robot there would be 1.5 mm from touching it), and VerifyEntrance
     left the robot 6 cm past that point. Park joined the axis at its nearest sample, the
     staging point behind the robot, and refused the way in for the obstacle near it."""
-    from tests.harness import with_map
+    from franklin_bt.testing import with_map
 
     shape = default_shape()
     stage = shape.outer_depth / 2 + config.goals.staging_distance

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import math
 
-from tests.conftest import world_from
-from tests.scene_sensing import WORLD, sensing_tree
+from franklin_bt.testing import sensing_tree, world_from
+from tests.scene_sensing import WORLD
 
 
 def test_perceive_fills_map_and_garage_from_the_camera(config):

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from tests.harness import check, seen
+from franklin_bt.testing import check, seen
 
 
 def test_pillars_seen(config):

@@ -11,7 +11,7 @@ from py_trees.common import Status
 from franklin_bt.core.garage_model import default_shape
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.garage_estimation import GarageEstimate
-from tests.harness import Harness, node, seen, with_map
+from franklin_bt.testing import Harness, node, seen, with_map
 
 GARAGE = Pose2D(2.5, 0.0, math.pi)  # entrance facing the robot at the origin
 GATE = GarageEstimate(GARAGE, 0.02, 0.05, "pillars", gate_views=1)

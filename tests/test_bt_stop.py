@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from tests.harness import Harness, node
+from franklin_bt.testing import Harness, node
 
 
 def test_stop_runs_until_the_robot_is_at_rest(config):

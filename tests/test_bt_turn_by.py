@@ -8,7 +8,7 @@ import math
 from py_trees.common import Status
 
 from franklin_bt.core.geometry import Pose2D
-from tests.harness import Harness, node
+from franklin_bt.testing import Harness, node
 
 
 def test_turn_by_turns_the_angle_then_succeeds(config):

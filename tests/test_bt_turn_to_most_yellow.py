@@ -7,7 +7,7 @@ import math
 from py_trees.common import Status
 
 from franklin_bt.core.geometry import Pose2D
-from tests.harness import Harness, node, seen
+from franklin_bt.testing import Harness, node, seen
 from tests.scene_garage_ahead import garage_view
 
 

@@ -10,7 +10,7 @@ from py_trees.common import Status
 from franklin_bt.core.garage_model import default_shape
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.garage_estimation import GarageEstimate
-from tests.harness import Harness, node, pillars_in_view, seen
+from franklin_bt.testing import Harness, node, pillars_in_view, seen
 
 GARAGE = Pose2D(1.5, 0.3, math.radians(170))
 PILLARS = list(default_shape().pillar_centres(GARAGE))
@@ -107,7 +107,7 @@ def test_verify_fails_when_the_map_shows_an_obstacle_on_the_way_in(config):
     """The staging point was chosen before an obstacle near the entrance was mapped, and
     the robot stopped at the free cell nearest it: with the way in blocked from there, the
     attempt fails so that the recovery chooses the staging point again."""
-    from tests.harness import with_map
+    from franklin_bt.testing import with_map
 
     x, y = staging(config)
     for obstacles, expected in (([], Status.SUCCESS),

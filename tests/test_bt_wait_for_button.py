@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-from tests.harness import Harness, node
+from franklin_bt.testing import Harness, node
 
 
 def test_wait_for_button_needs_a_press_after_it_starts(config):

@@ -13,7 +13,7 @@ from franklin_bt.core.errors import InputError
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.robot.sim.rendering import MATERIALS
 from franklin_bt.robot.sim.world import parse_world_text, world_to_dict
-from tests.conftest import NOISELESS, world_from
+from franklin_bt.testing import NOISELESS, world_from
 
 BASE = """
 version: 1

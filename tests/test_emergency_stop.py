@@ -16,7 +16,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.garage_model import default_shape
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.danger_zone import DangerZone
-from tests.conftest import FIRST_FRAMES, NOISELESS
+from franklin_bt.testing import FIRST_FRAMES, NOISELESS
 
 
 def scene(make_sim, obstacle_at=None, garage="[3.0, 2.5, 180]"):

@@ -9,7 +9,7 @@ import math
 import pytest
 
 from franklin_bt.skills.estimation import OdometryFilter
-from tests.conftest import NOISELESS
+from franklin_bt.testing import NOISELESS
 
 OPEN = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [0, 5, 90]}\n"
 

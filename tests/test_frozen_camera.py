@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from franklin_bt.skills.frozen_camera import FRESH, FROZEN, REPEATED, FrozenCamera
-from tests.conftest import world_from
+from franklin_bt.testing import world_from
 
 PERIOD = 1.0 / 30.0  # s between colour frames
 

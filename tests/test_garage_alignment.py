@@ -13,7 +13,7 @@ from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.skills.garage_alignment import align_to_walls, sees_inner_faces
 from franklin_bt.skills.garage_estimation import GarageEstimate, GarageEstimator
 from franklin_bt.skills.perception import Perception
-from tests.conftest import world_from
+from franklin_bt.testing import world_from
 
 TRUE = Pose2D(1.6, 0.3, math.radians(160))
 SHAPE = default_shape()

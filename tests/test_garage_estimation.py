@@ -12,7 +12,7 @@ from franklin_bt.core.geometry import Pose2D
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.skills.garage_estimation import GarageEstimator, fit_line_ransac
 from franklin_bt.skills.perception import Perception
-from tests.conftest import world_from
+from franklin_bt.testing import world_from
 
 TRUE = Pose2D(1.6, 0.3, math.radians(160))
 

@@ -193,12 +193,12 @@ def test_a_tree_of_too_many_nodes_is_refused(tmp_path):
 def test_includes_stay_where_trees_live(target, says, tmp_path):
     inside = tmp_path / "trees"
     inside.mkdir()
-    (tmp_path / "outside.yaml").write_text(TREE_HEAD + "  Stop\n")
+    (tmp_path / "outside.yaml").write_text(TREE_HEAD + "  WaitForButton\n")
     (inside / "escape").symlink_to(tmp_path)
     tree = inside / "main.yaml"
     tree.write_text(TREE_HEAD + f"  include: {target}\n")
     assert_refused(["validate", str(tree)], says)
-    (inside / "sub.yaml").write_text(TREE_HEAD + "  Stop\n")  # under its folder: fine
+    (inside / "sub.yaml").write_text(TREE_HEAD + "  WaitForButton\n")  # under its folder: fine
     tree.write_text(TREE_HEAD + "  include: sub.yaml\n")
     assert bounded_main(["validate", str(tree)])[0] == 0
 
@@ -206,7 +206,7 @@ def test_includes_stay_where_trees_live(target, says, tmp_path):
 def test_includes_nest_no_deeper_than_the_limit(tmp_path):
     for k in range(20):
         (tmp_path / f"t{k}.yaml").write_text(TREE_HEAD + f"  include: t{k + 1}.yaml\n")
-    (tmp_path / "t20.yaml").write_text(TREE_HEAD + "  Stop\n")
+    (tmp_path / "t20.yaml").write_text(TREE_HEAD + "  WaitForButton\n")
     assert_refused(["validate", str(tmp_path / "t0.yaml")], "input.include_depth")
 
 

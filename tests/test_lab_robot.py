@@ -277,7 +277,7 @@ def test_a_frame_seen_again_is_not_new_and_old_pixels_for_long_are_frozen(
         lab, ros, config):
     import py_trees
 
-    from tests.scene_sensing import sensing_tree
+    from franklin_bt.testing import sensing_tree
 
     tree, root, _ = sensing_tree(config, lab)
     perceive = root.children[1]

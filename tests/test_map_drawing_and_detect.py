@@ -14,8 +14,8 @@ from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.garage_estimation import GarageEstimate
 from franklin_bt.skills.mapping import Landmark, WorldMap
 from franklin_bt.skills.planning import plan
+from franklin_bt.testing import FIRST_FRAMES, world_from
 from franklin_bt.viz.map_drawing import draw_map
-from tests.conftest import FIRST_FRAMES, world_from
 
 
 def test_map_picture_shows_obstacles_garage_goal_and_path(config):

@@ -11,7 +11,7 @@ import pytest
 from franklin_bt.missions.mission import run_simulated
 from franklin_bt.robot.sim.solvability import is_solvable
 from franklin_bt.robot.sim.world import load_world
-from tests.conftest import world_from
+from franklin_bt.testing import world_from
 
 pytestmark = pytest.mark.slow  # whole missions
 

@@ -14,7 +14,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.mapping import WorldMap
 from franklin_bt.skills.obstacle_layer import ObstacleLayer
-from tests.conftest import FIRST_FRAMES
+from franklin_bt.testing import FIRST_FRAMES
 
 ORIGIN = Pose2D(0.0, 0.0, 0.0)
 

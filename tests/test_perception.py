@@ -13,7 +13,7 @@ import yaml
 
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.perception import Perception
-from tests.conftest import FIRST_FRAMES, NOISELESS, world_from
+from franklin_bt.testing import FIRST_FRAMES, NOISELESS, world_from
 from tests.scene_sensing import THREE_CYLINDERS
 
 # Real lab frames are third-party data, not in the repository: FRANKLIN_REAL_FRAMES names

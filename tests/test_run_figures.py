@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from franklin_bt.core.geometry import Pose2D
+from franklin_bt.testing import world_from
 from franklin_bt.viz.run_figures import Title, map_figure, trajectory_figure
-from tests.conftest import world_from
 
 ROOMLESS = """
 version: 1

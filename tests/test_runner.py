@@ -11,7 +11,7 @@ from franklin_bt.behaviours.base import FranklinBehaviour
 from franklin_bt.bt.runner import MissionRunner
 from franklin_bt.bt.tree_file import Tree
 from franklin_bt.missions.mission import run_simulated
-from tests.conftest import world_from
+from franklin_bt.testing import world_from
 
 WORLD = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3, 0, 180]}\n"
 

@@ -15,7 +15,7 @@ from franklin_bt.robot.sim.sensor_stream import SensorStream
 from franklin_bt.skills.cloud_alignment import carried_to
 from franklin_bt.skills.danger_zone import DangerZone
 from franklin_bt.skills.pose_history import PoseHistory
-from tests.conftest import FIRST_FRAMES, NOISELESS
+from franklin_bt.testing import FIRST_FRAMES, NOISELESS
 
 FACING = """
 version: 1

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from franklin_bt.core.camera_model import CameraModel
-from tests.conftest import FIRST_FRAMES, NOISELESS
+from franklin_bt.testing import FIRST_FRAMES, NOISELESS
 
 FACING_GARAGE = """
 version: 1

@@ -9,7 +9,7 @@ import pytest
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.robot.interface import BUMPER_CENTRE, BUMPER_LEFT, BUMPER_RIGHT, PRESSED, RELEASED
 from franklin_bt.robot.sim.world import parse_world_text
-from tests.conftest import NOISELESS
+from franklin_bt.testing import NOISELESS
 
 
 def arena(obstacle_xy=None, robot_yaw=0.0, garage="[3, 3, 0]", room=None):

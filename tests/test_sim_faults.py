@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from franklin_bt.robot.sim.world import parse_world_text, world_to_dict
-from tests.conftest import NOISELESS
+from franklin_bt.testing import NOISELESS
 
 BASE = """
 version: 1

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from tests.conftest import NOISELESS
+from franklin_bt.testing import NOISELESS
 
 OPEN_ARENA = """
 version: 1

@@ -23,7 +23,7 @@ from franklin_bt.skills.standing_check import (
     WIDER,
     StandingCheck,
 )
-from tests.conftest import FIRST_FRAMES, world_from
+from franklin_bt.testing import FIRST_FRAMES, world_from
 
 RED_BGR = (40, 40, 200)
 BLUE_BGR = (150, 110, 20)  # denim: H 99 in OpenCV, S 221

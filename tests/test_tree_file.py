@@ -49,14 +49,18 @@ def test_include_with_overrides_and_remap(tmp_path, config):
     main = write(tmp_path, "main.yaml", """
         version: 1
         root:
-          include: sub.yaml
-          name: Find
-          with: {step: 35.0}
-          remap: {goal: parking_goal}
+          Sequence:
+            children:
+              - Localise
+              - Perceive
+              - include: sub.yaml
+                name: Find
+                with: {step: 35.0}
+                remap: {goal: parking_goal}
         """)
-    tree = load_tree(main, config)
-    assert tree.root.name == "Find"
-    search, approach = tree.root.children
+    find = load_tree(main, config).root.children[2]
+    assert find.name == "Find"
+    search, approach = find.children
     assert search.params["step"] == 35.0
     assert search.params["max_steps"] == config.behaviours.search_max_steps  # config default
     assert approach.bb.remappings["/goal"].lstrip("/") == "parking_goal"
@@ -69,6 +73,8 @@ def test_decorators_and_composites_from_py_trees(tmp_path, config):
           Parallel:
             policy: success_on_one
             children:
+              - Localise
+              - Perceive
               - Retry: {num_failures: 2, child: GarageSeen}
               - Inverter: {child: GateKnown}
               - OneShot: {child: Stop}
@@ -78,7 +84,7 @@ def test_decorators_and_composites_from_py_trees(tmp_path, config):
               - Timeout: {duration: 5, child: WaitForButton}
         """)
     root = load_tree(path, config).root
-    kinds = [type(c).__name__ for c in root.children]
+    kinds = [type(c).__name__ for c in root.children[2:]]
     assert kinds == ["Retry", "Inverter", "OneShot", "EternalGuard", "ClockTimeout"]
 
 
@@ -137,7 +143,7 @@ def test_include_errors_name_the_including_line(tmp_path, config):
 
 
 def test_timeout_follows_the_injected_clock(tmp_path, config):
-    from tests.harness import Harness
+    from franklin_bt.testing import Harness
     path = write(tmp_path, "t.yaml", "version: 1\nroot:\n  Timeout: {duration: 1.0, "
                  "child: WaitForButton}\n")
     h = Harness(load_tree(path, config).root, config)

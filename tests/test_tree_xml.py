@@ -201,13 +201,13 @@ def test_a_subtree_port_sets_its_parameter_and_a_key_port_remaps(tmp_path, confi
     models = '<SubTree ID="s"><input_port name="step" type="double" default="20"/></SubTree>'
     path = tmp_path / "tree.xml"
     path.write_text('<root BTCPP_format="4" main_tree_to_execute="t">'
-                    '<BehaviorTree ID="t"><Sequence><SubTree ID="s" step="35" '
-                    'goal="{parking_goal}"/></Sequence></BehaviorTree>'
+                    '<BehaviorTree ID="t"><Sequence><Localise/><Perceive/>'
+                    '<SubTree ID="s" step="35" goal="{parking_goal}"/></Sequence></BehaviorTree>'
                     '<BehaviorTree ID="s"><Sequence><SearchRotate step="{step}"/>'
                     '<SetApproachGoal/></Sequence></BehaviorTree>'
                     f"<TreeNodesModel>{models}</TreeNodesModel></root>")
     tree = load_tree(path, config)
-    search, set_goal = tree.root.children[0].children
+    search, set_goal = tree.root.children[2].children
     assert search.params["step"] == 35.0
     assert set_goal.bb.remappings["/goal"].lstrip("/") == "parking_goal"
 
@@ -215,7 +215,7 @@ def test_a_subtree_port_sets_its_parameter_and_a_key_port_remaps(tmp_path, confi
 def test_export_refuses_what_bt_cpp_cannot_say(tmp_path, config):
     tree = tmp_path / "guard.yaml"
     tree.write_text("version: 1\nroot:\n  EternalGuard:\n    condition: GarageSeen\n"
-                    "    child: Localise\n")
+                    "    child: {Sequence: {children: [Localise, Perceive]}}\n")
     with pytest.raises(InputError, match=r"guard\.yaml:3: .*ReactiveSequence"):
         write_xml(read_definitions(tree, config), config)
 

@@ -13,7 +13,7 @@ from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.perception import Perception
 from franklin_bt.skills.pose_history import PoseHistory
 from franklin_bt.skills.unseen_motion import UnseenMotion
-from tests.conftest import NOISELESS, world_from
+from franklin_bt.testing import NOISELESS, world_from
 from tests.scene_sensing import THREE_CYLINDERS as SCENE
 
 EMPTY = "version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [-2.0, 0.0, 0]}\n"
@@ -78,7 +78,7 @@ def test_a_cloud_captured_before_a_push_places_nothing(config):
     import py_trees
 
     from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
-    from tests.scene_sensing import sensing_tree
+    from franklin_bt.testing import sensing_tree
 
     sim = SimulatedTurtlebot(world_from(SCENE + NOISELESS), config)
     tree, _, reader = sensing_tree(config, sim)

@@ -9,7 +9,7 @@ from py_trees.common import Status
 
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.viewed_area import ViewedArea
-from tests.harness import Harness, node, with_map
+from franklin_bt.testing import Harness, node, with_map
 
 ORIGIN = Pose2D(0.0, 0.0, 0.0)
 

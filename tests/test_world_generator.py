@@ -12,7 +12,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.robot.sim.generator import WorldGenerator
 from franklin_bt.robot.sim.solvability import is_solvable
 from franklin_bt.robot.sim.world import load_world, write_world
-from tests.conftest import world_from
+from franklin_bt.testing import world_from
 
 COUNT = 12
 

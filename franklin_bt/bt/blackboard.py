@@ -2,20 +2,30 @@
 
 Behaviours and decorators register the keys they read and write through py_trees'
 blackboard clients (`declare`, with the tree file's remapping); `KEYS` is the single list
-they come from, so an unknown key is an error at load time. A key has one writer, named
-in `owner`; those that say "the active leaf" (`cmd_vel`, `path`, `looks`,
-`failure_reason`) are written by whichever leaf the tree is running, so one at a time
-(`tests/test_architecture.py` holds every node to its keys). A reader never
-changes what it reads: what a leaf has to tell the owner of a value (a hazard for the
-map, a look for the viewed area) goes on a key of its own, which the owner folds in.
+they come from, so an unknown key is an error at load time. franklin's own keys are
+below; a plugin declares its own the same way, with `declare_keys` in the module its
+entry point names, and a name already taken is refused. A key has one writer, named in
+`owner`; those that say "the active leaf" (`cmd_vel`, `path`, `looks`, `failure_reason`)
+are written by whichever leaf the tree is running, so one at a time (the registry and
+`tests/test_architecture.py` hold every node to its keys). A reader never changes what
+it reads: what a leaf has to tell the owner of a value (a hazard for the map, a look for
+the viewed area) goes on a key of its own, which the owner folds in.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import py_trees
+
+SHARED_OWNER = "the active leaf"  # an owner starting so: any leaf the tree is running
+
+
+class KeyClash(ValueError):
+    """A key another package declared already, or a key name that is not a name."""
 
 
 @dataclass(frozen=True)
@@ -23,6 +33,17 @@ class Key:
     type: str
     owner: str  # the behaviour (or the runner) that writes it
     meaning: str
+    package: str = "franklin_bt"  # who declared it: the top-level module of its declarer
+
+    def written_by(self, node: str) -> bool:
+        """May `node` write this key: its owner, or any leaf for a shared key."""
+        return self.owner.startswith(SHARED_OWNER) or node in _owner_names(self.owner)
+
+
+def _owner_names(owner: str) -> set[str]:
+    """The node names an owner text mentions ("Localise", "the active leaf (GoToGoal,
+    Park)", "the active leaf; EmergencyStop vetoes it")."""
+    return {word.strip("(),;") for word in owner.split()}
 
 
 KEYS: dict[str, Key] = {
@@ -58,6 +79,26 @@ KEYS: dict[str, Key] = {
     "failure_reason": Key("str", "the active leaf", "why the mission failed, for result.json"),
 }
 
+# What the runner writes before the first tick, so that any tree may read them.
+RUNNER_KEYS = ("cmd_vel", "cmd_sent", "bumper", "button", "failure_reason")
+
+
+def declare_keys(keys: Mapping[str, Key]) -> None:
+    """Adds a package's own keys to `KEYS`: each with its type, its writer (a node of the
+    package) and its meaning. The package is the declaring module's top-level name; a key
+    another package declared is refused (`KeyClash`), naming both."""
+    caller = sys._getframe(1).f_globals.get("__name__", "")
+    package = caller.split(".")[0] or "unknown"
+    for name, key in keys.items():
+        if not name.isidentifier():
+            raise KeyClash(f"{package}: blackboard key {name!r} is not a name")
+        key = replace(key, package=package)
+        known = KEYS.get(name)
+        if known is not None and known != key:
+            raise KeyClash(f"blackboard key {name!r} of {package} is already declared by "
+                           f"{known.package} (owner {known.owner}): name it differently")
+        KEYS[name] = key
+
 
 @dataclass
 class BumperState:
@@ -88,7 +129,7 @@ def reset() -> py_trees.blackboard.Client:
     py_trees.blackboard.Blackboard.clear()
     py_trees.blackboard.Blackboard.disable_activity_stream()
     writer = py_trees.blackboard.Client(name="runner")
-    for key in ("cmd_vel", "cmd_sent", "bumper", "button", "failure_reason"):
+    for key in RUNNER_KEYS:
         writer.register_key(key=key, access=py_trees.common.Access.WRITE)
     writer.cmd_vel = (0.0, 0.0)
     writer.cmd_sent = (0.0, 0.0)
@@ -108,15 +149,19 @@ def read_or(bb: py_trees.blackboard.Client, key: str, default: Any = None) -> An
 
 
 def declare(client: py_trees.blackboard.Client, owner: str, reads: tuple[str, ...],
-            writes: tuple[str, ...], remap: dict[str, str] | None = None) -> None:
-    """Registers a node's keys on its client, under the tree file's remapping."""
+            writes: tuple[str, ...], remap: dict[str, str] | None = None,
+            optional: tuple[str, ...] = ()) -> None:
+    """Registers a node's keys on its client, under the tree file's remapping. `reads` are
+    required (py_trees' `required`: the tree must have a writer of each, which the tree
+    loader checks); `optional` are read only where some node writes them."""
     remap = remap or {}
-    for key in (*reads, *writes):
+    for key in (*reads, *optional, *writes):
         if key not in KEYS:
-            raise KeyError(f"{owner} uses undeclared blackboard key {key!r}")
-    for key in reads:
+            raise KeyError(f"{owner} uses undeclared blackboard key {key!r} (declare it "
+                           "with franklin_bt.bt.blackboard.declare_keys)")
+    for key in (*reads, *optional):
         client.register_key(key=key, access=py_trees.common.Access.READ,
-                            remap_to=remap.get(key))
+                            required=key in reads, remap_to=remap.get(key))
     for key in writes:
         client.register_key(key=key, access=py_trees.common.Access.WRITE,
                             remap_to=remap.get(key))

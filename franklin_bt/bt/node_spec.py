@@ -37,8 +37,30 @@ class NodeSpec:
     factory: Any
     params: tuple[Param, ...]
     doc: str
-    reads: tuple[str, ...] = ()
+    reads: tuple[str, ...] = ()  # keys the node needs some node of the tree to write
     writes: tuple[str, ...] = ()
+    optional_reads: tuple[str, ...] = ()  # keys it reads when some node writes them
+    package: str = "franklin_bt"  # the top-level module the node comes from
+
+    @property
+    def source(self) -> str:
+        """Where the node is defined: module.Class, or the package for a factory."""
+        factory = self.factory
+        if isinstance(factory, type):
+            return f"{factory.__module__}.{factory.__qualname__}"
+        return getattr(factory, "__module__", self.package)
+
+
+def bounds(p: Param, config: Config) -> tuple[float | None, float | None]:
+    """A parameter's bounds: a parameter whose default is a config parameter has that
+    one's, which are stated once, in the config file."""
+    if isinstance(p.default, str) and p.default.startswith("config:"):
+        try:
+            named = config.parameter(p.default[len("config:"):])
+        except (KeyError, TypeError):
+            return p.minimum, p.maximum
+        return named.minimum, named.maximum
+    return p.minimum, p.maximum
 
 
 def parameter_default(p: Param, config: Config) -> Any:

@@ -17,9 +17,14 @@ describes a py_trees tree, checked whole before anything runs.
 
 Loading never runs code from the file: it is read as plain data (see yamlfile), and node
 types come only from the registry. Includes stay where trees live: under the folder of the
-tree file being loaded, or among the packaged trees; an absolute path, a `..` out of those
-folders or a symlink that leaves them is refused. Node counts and include depth are
+tree file being loaded, among the packaged trees, or in a named collection
+(`include: franklin:subtrees/park.yaml`, tree_paths); an absolute path, a `..` out of
+those folders or a symlink that leaves them is refused. Node counts and include depth are
 bounded (`input.tree_nodes`, `input.include_depth`).
+
+A tree that loads has a writer for every key its nodes need (`READS`): a node of the
+tree, or the runner. Each built node carries what a picture of it says: `tree_type`, the
+type the file names, and `tree_params`, its parameters with the names the file set.
 """
 
 from __future__ import annotations
@@ -31,16 +36,24 @@ from pathlib import Path
 from typing import Any
 
 import py_trees
+import yaml
 
-from franklin_bt.bt.blackboard import KEYS
-from franklin_bt.bt.node_spec import NodeSpec, Param, config_value, parameter_default
-from franklin_bt.bt.registry import closest, lookup
+from franklin_bt.bt.blackboard import KEYS, RUNNER_KEYS
+from franklin_bt.bt.node_spec import NodeSpec, Param, bounds, config_value, parameter_default
+from franklin_bt.bt.registry import broken, closest, load_plugins, lookup, writers
+from franklin_bt.bt.tree_paths import collection_file
 from franklin_bt.bt.tree_sources import Definitions, read_yaml_definitions
 from franklin_bt.bt.tree_xml import read_xml_definitions
-from franklin_bt.core.config import Config
+from franklin_bt.core.config import Config, unloaded_section
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.schema import check
-from franklin_bt.core.yamlfile import KeyPath, ReadLimits, YamlDocument, load_yaml_file
+from franklin_bt.core.yamlfile import (
+    KeyPath,
+    ReadLimits,
+    YamlDocument,
+    load_yaml_file,
+    load_yaml_text,
+)
 
 TREE_VERSION = 1
 _REFERENCE = re.compile(r"^\$([A-Za-z_][A-Za-z0-9_]*)$")
@@ -53,6 +66,25 @@ class Tree:
     name: str
     description: str
     files: list[str] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class TreeParams:
+    """A node's parameters as built: every value, and which of them the file set."""
+
+    values: dict[str, Any]
+    given: tuple[str, ...]
+    spec: NodeSpec
+
+
+@dataclass(frozen=True)
+class _Built:
+    """A node as the loader built it, for the blackboard check: where the file says it."""
+
+    spec: NodeSpec
+    remap: dict[str, str]
+    doc: YamlDocument
+    path: KeyPath
 
 
 @dataclass
@@ -71,8 +103,10 @@ class TreeLoader:
         self.limits = ReadLimits.from_config(config.input)
         self.nodes = 0
         self.roots: tuple[Path, ...] = ()  # the folders includes may come from
+        self.built: list[_Built] = []
 
     def load(self, path: str | Path) -> Tree:
+        load_plugins()  # their keys too, before any remapping is checked
         path = Path(path)
         self.roots = (path.resolve().parent,
                       Path(str(resources.files("franklin_bt.trees"))).resolve())
@@ -83,7 +117,34 @@ class TreeLoader:
         key = f"{path.resolve()}#{xml.main}" if xml else str(path.resolve())
         scope = _Scope(doc, self._parameters(doc, top, {}), {}, (key,), xml)
         root = self._node(top["root"], ("root",), scope, path.parent)
+        self._check_keys()
         return Tree(root, top.get("name", path.stem), top.get("description", ""), self.files)
+
+    def build_node(self, kind: str, params: dict[str, Any], source: str):
+        """One node from its type and parameters, with every check a tree file's node
+        gets but the blackboard's (franklin_bt.testing builds the node under test so)."""
+        load_plugins()
+        doc = load_yaml_text(yaml.safe_dump({kind: params or None}), source, self.limits)
+        scope = _Scope(doc, {}, {}, (source,))
+        return self._node(doc.data, (), scope, Path.cwd())
+
+    def _check_keys(self) -> None:
+        """Every key a node needs has a writer in the tree, or is the runner's."""
+        written = set(RUNNER_KEYS)
+        for built in self.built:
+            written.update(built.remap.get(k, k) for k in built.spec.writes)
+        for built in self.built:
+            for key in built.spec.reads:
+                name = built.remap.get(key, key)
+                if name in written:
+                    continue
+                remapped = f" (its {key!r}, remapped)" if name != key else ""
+                able = writers(key)
+                hint = f"written by {', '.join(able)}" if able else \
+                    "no registered node writes it"
+                raise built.doc.error(built.path, f"{built.spec.name} reads {name!r}"
+                                      f"{remapped}, which no node of this tree writes "
+                                      f"({hint})")
 
     # -- file level ----------------------------------------------------------------
 
@@ -144,7 +205,8 @@ class TreeLoader:
         if spec is None:
             near = closest(kind)
             hint = f" (closest: {', '.join(near)})" if near else ""
-            raise doc.error((*path, kind), f"unknown node {kind!r}{hint}")
+            unloaded = "".join(f"; {plugin.line()}" for plugin in broken())
+            raise doc.error((*path, kind), f"unknown node {kind!r}{hint}{unloaded}")
         body = {} if body is None else body
         if not isinstance(body, dict):
             raise doc.error((*path, kind), "expected the node's parameters as a mapping")
@@ -153,6 +215,15 @@ class TreeLoader:
         if not isinstance(name, str):
             raise doc.error((*npath, "name"), "expected text")
         params = self._params(spec, body, npath, scope)
+        node = self._build(spec, name, body, params, npath, scope, here)
+        node.tree_params = TreeParams(dict(params), tuple(p.name for p in spec.params
+                                                          if p.name in body), spec)
+        self.built.append(_Built(spec, self._remap_for(spec, scope), doc, npath))
+        return node
+
+    def _build(self, spec: NodeSpec, name: str, body: dict[str, Any], params: dict[str, Any],
+               npath: KeyPath, scope: _Scope, here: Path):
+        doc, kind = scope.doc, spec.name
         if spec.kind == "composite":
             children = body.get("children")
             if not isinstance(children, list) or not children:
@@ -185,7 +256,8 @@ class TreeLoader:
         return node
 
     def _remap_for(self, spec: NodeSpec, scope: _Scope) -> dict[str, str]:
-        return {k: v for k, v in scope.remap.items() if k in (*spec.reads, *spec.writes)}
+        keys = (*spec.reads, *spec.optional_reads, *spec.writes)
+        return {k: v for k, v in scope.remap.items() if k in keys}
 
     def _params(self, spec: NodeSpec, body: dict[str, Any], path: KeyPath,
                 scope: _Scope) -> dict[str, Any]:
@@ -206,7 +278,7 @@ class TreeLoader:
                 raise doc.error((*path, p.name), f"required parameter of {spec.name} is missing "
                                 f"({_describe(p)})")
             else:
-                value = self._default(p)
+                value = self._default(p, (*path, p.name), doc)
             out[p.name] = self._check(p, value, (*path, p.name), doc) if p.type is not dict \
                 else value
         return out
@@ -223,21 +295,24 @@ class TreeLoader:
             try:
                 return config_value(value, self.config)
             except AttributeError:
-                raise scope.doc.error(path, f"{value[len('config:'):]} is not a config "
-                                      "parameter (franklin config lists them)") from None
+                name = value[len("config:"):]
+                raise scope.doc.error(path, f"{name} is not a config parameter (franklin "
+                                      f"config lists them){unloaded_section(name)}") from None
         return value
 
-    def _default(self, p: Param) -> Any:
-        return parameter_default(p, self.config)
+    def _default(self, p: Param, path: KeyPath, doc: YamlDocument) -> Any:
+        try:
+            return parameter_default(p, self.config)
+        except AttributeError:  # a node whose config section is missing (a broken plugin's)
+            name = p.default[len("config:"):]
+            raise doc.error(path, f"its default is {name}, which is not a config parameter"
+                            f"{unloaded_section(name)}") from None
 
     def _check(self, p: Param, value: Any, path: KeyPath, doc: YamlDocument) -> Any:
         """A parameter whose default is a config parameter has that one's bounds: they are
         stated once, in the config file."""
-        expected = p.field
-        if isinstance(p.default, str) and p.default.startswith("config:"):
-            bounds = self.config.parameter(p.default[len("config:"):])
-            expected = replace(expected, minimum=bounds.minimum, maximum=bounds.maximum)
-        return check(doc, path, value, expected)
+        minimum, maximum = bounds(p, self.config)
+        return check(doc, path, value, replace(p.field, minimum=minimum, maximum=maximum))
 
     # -- includes --------------------------------------------------------------------
 
@@ -303,14 +378,23 @@ class TreeLoader:
             return scope.xml.docs[target], f"{doc.source}#{target}", here
         if Path(target).is_absolute():
             raise doc.error((*path, "include"), f"{target!r} is an absolute path: include "
-                            "a tree file by its path relative to this one")
-        file = (here / target).resolve()  # symlinks followed: where the file really is
+                            "a tree file by its path relative to this one, or NAME:PATH "
+                            "of a collection")
+        try:
+            named = collection_file(target)
+        except InputError as exc:
+            raise doc.error((*path, "include"), str(exc).split(": ", 2)[-1]) from None
+        if named is not None:
+            self.roots = (*self.roots, named[0])  # its own includes may stay inside it
+            file = named[1]
+        else:
+            file = (here / target).resolve()  # symlinks followed: where the file really is
         if not any(file.is_relative_to(root) for root in self.roots):
             raise doc.error((*path, "include"), f"{target!r} lies outside the tree's folder "
                             f"({self.roots[0]}) and the packaged trees")
         if not file.is_file():
-            raise doc.error((*path, "include"), f"no such tree file {target!r} "
-                            f"(paths are relative to {here})")
+            where = f"in {named[0]}" if named is not None else f"paths are relative to {here}"
+            raise doc.error((*path, "include"), f"no such tree file {target!r} ({where})")
         if file.suffix.lower() == ".xml":
             raise doc.error((*path, "include"), "a YAML tree includes YAML files: export "
                             "the XML tree as YAML (franklin export)")

@@ -15,6 +15,7 @@ from typing import Any
 
 import yaml
 
+from franklin_bt.bt.tree_paths import include_file
 from franklin_bt.core.yamlfile import ReadLimits, YamlDocument, load_yaml_file
 
 
@@ -76,7 +77,7 @@ def read_yaml_definitions(path: Path, limits: ReadLimits) -> Definitions:
         out.docs[name], out.targets[name] = doc, {}
         for include in includes(doc.data.get("root")):
             target = include["include"]
-            out.targets[name][target] = visit(file.parent / target)
+            out.targets[name][target] = visit(include_file(target, file.parent))
         return name
 
     out.main = visit(Path(path))

@@ -35,7 +35,7 @@ from franklin_bt.bt.btcpp_nodes import (
     builtin_for,
     builtin_named,
 )
-from franklin_bt.bt.node_spec import NodeSpec, Param, config_value, parameter_default
+from franklin_bt.bt.node_spec import NodeSpec, Param, bounds, config_value, parameter_default
 from franklin_bt.bt.registry import lookup
 from franklin_bt.bt.tree_sources import Definitions
 from franklin_bt.core.config import Config
@@ -355,15 +355,22 @@ def _model(models: ET.Element, spec: NodeSpec, config: Config) -> None:
         if not p.required:
             attrs["default"] = _text(parameter_default(p, config))
         port = ET.SubElement(model, "input_port", attrs)
-        port.text = _port_doc(p)
+        port.text = _port_doc(p, config)
 
 
-def _port_doc(p: Param) -> str:
+def _port_doc(p: Param, config: Config) -> str:
+    """The port's description as Groot2 shows it: meaning, unit, choices or bounds, where
+    the default comes from, and whether a tree must set it."""
     unit = f" [{p.unit}]" if p.unit not in ("", "name", "count", "bool") else ""
     source = f"; default from {p.default[len('config:'):]}" \
         if isinstance(p.default, str) and p.default.startswith("config:") else ""
     choices = f"; one of {', '.join(p.choices)}" if p.choices else ""
-    return f"{p.doc}{unit}{choices}{source}"
+    low, high = bounds(p, config)
+    limits = [f"at least {low:g}"] if low is not None else []
+    limits += [f"at most {high:g}"] if high is not None else []
+    limit = f"; {' and '.join(limits)}" if limits else ""
+    required = "; required" if p.required else ""
+    return f"{p.doc}{unit}{choices}{limit}{source}{required}"
 
 
 class _WriteNode:

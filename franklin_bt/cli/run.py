@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from franklin_bt.cli.plugins import warn_unloaded
 from franklin_bt.core.errors import InputError
 
 if TYPE_CHECKING:
@@ -19,8 +20,9 @@ GROOT_PORT = 1667  # BT.CPP's Groot2Publisher default, which Groot2 connects to;
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     run = sub.add_parser("run", help="run a mission tree on the simulated (or lab) robot")
-    run.add_argument("tree", help="tree file (.yaml), or the name of a packaged tree "
-                     "(park_visible, find_and_park, park_with_obstacles)")
+    run.add_argument("tree", help="tree file (.yaml or BT.CPP .xml), the name of a packaged "
+                     "tree (park_visible, find_and_park, park_with_obstacles), or NAME:PATH "
+                     "of a tree collection")
     run.add_argument("--world", help="world file (.yaml), or the name of a packaged world "
                      "(obstacle_course, ...); the simulated robot needs one")
     run.add_argument("--robot", choices=("sim", "turtlebot"), default="sim",
@@ -58,6 +60,7 @@ def require_folder(path: Path | None, flag: str) -> None:
 
 
 def run_mission(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bt.tree_file import load_tree
     from franklin_bt.bt.tree_paths import resolve_tree
 
     if args.time_limit is not None and args.time_limit <= 0:
@@ -76,6 +79,8 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
         raise InputError("franklin run", "--groot", f"expected a port 1-65534 (it takes the "
                          f"next one too), got {args.groot}")
     tree = resolve_tree(args.tree)
+    load_tree(tree, config)  # a tree that cannot load is refused before a robot starts
+    warn_unloaded()
     stream = None if args.quiet else sys.stdout
     if args.robot == "turtlebot":
         return _on_lab_robot(args, tree, config, stream)

@@ -1,4 +1,5 @@
-"""`franklin render TREE`, `franklin validate TREE` and `franklin export TREE`."""
+"""`franklin render TREE`, `franklin validate TREE`, `franklin export TREE` and
+`franklin nodes`."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from franklin_bt.cli.plugins import warn_unloaded
 from franklin_bt.core.errors import InputError
 
 if TYPE_CHECKING:
@@ -14,7 +16,8 @@ if TYPE_CHECKING:
 
 FORMATS = ("ascii", "dot", "svg", "png")
 SUFFIXES = {".txt": "ascii", ".dot": "dot", ".gv": "dot", ".svg": "svg", ".png": "png"}
-_TREE_HELP = "tree file (.yaml or BT.CPP .xml), or the name of a packaged tree"
+_TREE_HELP = ("tree file (.yaml or BT.CPP .xml), the name of a packaged tree, or NAME:PATH "
+              "of a tree collection")
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
@@ -25,6 +28,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                    ".dot/.gv, .svg, .png; ascii on the terminal)")
     r.add_argument("-o", "--output", type=Path, default=None,
                    help="file to write (default: the terminal)")
+    r.add_argument("--params", choices=("set", "all", "none"), default="set",
+                   help="parameters shown under each node: those the file sets (default), "
+                   "all with their defaults, or none")
     r.set_defaults(handler=render_tree)
     v = sub.add_parser("validate", help="check a tree file without running it")
     v.add_argument("tree", help=_TREE_HELP)
@@ -36,6 +42,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                    help="FILE.xml: one BT.CPP file with every subtree and a TreeNodesModel; "
                    "FILE.yaml: the main tree, each subtree beside it as ID.yaml")
     e.set_defaults(handler=export_tree)
+    n = sub.add_parser("nodes", help="list every node a tree may use, franklin's and the "
+                       "plugins', with parameters and blackboard keys")
+    n.add_argument("--json", action="store_true", help="print the catalogue as JSON")
+    n.set_defaults(handler=list_nodes)
 
 
 def output_format(given: str | None, output: Path | None) -> str:
@@ -58,7 +68,8 @@ def render_tree(args: argparse.Namespace, config: Config) -> int:
 
     fmt = output_format(args.format, args.output)
     tree = load_tree(resolve_tree(args.tree), config)
-    data = render(tree.root, fmt, title=tree.name)
+    warn_unloaded()
+    data = render(tree.root, fmt, title=tree.name, params=args.params)
     if args.output is None:
         sys.stdout.buffer.write(data)
     else:
@@ -73,6 +84,7 @@ def validate_tree(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.bt.tree_paths import resolve_tree
 
     tree = load_tree(resolve_tree(args.tree), config)
+    warn_unloaded()
     count = sum(1 for _ in tree.root.iterate())
     print(f"{args.tree}: valid ({count} nodes from {len(tree.files)} file"
           f"{'s' if len(tree.files) != 1 else ''})")
@@ -92,6 +104,7 @@ def export_tree(args: argparse.Namespace, config: Config) -> int:
     if args.output.is_dir():
         raise InputError(str(args.output), "-o", "is a folder: expected a file name")
     definitions = read_definitions(resolve_tree(args.tree), config)
+    warn_unloaded()
     args.output.parent.mkdir(parents=True, exist_ok=True)
     if suffix == ".xml":
         args.output.write_text(write_xml(definitions, config), encoding="utf-8")
@@ -100,4 +113,17 @@ def export_tree(args: argparse.Namespace, config: Config) -> int:
         written = write_yaml_definitions(definitions, args.output)
     for path in written:
         print(path)
+    return 0
+
+
+def list_nodes(args: argparse.Namespace, config: Config) -> int:
+    import json
+
+    from franklin_bt.bt.catalogue import catalogue, catalogue_text
+
+    data = catalogue(config)
+    if args.json:
+        print(json.dumps(data, indent=2, default=str))
+    else:
+        sys.stdout.write(catalogue_text(data))
     return 0

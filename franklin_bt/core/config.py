@@ -2,8 +2,11 @@
 
 The packaged files give every parameter as `{value, unit, why}` and optionally
 `min`/`max`: `params/robot.yaml` the robot software's, `params/simulator.yaml` the
-simulator's and the benchmarks' (left out on the lab robot, `robot_only`). A user file
-overrides plain values by the same names. Lookups are attribute-style:
+simulator's and the benchmarks' (left out on the lab robot, `robot_only`). A plugin
+package adds a section of its own, in the same form: the entry point group
+`franklin_bt.params` maps the section's name to a file in the package
+(`spin = "franklin_spin:params.yaml"`). A user file overrides plain values by the same
+names, a plugin's section's as franklin's. Lookups are attribute-style:
 `config.robot.radius`.
 """
 
@@ -12,6 +15,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 from importlib import resources
+from importlib.metadata import EntryPoint, entry_points
 from pathlib import Path
 from typing import Any
 
@@ -137,6 +141,8 @@ def _apply_overrides(params: dict[str, Any], doc: YamlDocument) -> None:
         for key, value in node.items():
             sub = (*path, key)
             if key not in target:
+                if not path and (unloaded := unloaded_section(key)):
+                    raise doc.error(sub, unloaded.removeprefix("; "))
                 known = ", ".join(sorted(target)) or "none"
                 raise doc.error(sub, f"unknown parameter (known here: {known})")
             default = target[key]
@@ -172,12 +178,69 @@ def _packaged(name: str) -> YamlDocument:
 
 
 ROBOT_FILE, SIMULATOR_FILE = "robot.yaml", "simulator.yaml"
+PARAMS_GROUP = "franklin_bt.params"
+
+
+@dataclass(frozen=True)
+class PluginSection:
+    """A plugin's config section as its entry point names it; `problem` says why it is not
+    loaded (one line, with the file and line), else empty."""
+
+    name: str
+    package: str
+    file: str
+    params: dict[str, Any]
+    problem: str = ""
+
+
+def _plugin_section(ep: EntryPoint, taken: set[str]) -> PluginSection:
+    package = ep.dist.name if ep.dist is not None else ep.module.split(".")[0]
+    source = f"{ep.module}:{ep.attr or ''}"
+    try:
+        if ep.name in taken:
+            raise InputError(source, ep.name, "the section name is taken (franklin's own, or "
+                             "another plugin's): name the entry point differently")
+        if not ep.attr:
+            raise InputError(source, ep.name, "expected PACKAGE:FILE.yaml")
+        text = resources.files(ep.module).joinpath(ep.attr).read_text(encoding="utf-8")
+        shown = f"{ep.module.replace('.', '/')}/{ep.attr}"
+        return PluginSection(ep.name, package, shown,
+                             _parse_defaults(load_yaml_text(text, shown)))
+    except Exception as exc:  # a plugin's fault: set its section aside, say why
+        problem = str(exc) if isinstance(exc, InputError) else f"{type(exc).__name__}: {exc}"
+        return PluginSection(ep.name, package, source, {}, " ".join(problem.split()))
+
+
+@functools.cache
+def plugin_sections() -> tuple[PluginSection, ...]:
+    """Every plugin's section, read and checked once per process; one that cannot be read
+    is listed with its problem and left out of the config."""
+    taken = set(_parsed_package_file(ROBOT_FILE)) | set(_parsed_package_file(SIMULATOR_FILE))
+    found = []
+    for ep in sorted(entry_points(group=PARAMS_GROUP), key=lambda e: e.name):
+        section = _plugin_section(ep, taken)
+        taken.add(section.name)
+        found.append(section)
+    return tuple(found)
+
+
+def unloaded_section(dotted_name: str) -> str:
+    """Why a parameter's plugin section is missing ("" when it is not a plugin's): for the
+    error that names a parameter nobody could find."""
+    section = dotted_name.split(".")[0]
+    for plugin in plugin_sections():
+        if plugin.problem and plugin.name == section:
+            return f"; the section of plugin {plugin.package} is not loaded: {plugin.problem}"
+    return ""
 
 
 def load_config(path: str | Path | None = None) -> Config:
-    """The robot software's and the simulator's parameters, with a user file's values laid
-    over them."""
+    """The robot software's, the simulator's and the plugins' parameters, with a user
+    file's values laid over them."""
     params = {**_packaged_defaults(ROBOT_FILE), **_packaged_defaults(SIMULATOR_FILE)}
+    for section in plugin_sections():
+        if not section.problem:
+            params[section.name] = _deep_copy(section.params)
     if path is not None:
         limits = ReadLimits.from_config(Config(params).input)
         _apply_overrides(params, load_yaml_file(path, limits))

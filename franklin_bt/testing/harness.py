@@ -1,75 +1,53 @@
-"""A scripted robot and blackboard for testing one behaviour at a time.
+"""One behaviour at a time, on a scripted robot and blackboard.
 
 The robot integrates the commanded velocity exactly (no noise, no limits), the clock
 advances one tick per tick, and the test decides what the camera "sees" through a
-function of the pose that produces Detections.
+function of the pose that produces Detections. Nodes are built by name through the same
+parameter checks as a tree file's (`node`), so a test cannot give a leaf a value that a
+tree could not.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
-import numpy as np
 import py_trees
 from py_trees.common import Access, Status
 
 from franklin_bt.bt import blackboard
+from franklin_bt.bt.registry import load_plugins
+from franklin_bt.bt.tree_file import TreeLoader
+from franklin_bt.core.config import Config, load_config
 from franklin_bt.core.geometry import Pose2D, wrap_angle
 from franklin_bt.skills.garage_estimation import GarageEstimate
-from franklin_bt.skills.perception import Blob, Detections, Placed
-
-
-class ScriptedClock:
-    def __init__(self) -> None:
-        self.t = 0.0
-
-    def now(self) -> float:
-        return self.t
-
-    def sleep(self, seconds: float) -> None:
-        raise AssertionError("a behaviour must never sleep")
-
-
-class ScriptedRobot:
-    """Only what behaviours call on the robot directly."""
-
-    def __init__(self) -> None:
-        self.sounds: list[int] = []
-        self.commands: list[tuple[float, float]] = []
-
-    def play_sound(self, sound_id: int = 0) -> None:
-        self.sounds.append(sound_id)
-
-    def cmd_velocity(self, linear: float = 0.0, angular: float = 0.0) -> None:
-        self.commands.append((linear, angular))
-
-    def get_rgb_K(self):
-        return None
-
-
-def blob(u: float = 320.0, area: float = 1000.0) -> Blob:
-    return Blob(u, 200.0, area, (int(u) - 10, 150, int(u) + 10, 250))
-
-
-def seen(garage: bool = True, pillars: tuple = (), yellow_u: float | None = 320.0,
-         obstacles: tuple = ()) -> Detections:
-    """Detections with placed pillars at robot-frame (x, y) and obstacles (colour, x, y)."""
-    return Detections(garage_seen=garage, yellow_area=5000.0 if garage else 0.0,
-                      yellow_u=yellow_u if garage else None,
-                      pillars=[Placed(blob(), x, y, "violet") for x, y in pillars],
-                      obstacles=[Placed(blob(), x, y, c) for c, x, y in obstacles])
-
+from franklin_bt.skills.perception import Detections
+from franklin_bt.testing.doubles import ScriptedClock, ScriptedRobot
 
 ORIGIN = Pose2D(0.0, 0.0, 0.0)
 
 
+def node(name: str, params: dict[str, Any] | None = None, config: Config | None = None):
+    """A node by its registered name, its parameters checked and defaulted as in a tree
+    file (an `InputError` names a bad one)."""
+    loader = TreeLoader(config or load_config())
+    return loader.build_node(name, dict(params or {}), f"<node {name}>")
+
+
 class Harness:
-    def __init__(self, behaviour: py_trees.behaviour.Behaviour, config,
+    """Ticks one node (a leaf, or a small tree) as the runner would: `cmd_vel` reset before
+    each tick, the pose moved by what it commanded, the clock one tick on.
+
+    `writer` may write every declared key, franklin's and the plugins'; `view(pose)` is
+    what the camera shows from a pose; `gate`: the estimate Perceive would publish once
+    both pillars are in view."""
+
+    def __init__(self, behaviour: py_trees.behaviour.Behaviour, config: Config,
                  pose: Pose2D = ORIGIN, tick: float = 0.1,
                  view: Callable[[Pose2D], Detections] | None = None,
                  gate: GarageEstimate | None = None) -> None:
-        """`gate`: the estimate Perceive would publish once both pillars are in view."""
+        load_plugins()
         self.board = blackboard.reset()
         self.writer = py_trees.blackboard.Client(name="test")
         for key in blackboard.KEYS:
@@ -124,14 +102,12 @@ class Harness:
 
     def _look_with_the_camera(self) -> None:
         """As Perceive does with each frame: the map's viewed area grows by the view."""
-        try:
-            world_map = self.writer.map
-        except KeyError:
-            return
+        world_map = py_trees.blackboard.Blackboard.storage.get("/map")
         if world_map is not None:
             world_map.viewed.add_view(self.writer.pose)
 
     def run(self, max_ticks: int = 600) -> Status:
+        """Ticks until the node ends, at most `max_ticks` times."""
         for _ in range(max_ticks):
             status = self.tick()
             if status != Status.RUNNING:
@@ -142,50 +118,18 @@ class Harness:
     def command(self) -> tuple[float, float]:
         return self.writer.cmd_vel
 
+    def read(self, key: str, default: Any = None) -> Any:
+        """A key's value now (`default` while unwritten)."""
+        return py_trees.blackboard.Blackboard.storage.get(f"/{key}", default)
+
     def halt(self) -> None:
         self.behaviour.stop(Status.INVALID)
 
 
-def pillars_in_view(pose: Pose2D, world_points: list[tuple[float, float]],
-                    half_fov: float = math.radians(27.0)) -> list[tuple[float, float]]:
-    """Robot-frame positions of the world points the camera would see from `pose`."""
-    out = []
-    for x, y in world_points:
-        lx, ly = pose.inverse_transform(x, y)
-        if lx > 0.2 and abs(math.atan2(ly, lx)) < half_fov:
-            out.append((lx, ly))
-    return out
-
-
-def node(name: str, params: dict | None = None):
-    """A behaviour by its registered name, with its parameter defaults from the config."""
-    from franklin_bt.bt.node_spec import parameter_default
-    from franklin_bt.bt.registry import lookup
-    from franklin_bt.core.config import load_config
-
-    spec = lookup(name)
-    config = load_config()
-    values = {p.name: (params or {}).get(p.name, parameter_default(p, config))
-              for p in spec.params}
-    return spec.factory(name, params=values)
-
-
-def with_map(h: Harness, obstacles=()):
-    """A WorldMap on the harness's blackboard holding the given (colour, x, y)."""
-    from franklin_bt.skills.mapping import Landmark, WorldMap
-
-    m = WorldMap(h.config)
-    m.obstacles = [Landmark(c, x, y) for c, x, y in obstacles]
-    h.writer.map = m
-    return m
-
-
-def check(name: str, config, params: dict | None = None, **board) -> Status:
+def check(name: str, config: Config, params: dict[str, Any] | None = None,
+          **board: Any) -> Status:
     """One tick of a node with the given blackboard values: for conditions."""
-    h = Harness(node(name, params), config)
+    h = Harness(node(name, params, config), config)
     for key, value in board.items():
         setattr(h.writer, key, value)
     return h.tick()
-
-
-__all__ = ["Harness", "check", "node", "np", "pillars_in_view", "seen", "with_map"]

@@ -1,0 +1,1 @@
+"""The plugin's trees: `franklin run franklin_spin:spin_then_park ...`."""
