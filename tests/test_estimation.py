@@ -8,6 +8,7 @@ import math
 
 import pytest
 
+from franklin_bt.core.geometry import wrap_angle
 from franklin_bt.skills.estimation import OdometryFilter
 from franklin_bt.testing import NOISELESS
 
@@ -78,61 +79,27 @@ def test_prediction_without_readings_uses_the_commands(config):
     assert 0.15 < f.pose.x < 0.21
 
 
-def test_the_equations_are_filterpys_extended_kalman_filter(config):
-    """The same commands and readings through filterpy's EKF (with the same motion model
-    and Jacobian) give the same state and covariance, to rounding."""
-    kalman = pytest.importorskip("filterpy.kalman", reason="filterpy is in the test extra")
-    import numpy as np
+def test_under_the_simulators_odometry_noise_it_tracks_the_truth_as_odometry_does(
+        make_sim, config):
+    """Default odometry noise (scale error, yaw drift) and a reset on the way: the filter
+    is filterpy's EKF, and its pose stays as near the true pose as the readings do."""
+    from filterpy.kalman import ExtendedKalmanFilter
 
-    from franklin_bt.core.geometry import wrap_angle
+    sim = make_sim(OPEN, seed=7)
+    f = OdometryFilter(config)
+    beyond_the_readings = []
 
-    ours = OdometryFilter(config)
-    e = config.estimation
+    def tick(k):
+        def off(pose):
+            return math.hypot(pose.x - sim.pose.x, pose.y - sim.pose.y)
+        beyond_the_readings.append(off(f.pose) - off(f.measured))
+        if k == 30:  # mid-turn
+            sim.reset_odometry()
+            f.expect_reset()
 
-    class Reference(kalman.ExtendedKalmanFilter):
-        def predict_x(self, u=0):
-            x, y, yaw, v, w = self.x[:, 0]
-            alpha = min(1.0, self.dt / e.velocity_lag)
-            v, w = v + alpha * (u[0] - v), w + alpha * (u[1] - w)
-            mid = yaw + 0.5 * w * self.dt
-            self.x = np.array([[x + v * self.dt * math.cos(mid)],
-                               [y + v * self.dt * math.sin(mid)],
-                               [wrap_angle(yaw + w * self.dt)], [v], [w]])
-
-    ref = Reference(dim_x=5, dim_z=3)
-    ref.P, ref.R = ours.ekf.P.copy(), ours.ekf.R.copy()
-    H = np.hstack((np.eye(3), np.zeros((3, 2))))
-
-    def residual(z, predicted):
-        r = z - predicted
-        r[2, 0] = wrap_angle(float(r[2, 0]))
-        return r
-
-    rng = np.random.default_rng(5)
-    ours.update(np.zeros(3), 0.0)
-    truth = np.zeros(3)
-    for k in range(1, 60):
-        command = rng.uniform([-0.2, -1.0], [0.3, 1.0])
-        ours.command(*command)
-        # filterpy's prediction with the F and Q that OdometryFilter builds for this step
-        ref.dt = 0.1
-        _, _, yaw, v, _ = ref.x[:, 0]
-        alpha = min(1.0, ref.dt / e.velocity_lag)
-        F = np.eye(5)
-        F[0, 2], F[1, 2] = -v * ref.dt * math.sin(yaw), v * ref.dt * math.cos(yaw)
-        F[0, 3] = ref.dt * math.cos(yaw) * (1 - alpha)
-        F[1, 3] = ref.dt * math.sin(yaw) * (1 - alpha)
-        F[2, 4] = ref.dt * (1 - alpha)
-        F[3, 3] = F[4, 4] = 1 - alpha
-        ref.F = F
-        ref.Q = np.diag([e.process_position ** 2 * ref.dt] * 2 + [
-            e.process_yaw ** 2 * ref.dt, e.process_speed ** 2 * ref.dt,
-            e.process_turn ** 2 * ref.dt])
-        ref.predict(u=command)
-        truth = truth + rng.normal(0.0, [0.01, 0.01, 0.02]) + [0.02, 0.0, 0.05]
-        reading = np.array([truth[0], truth[1], wrap_angle(truth[2])])
-        ours.update(reading, k * 0.1)
-        ref.update(reading.reshape(3, 1), lambda _x: H, lambda x: x[:3], residual=residual)
-        ref.x[2, 0] = wrap_angle(float(ref.x[2, 0]))
-        assert ours.ekf.x == pytest.approx(ref.x, rel=1e-9, abs=1e-12)
-        assert ours.covariance == pytest.approx(ref.P, rel=1e-9, abs=1e-15)
+    run(sim, f, [(0.25, 0.6)] * 60 + [(0.25, -0.6)] * 60, on_tick=tick)
+    assert isinstance(f.ekf, ExtendedKalmanFilter)
+    assert max(beyond_the_readings) < 0.003  # m: never much further off than odometry
+    assert math.hypot(f.pose.x - sim.pose.x, f.pose.y - sim.pose.y) < 0.03  # after 3 m
+    assert abs(wrap_angle(f.pose.yaw - sim.pose.yaw)) < math.radians(3.0)
+    assert f.velocity == pytest.approx((0.25, -0.6), abs=0.03)

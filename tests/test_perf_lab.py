@@ -20,8 +20,13 @@ def test_perf_lab_json_has_the_timing_figures_of_whole_missions():
     result = franklin("perf", "lab", "--json", "--minutes", "0.1")
     assert result.returncode == 0, result.stderr
     figures = json.loads(result.stdout)
-    for key in ("tick_p99_s", "cloud_convert_ms", "watchdog_trips", "frames_processed_twice"):
+    for key in ("tick_p99_s", "cloud_convert_ms", "watchdog_trips", "frames_processed_twice",
+                "slowest_tick_s"):
         assert key in figures
+    assert figures["cold"] is False and figures["slowest_tick_s"] >= figures["tick_p99_s"]
+    # The runner waited for the warm-up, which compiled every kernel for what it is called
+    # with: nothing compiled inside a tick.
+    assert figures["kernels_compiled_in_ticks"] == []
     assert figures["ticks"] > 100 and figures["sim_time_s"] >= 6.0
     assert figures["frames_processed"] > 50
     # The library's own per-point conversion, timed in the same process, is the slow one.

@@ -109,9 +109,24 @@ def test_compiled_and_reference_agree():
     assert path_cost(a) == pytest.approx(path_cost(b))
 
 
+def pulled_by_line_checks(cells, free, penalty):
+    """String-pulling written out with line_is_clear, the compiled one's definition."""
+    kept, anchor = [cells[0]], 0
+    limit = max(penalty[tuple(cells[0])], penalty[tuple(cells[1])])
+    for k in range(2, len(cells)):
+        limit = max(limit, penalty[tuple(cells[k])])
+        if not line_is_clear(free, penalty, cells[anchor], cells[k], limit):
+            anchor = k - 1
+            kept.append(cells[anchor])
+            limit = max(penalty[tuple(cells[k - 1])], penalty[tuple(cells[k])])
+    kept.append(cells[-1])
+    return np.array(kept)
+
+
 def test_string_pulling_never_comes_nearer_to_obstacles_than_astar():
     """The berth A* chose is kept: every straightened segment's highest penalty is at most
-    that of the cells it replaces (the obstacles are random blocks on a 60 x 60 grid)."""
+    that of the cells it replaces (the obstacles are random blocks on a 60 x 60 grid); the
+    compiled string-pulling keeps exactly the cells its line-by-line definition keeps."""
     rng = np.random.default_rng(5)
     for _ in range(20):
         free = np.ones((60, 60), bool)
@@ -123,6 +138,7 @@ def test_string_pulling_never_comes_nearer_to_obstacles_than_astar():
         if cells is None:
             continue
         kept = shortcut(cells, free, penalty)
+        assert np.array_equal(kept, pulled_by_line_checks(cells, free, penalty))
         index = {tuple(c): k for k, c in enumerate(cells)}
         for a, b in itertools.pairwise(kept):
             replaced = cells[index[tuple(a)]:index[tuple(b)] + 1]

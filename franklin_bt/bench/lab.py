@@ -25,6 +25,7 @@ from franklin_bt.bt.runner import MissionRunner
 from franklin_bt.bt.tree_file import load_tree
 from franklin_bt.bt.tree_paths import resolve_tree
 from franklin_bt.core.config import Config
+from franklin_bt.core.lazy_jit import compiled_signatures, declared_signatures
 from franklin_bt.robot import ros_messages
 from franklin_bt.robot.lab import LabTurtlebot
 from franklin_bt.robot.sim.generator import WorldGenerator
@@ -35,7 +36,7 @@ from franklin_bt.robot.sim.world import parse_world_text
 
 @dataclass
 class LabFigures:
-    tick_s: list[float] = field(default_factory=list)  # computing time of each tick
+    tick_s: list[float] = field(default_factory=list)  # the program's own time a tick
     cloud_convert_ms: list[float] = field(default_factory=list)  # the adapter's, 480x640
     robolab_convert_ms: list[float] = field(default_factory=list)  # the library's own
     watchdog_trips: int = 0
@@ -44,14 +45,19 @@ class LabFigures:
     sim_time_s: float = 0.0
     outcomes: Counter = field(default_factory=Counter)
     slowest: list[tuple[float, str]] = field(default_factory=list)  # per mission
+    cold: bool = False  # run with an empty numba cache (perf lab --cold)
+    compiled_in_ticks: list[str] = field(default_factory=list)  # kernel signatures
 
     def as_json(self) -> dict:
-        return {"tick_median_s": rounded(statistics.median(self.tick_s)),
+        return {"cold": self.cold,
+                "tick_median_s": rounded(statistics.median(self.tick_s)),
                 "tick_p99_s": rounded(percentile(self.tick_s, 0.99)),
+                "slowest_tick_s": rounded(max(self.tick_s)),
                 "ticks": len(self.tick_s),
                 "cloud_convert_ms": rounded(statistics.median(self.cloud_convert_ms)),
                 "robolab_cloud_convert_ms": rounded(statistics.median(self.robolab_convert_ms)),
                 "watchdog_trips": self.watchdog_trips,
+                "kernels_compiled_in_ticks": self.compiled_in_ticks,
                 "frames_processed": self.frames_processed,
                 "frames_processed_twice": self.frames_processed_twice,
                 "sim_time_s": round(self.sim_time_s, 1),
@@ -92,9 +98,9 @@ def lab_missions(config: Config, tree_name: str, seconds: float, seed: int,
         tree = load_tree(resolve_tree(tree_name), config)
         lab = LabTurtlebot(config, module=fake)
         try:
-            watch = MissionWatch(lab, sim, config, tree)
+            watch = MissionWatch(lab, fake, sim, config, tree)
             runner = MissionRunner(tree, lab, config, out=None, before_tick=watch.before,
-                                   after_tick=watch.after)
+                                   after_tick=watch.after, warm_up_first=True)
             outcome = runner.run()
         finally:
             lab.close()
@@ -105,32 +111,50 @@ def lab_missions(config: Config, tree_name: str, seconds: float, seed: int,
         figures.watchdog_trips += lab.watchdog.trips
         figures.sim_time_s += outcome.sim_time_s
         figures.outcomes[outcome.reason] += 1
+    figures.compiled_in_ticks = undeclared_signatures()
+
+
+def undeclared_signatures() -> list[str]:
+    """Kernel signatures compiled beyond those the warm-up compiles: the runner waited for
+    the warm-up, so each of these was compiled inside a tick."""
+    declared, compiled = declared_signatures(), compiled_signatures()
+    return sorted(f"{name}{signature}" for name, signatures in declared.items()
+                  for signature in compiled.get(name, set()) - signatures)
 
 
 class MissionWatch:
     """Times each tick, presses the start button, and counts the colour frames perception
-    processes, by their stamps."""
+    processes, by their stamps. A tick's time is the program's own: the fake's building of
+    the messages it reads and the simulator's rendering of them, done inside the tick as
+    the adapter asks for them, are the robot's drivers' work on the real robot, in other
+    processes, and are left out (as the fake's ROS time leaves them out)."""
 
-    def __init__(self, lab: LabTurtlebot, sim: SimulatedTurtlebot, config: Config, tree) -> None:
-        self.lab, self.sim, self.tree = lab, sim, tree
-        self.press_at = lab.clock.now() + config.simulator.button_delay
+    def __init__(self, lab: LabTurtlebot, fake: FakeRobolab, sim: SimulatedTurtlebot,
+                 config: Config, tree) -> None:
+        self.lab, self.fake, self.sim, self.tree = lab, fake, sim, tree
+        self.button_delay = config.simulator.button_delay
+        self.press_at: float | None = None  # after the first tick, as in a simulated run
         self.pressed = False
         self.tick_s: list[float] = []
         self.processed: Counter = Counter()
         self.slowest: list[tuple[float, str]] = []  # the three slowest ticks, and their leaf
         self._started = 0.0
+        self._fakes_own = 0.0  # the fake's own work at the tick's start
         self._wrapped = False
 
     def before(self, now: float) -> None:
         if not self._wrapped:  # after setup: the leaves have their perception now
             self._wrap_perception()
+        if self.press_at is None:
+            self.press_at = now + self.button_delay
         if not self.pressed and now >= self.press_at:
             self.pressed = True
             self.sim.press_button(0)
+        self._fakes_own = self.fake.own_seconds
         self._started = time.perf_counter()
 
     def after(self, tick: int, now: float, active: str, board: dict) -> None:
-        spent = time.perf_counter() - self._started
+        spent = time.perf_counter() - self._started - (self.fake.own_seconds - self._fakes_own)
         self.tick_s.append(spent)
         self.slowest = sorted((*self.slowest, (spent, active)), reverse=True)[:3]
 

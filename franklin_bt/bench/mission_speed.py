@@ -64,9 +64,10 @@ class MissionSpeed:
     outcomes: dict[str, int] = field(default_factory=dict)
     shares: dict[str, float] = field(default_factory=dict)  # of the profiled wall time
     start_to_first_tick_s: float | None = None  # filled by the command line
+    cold: bool = False  # run with an empty numba cache (perf mission --cold)
 
     def to_json(self) -> dict:
-        return {"missions": len(self.sim_per_wall),
+        return {"cold": self.cold, "missions": len(self.sim_per_wall),
                 "median_sim_per_wall": round(statistics.median(self.sim_per_wall), 2),
                 "sim_per_wall": [round(r, 2) for r in self.sim_per_wall],
                 "outcomes": self.outcomes,

@@ -20,6 +20,7 @@ from franklin_bt.bt.groot_mirror import GrootMirror
 from franklin_bt.bt.mission_view import make_view
 from franklin_bt.bt.tick_log import TickLog, node_paths
 from franklin_bt.bt.tree_file import Tree
+from franklin_bt.core import warm_up
 from franklin_bt.core.config import Config
 from franklin_bt.robot.interface import Turtlebot
 
@@ -43,10 +44,12 @@ class MissionRunner:
                  out: IO[str] | None = sys.stdout,
                  before_tick: Callable[[float], None] | None = None,
                  after_tick: Callable[[int, float, str, dict[str, Any]], None] | None = None,
-                 mirror: GrootMirror | None = None) -> None:
+                 mirror: GrootMirror | None = None, warm_up_first: bool = False) -> None:
         """`before_tick(now)` and `after_tick(tick, now, active_path, board)` are hooks for
         the simulator's button and for drawing a replay (`board`: every key's value).
-        `mirror` is ticked after the tree: Groot2 and BT.CPP's log (groot_mirror)."""
+        `mirror` is ticked after the tree: Groot2 and BT.CPP's log (groot_mirror).
+        `warm_up_first`: the first tick waits for the warm-up (core.warm_up), as on the lab
+        robot, whose clock runs on while a tick computes."""
         self.tree = tree
         self.robot = robot
         self.config = config
@@ -62,6 +65,7 @@ class MissionRunner:
         limits = config.robot
         self.max_linear, self.max_angular = limits.max_linear_speed, limits.max_angular_speed
         self.mirror = mirror
+        self.warm_up_first = warm_up_first
         self._start = 0.0
         self._view = None
 
@@ -69,6 +73,15 @@ class MissionRunner:
         """A line for the user, stamped with the mission's time (hooks use it too)."""
         if self._view is not None:
             self._view.say(self.clock.now() - self._start, text)
+
+    def _wait_for_the_warm_up(self) -> None:
+        limit = self.config.runner.warm_up_timeout
+        if warm_up.wait(0.0):
+            return
+        self.say("warming up (the odometry filter, the compiled kernels) before the first tick")
+        if not warm_up.wait(limit):
+            self.say(f"the warm-up is not done after {limit:g} s (runner.warm_up_timeout): "
+                     "the first ticks may be late")
 
     def run(self) -> RunOutcome:
         board = blackboard.reset()
@@ -86,7 +99,10 @@ class MissionRunner:
         wall_start = time.perf_counter()
         self._view = make_view(self.out, self.show_tree)
         try:
+            warm_up.start()
             bt.setup(robot=self.robot, clock=self.clock, config=self.config)
+            if self.warm_up_first:
+                self._wait_for_the_warm_up()
             while True:
                 now = self.clock.now()
                 if self.before_tick:

@@ -7,6 +7,7 @@ import argparse
 import json
 import os
 import statistics
+import sys
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -49,6 +50,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="simulated minutes of missions, one after another")
     lab.add_argument("--seed", type=int, default=21, help="variant-3 worlds of this seed")
     lab.add_argument("--json", action="store_true", help="the figures as one JSON object")
+    _cold_option(lab)
     lab.set_defaults(handler=bench_lab)
     latency = psub.add_parser("latency", help="map error of an obstacle seen while turning, "
                               "with and without latency compensation")
@@ -67,12 +69,31 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      "plain, then profiled)")
     mission.add_argument("--record", action="store_true",
                          help="record every mission (to a scratch folder), and time that too")
+    _cold_option(mission)
     mission.set_defaults(handler=bench_mission)
     recording = psub.add_parser("recording", help="size of a recorded variant-3 mission per "
                                 "minute (bag and folder) and its wall time against unrecorded")
     _mission_options(recording, 5, "variant-3 worlds, each run three times: unrecorded, "
                      "to a bag, to a folder")
     recording.set_defaults(handler=bench_recording)
+
+
+def _cold_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--cold", action="store_true",
+                        help="start with an empty numba cache (NUMBA_CACHE_DIR in a new "
+                        "temporary folder), as on a fresh install")
+
+
+def cold_start(cold: bool) -> None:
+    """With --cold, numba caches in a new empty folder: every kernel compiles anew, as on
+    a fresh install. Set before numba is imported, which reads it once."""
+    if not cold:
+        return
+    import tempfile
+
+    if "numba" in sys.modules:
+        raise RuntimeError("--cold needs a process that has not imported numba yet")
+    os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="franklin-cold-numba-")
 
 
 def _mission_options(parser: argparse.ArgumentParser, count: int, count_help: str) -> None:
@@ -201,7 +222,8 @@ def bench_clutter(args: argparse.Namespace, config: Config) -> int:
 def bench_lab(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.bench.lab import LabFigures, conversion_times, lab_missions
 
-    figures = LabFigures()
+    cold_start(args.cold)
+    figures = LabFigures(cold=args.cold)
     conversion_times(config, figures, repeats=30, robolab_repeats=3)
     lab_missions(config, args.tree, 60.0 * args.minutes, args.seed, figures)
     out = figures.as_json()
@@ -218,8 +240,9 @@ def bench_lab(args: argparse.Namespace, config: Config) -> int:
           f"{1000 * out['tick_p99_s']:.1f} ms over {out['ticks']} ticks (target <= 60)")
     slowest = ", ".join(f"{1000 * s:.0f} ms ({leaf.rsplit('/', 1)[-1]})"
                         for s, leaf in out["slowest_ticks"][:3])
-    print(f"slowest ticks:              {slowest}")
+    print(f"slowest ticks:              {slowest}{' (cold numba cache)' if args.cold else ''}")
     print(f"watchdog trips:             {out['watchdog_trips']}  (target 0)")
+    print(f"kernels compiled in ticks:  {len(out['kernels_compiled_in_ticks'])}  (target 0)")
     print(f"frames processed twice:     {out['frames_processed_twice']} of "
           f"{out['frames_processed']}  (target 0)")
     return 0
@@ -264,8 +287,10 @@ def bench_mission(args: argparse.Namespace, config: Config) -> int:
     if args.count < 1:
         raise InputError("franklin perf mission", "--count", f"expected 1 or more, got "
                          f"{args.count}")
+    cold_start(args.cold)
     one_core()
     figures = measure(config, args.tree, args.count, args.seed, args.record)
+    figures.cold = args.cold
     figures.start_to_first_tick_s = start_to_first_tick(
         args.tree, int(config.bench.start_launches))
     out = figures.to_json()

@@ -138,7 +138,7 @@ def run_on_lab_robot(tree_path: str | Path, config: Config, *,
             runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
                                    log_paths=_logs(out_dir, record_dir),
                                    log_sinks=recorder.tick_sinks, show_tree=show_tree,
-                                   out=stream, mirror=mirror)
+                                   out=stream, mirror=mirror, warm_up_first=True)
             outcome = recorder.outcome = runner.run()
             robot_summary = {"outcome": "parked" if outcome.status == "success" else "failed",
                              "reason": outcome.reason, "ticks": outcome.ticks,

@@ -556,6 +556,9 @@ runner:
       why: "the Kobuki wants a velocity command about every 0.1 s, or it stops"}
   time_limit: {min: 0.1, max: 86400.0, value: 300.0, unit: s,
       why: "a mission still running after this much time fails (cli.md default)"}
+  warm_up_timeout: {min: 0.0, max: 600.0, value: 120.0, unit: s,
+      why: "on the lab robot the first tick waits for the warm-up (filterpy, numba's kernels) at
+      most this long; a fresh install compiles every kernel in 10-20 s on a 2-core laptop"}
 
 # The emergency stop from the raw cloud (behaviours/emergency_stop.py).
 safety:

@@ -19,7 +19,7 @@ import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.geometry import Pose2D
-from franklin_bt.core.lazy_jit import compiled
+from franklin_bt.core.lazy_jit import array, compiled
 
 
 def carried_to(cloud: np.ndarray, camera: CameraModel, motion: Pose2D,
@@ -53,7 +53,12 @@ def _optical_motion(camera: CameraModel, motion: Pose2D) -> tuple[np.ndarray, np
     return rotation.astype(np.float32), translation.astype(np.float32)
 
 
-@compiled(cache=True, nogil=True, error_model="numpy", boundscheck=False)
+# The cloud's planes as the simulator gives them (C order) and as the lab adapter reads
+# them (strided); both read-only.
+@compiled(cache=True, nogil=True, error_model="numpy", boundscheck=False, warm=[
+    (*[array("float32", 2, layout, readonly=True)] * 3, array("float32", 2, "F"),
+     array("float32", 1), *["float64"] * 4, array("float32", 3), array("int64", 1))
+    for layout in ("C", "A")])
 def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out, holes):  # pragma: no cover - compiled
     """Row by row: first every point's new position and target pixel (a loop without
     stores to unknown places, which the compiler vectorises), then the z-buffered stores.
@@ -95,7 +100,8 @@ def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out, holes):  # pragma: no cover - 
     return count
 
 
-@compiled(cache=True, nogil=True)
+@compiled(cache=True, nogil=True,
+          warm=[(array("float32", 3), "float32", array("int64", 1))])
 def _fill_pinholes(planes, gap, holes):  # pragma: no cover - compiled
     """In place, at the `holes` only (flat indices, in order). Each is judged from its
     neighbours as carried, before any fill: every source is found first, then copied, and

@@ -5,13 +5,16 @@ commanded velocities (the base follows them with a lag), corrected by each odome
 reading. The reading's own frame restarts at every odometry reset; the filter keeps its
 frame and absorbs the reset as a change of offset, so the estimate does not jump.
 
-The filter is the textbook EKF (the equations filterpy's `ExtendedKalmanFilter` uses,
-Joseph-form covariance update included) in a few lines of numpy: filterpy's import
-pulls in scipy.stats and costs a process most of a second before its first tick.
+The filter is filterpy's `ExtendedKalmanFilter` (Joseph-form covariance update) with the
+unicycle as its motion model and the pose as its measurement. filterpy's import pulls in
+scipy and takes most of a second, so the filter is made when it is first needed (the
+first prediction, a tick after the first): a run's first tick does not wait for it, and
+on the lab robot the warm-up (`franklin_bt.core.warm_up`) has imported it by then.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -19,43 +22,47 @@ import numpy as np
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D, wrap_angle
 
-
-class _MotionEKF:
-    """x (5, 1) and P (5, 5); predicted by the unicycle with a first-order velocity lag,
-    corrected by a measurement of the pose, the first three states."""
-
-    def __init__(self, lag: float) -> None:
-        self.lag = lag
-        self.x = np.zeros((5, 1))
-        self.P = np.eye(5)
-        self.R = np.eye(3)
-
-    def predict(self, dt: float, u: np.ndarray, F: np.ndarray, Q: np.ndarray) -> None:
-        """x = f(x, u); P = F P F' + Q, with F the Jacobian of f at the prior."""
-        x, y, yaw, v, w = self.x[:, 0]
-        alpha = min(1.0, dt / self.lag)
-        v_new = v + alpha * (u[0] - v)
-        w_new = w + alpha * (u[1] - w)
-        mid = yaw + 0.5 * w_new * dt
-        self.x = np.array([[x + v_new * dt * math.cos(mid)], [y + v_new * dt * math.sin(mid)],
-                           [wrap_angle(yaw + w_new * dt)], [v_new], [w_new]])
-        self.P = F @ self.P @ F.T + Q
-
-    def update(self, z: np.ndarray) -> None:
-        """K = P H' (H P H' + R)^-1; x += K (z - H x), the yaw residual wrapped;
-        P = (I - K H) P (I - K H)' + K R K' (Joseph form: stays symmetric and positive).
-        H = [I 0] picks the pose, so H P H' and P H' are slices of P."""
-        S = self.P[:3, :3] + self.R
-        K = self.P[:, :3] @ np.linalg.inv(S)
-        residual = z - self.x[:3]
-        residual[2, 0] = wrap_angle(float(residual[2, 0]))
-        self.x = self.x + K @ residual
-        I_KH = _IDENTITY - K @ _H
-        self.P = I_KH @ self.P @ I_KH.T + K @ self.R @ K.T
+_H = np.hstack((np.eye(3), np.zeros((3, 2))))  # the reading is the pose: the first three
 
 
-_H = np.hstack((np.eye(3), np.zeros((3, 2))))
-_IDENTITY = np.eye(5)
+@functools.cache
+def _unicycle_ekf() -> type:
+    """filterpy's EKF predicting by the unicycle with a first-order velocity lag (`lag`,
+    s); defined at the first call, which imports filterpy."""
+    from filterpy.kalman import ExtendedKalmanFilter
+
+    class UnicycleEKF(ExtendedKalmanFilter):
+        lag: float  # s: estimation.velocity_lag, set by OdometryFilter
+
+        def predict_x(self, u=0) -> None:
+            """x = f(x, u) for u = (linear, angular, dt); predict() then takes
+            P = F P F' + Q with the F and Q set for this step."""
+            linear, angular, dt = u
+            x, y, yaw, v, w = self.x[:, 0]
+            alpha = min(1.0, dt / self.lag)
+            v_new = v + alpha * (linear - v)
+            w_new = w + alpha * (angular - w)
+            mid = yaw + 0.5 * w_new * dt
+            self.x = np.array([[x + v_new * dt * math.cos(mid)],
+                               [y + v_new * dt * math.sin(mid)],
+                               [wrap_angle(yaw + w_new * dt)], [v_new], [w_new]])
+
+    return UnicycleEKF
+
+
+def _pose_of(x: np.ndarray) -> np.ndarray:
+    return x[:3]
+
+
+def _jacobian_of_pose(_x: np.ndarray) -> np.ndarray:
+    return _H
+
+
+def _pose_residual(z: np.ndarray, predicted: np.ndarray) -> np.ndarray:
+    """z - h(x), the yaw wrapped."""
+    residual = z - predicted
+    residual[2, 0] = wrap_angle(float(residual[2, 0]))
+    return residual
 
 
 class OdometryFilter:
@@ -64,9 +71,10 @@ class OdometryFilter:
     def __init__(self, config: Config) -> None:
         e = config.estimation
         self.e = e
-        self.ekf = _MotionEKF(e.velocity_lag)
-        self.ekf.P = np.diag([1e-6, 1e-6, 1e-6, 0.01, 0.01])
-        self.ekf.R = np.diag([e.odometry_position ** 2] * 2 + [e.odometry_yaw ** 2])
+        self.ekf = None  # filterpy's, made when first needed
+        self._x = np.zeros((5, 1))  # the state until then
+        self._P = np.diag([1e-6, 1e-6, 1e-6, 0.01, 0.01])
+        self._R = np.diag([e.odometry_position ** 2] * 2 + [e.odometry_yaw ** 2])
         self._command = np.zeros(2)
         self._time: float | None = None
         self._offset = Pose2D(0.0, 0.0, 0.0)  # odometry frame -> filter frame
@@ -75,8 +83,12 @@ class OdometryFilter:
         self.measured: Pose2D | None = None  # the last reading, in the filter's frame
 
     @property
+    def state(self) -> np.ndarray:
+        return self._x if self.ekf is None else self.ekf.x
+
+    @property
     def pose(self) -> Pose2D:
-        x, y, yaw = self.ekf.x[:3, 0]
+        x, y, yaw = self.state[:3, 0]
         return Pose2D(float(x), float(y), float(yaw))
 
     @property
@@ -86,11 +98,19 @@ class OdometryFilter:
 
     @property
     def velocity(self) -> tuple[float, float]:
-        return float(self.ekf.x[3, 0]), float(self.ekf.x[4, 0])
+        return float(self.state[3, 0]), float(self.state[4, 0])
 
     @property
     def covariance(self) -> np.ndarray:
-        return self.ekf.P.copy()
+        return (self._P if self.ekf is None else self.ekf.P).copy()
+
+    def _filter(self):
+        """filterpy's EKF, made from the state so far the first time one is needed."""
+        if self.ekf is None:
+            self.ekf = _unicycle_ekf()(dim_x=5, dim_z=3)
+            self.ekf.lag = self.e.velocity_lag
+            self.ekf.x, self.ekf.P, self.ekf.R = self._x, self._P, self._R
+        return self.ekf
 
     def command(self, linear: float, angular: float) -> None:
         self._command = np.array([linear, angular], dtype=float)
@@ -106,7 +126,7 @@ class OdometryFilter:
             return self.pose
         reading = Pose2D(float(odometry[0]), float(odometry[1]), float(odometry[2]))
         if not self._initialised:  # the first reading defines the filter's frame
-            self.ekf.x[:3, 0] = [reading.x, reading.y, reading.yaw]
+            self.state[:3, 0] = [reading.x, reading.y, reading.yaw]
             self._initialised = True
             self.measured = reading
             return self.pose
@@ -120,8 +140,9 @@ class OdometryFilter:
             measured = self._offset.compose(reading)
         self.measured = measured
         z = np.array([[measured.x], [measured.y], [measured.yaw]])
-        self.ekf.update(z)
-        self.ekf.x[2, 0] = wrap_angle(float(self.ekf.x[2, 0]))
+        ekf = self._filter()
+        ekf.update(z, _jacobian_of_pose, _pose_of, residual=_pose_residual)
+        ekf.x[2, 0] = wrap_angle(float(ekf.x[2, 0]))
         return self.pose
 
     def _predict_to(self, time: float) -> None:
@@ -133,7 +154,7 @@ class OdometryFilter:
             return
         self._time = time
         e = self.e
-        ekf = self.ekf
+        ekf = self._filter()
         _, _, yaw, v, _ = ekf.x[:, 0]
         alpha = min(1.0, dt / e.velocity_lag)
         c, s = math.cos(yaw), math.sin(yaw)
@@ -142,9 +163,10 @@ class OdometryFilter:
         F[0, 3], F[1, 3] = dt * c * (1 - alpha), dt * s * (1 - alpha)
         F[2, 4] = dt * (1 - alpha)
         F[3, 3] = F[4, 4] = 1 - alpha
-        Q = np.diag([e.process_position ** 2 * dt] * 2 + [e.process_yaw ** 2 * dt,
-                     e.process_speed ** 2 * dt, e.process_turn ** 2 * dt])
-        ekf.predict(dt, self._command, F, Q)
+        ekf.F = F
+        ekf.Q = np.diag([e.process_position ** 2 * dt] * 2 + [e.process_yaw ** 2 * dt,
+                        e.process_speed ** 2 * dt, e.process_turn ** 2 * dt])
+        ekf.predict(u=(*self._command, dt))
 
 
 def _inverse(pose: Pose2D) -> Pose2D:

@@ -35,7 +35,7 @@ import numpy as np
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D, half_view_angle
-from franklin_bt.core.lazy_jit import compiled
+from franklin_bt.core.lazy_jit import array, compiled
 
 
 class ObstacleLayer:
@@ -164,7 +164,11 @@ class ObstacleLayer:
         return bool(len(stale))
 
 
-@compiled(cache=True, nogil=True, error_model="numpy")
+@compiled(cache=True, nogil=True, error_model="numpy", warm=[(
+    array("float32", 3, "A", readonly=True), array("float32", 1), array("float32", 1),
+    *["float32"] * 6, "int64", *[array("float64", 1)] * 3, *["float64"] * 8,
+    "int64", "int64", "float64", "int64", array("int8", 2), *[array("float32", 2)] * 3,
+    *[array("int64", 2)] * 2, *[array("float64", 2)] * 2)])
 def _add_view(sample, tilt, mount, half_fov, bearing_step, ray_step,
               max_range, floor, top, bins, steps, ray_cos, ray_sin, ray_x0, ray_y0,
               pose_x, pose_y, cos_yaw, sin_yaw, half, res, min_points, hold, odometer,

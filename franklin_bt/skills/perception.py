@@ -19,7 +19,7 @@ from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.geometry import Pose2D
-from franklin_bt.core.lazy_jit import compiled
+from franklin_bt.core.lazy_jit import array, compiled
 from franklin_bt.skills.standing_check import GARAGE, StandingCheck, across_line_of_sight
 
 OBSTACLE_COLOURS = ("red", "green", "blue")
@@ -443,7 +443,7 @@ def _band_tables(bands_by_colour: dict[str, list]) -> tuple[np.ndarray, dict[str
     return lut, colour_bits
 
 
-@compiled(cache=True, nogil=True)
+@compiled(cache=True, nogil=True, warm=[(array("uint8", 3), array("uint8", 2))])
 def _band_bits(hsv: np.ndarray, lut: np.ndarray) -> np.ndarray:  # pragma: no cover
     h, w = hsv.shape[:2]
     out = np.empty((h, w), dtype=np.uint8)
@@ -458,10 +458,14 @@ def _finite_points(cloud: np.ndarray, picked: np.ndarray, v0: int, u0: int,
     """The cloud's points with a depth at the picked cells of a grid over it (cell (i, j)
     is pixel (v0 + i * step, u0 + j * step)), in row order, (N, 3) in the cloud's type."""
     out = np.empty((int(np.count_nonzero(picked)), 3), dtype=cloud.dtype)
-    return out[:_gather_finite(cloud, picked, v0, u0, step, out)]
+    return out[:_gather_finite(cloud, picked, int(v0), int(u0), int(step), out)]
 
 
-@compiled(cache=True, nogil=True)
+# A cloud as the simulator gives it (C order) and as the lab adapter reads it from a
+# message's buffer (strided); both read-only.
+@compiled(cache=True, nogil=True, warm=[
+    (array("float32", 3, layout, readonly=True), array("bool", 2), "int64", "int64", "int64",
+     array("float32", 2)) for layout in ("C", "A")])
 def _gather_finite(cloud, picked, v0, u0, step, out):  # pragma: no cover - compiled
     n = 0
     for i in range(picked.shape[0]):

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from franklin_bt.core.lazy_jit import compiled
+from franklin_bt.core.lazy_jit import array, compiled
 
 HEURISTICS = {"none": 0, "euclidean": 1, "manhattan": 2, "chebyshev": 3, "octile": 4}
 ADMISSIBLE = ("none", "euclidean", "chebyshev", "octile")
@@ -40,7 +40,7 @@ def _heuristic(kind: int, di: int, dj: int) -> float:
     return 0.0
 
 
-@compiled(cache=True)
+@compiled(cache=True, warm=[(array("bool", 2), array("float64", 2), *["int64"] * 5)])
 def astar_cells(free: np.ndarray, penalty: np.ndarray, start_i: int, start_j: int,
                 goal_i: int, goal_j: int, heuristic: int) -> np.ndarray:
     """Cells (k, 2) from start to goal through free cells; an empty array when none.
@@ -162,26 +162,51 @@ def shortcut(cells: np.ndarray, free: np.ndarray, penalty: np.ndarray) -> np.nda
     that A* chose."""
     if len(cells) <= 2:
         return cells
-    kept = [cells[0]]
-    anchor = 0
-    limit = max(penalty[tuple(cells[0])], penalty[tuple(cells[1])])
+    return cells[_pulled(np.ascontiguousarray(cells, dtype=np.int64),
+                         np.ascontiguousarray(free, dtype=np.bool_),
+                         np.ascontiguousarray(penalty, dtype=np.float64))]
+
+
+@compiled(cache=True, warm=[(array("int64", 2), array("bool", 2), array("float64", 2))])
+def _pulled(cells, free, penalty):  # pragma: no cover - compiled
+    """The indices of the cells `shortcut` keeps, each line checked as `line_is_clear`."""
+    kept = np.empty(len(cells), np.int64)
+    kept[0], count, anchor = 0, 1, 0
+    limit = max(penalty[cells[0, 0], cells[0, 1]], penalty[cells[1, 0], cells[1, 1]])
     for k in range(2, len(cells)):
-        limit = max(limit, penalty[tuple(cells[k])])
-        if not line_is_clear(free, penalty, cells[anchor], cells[k], limit):
+        limit = max(limit, penalty[cells[k, 0], cells[k, 1]])
+        if not _clear(free, penalty, cells[anchor, 0], cells[anchor, 1], cells[k, 0],
+                      cells[k, 1], limit):
             anchor = k - 1
-            kept.append(cells[anchor])
-            limit = max(penalty[tuple(cells[k - 1])], penalty[tuple(cells[k])])
-    kept.append(cells[-1])
-    return np.array(kept)
+            kept[count] = anchor
+            count += 1
+            limit = max(penalty[cells[k - 1, 0], cells[k - 1, 1]],
+                        penalty[cells[k, 0], cells[k, 1]])
+    kept[count] = len(cells) - 1
+    return kept[:count + 1]
+
+
+@compiled(cache=True)
+def _clear(free, penalty, a0, a1, b0, b1, limit):  # pragma: no cover - compiled
+    """`line_is_clear` for cells (a0, a1) and (b0, b1), with numpy's own arithmetic:
+    linspace's i * step + start (its last point the end itself), rounded half to even."""
+    n = int(max(abs(b0 - a0), abs(b1 - a1)) * 2) + 1
+    step0, step1 = (b0 - a0) / n, (b1 - a1) / n
+    for s in range(n + 1):
+        y0, y1 = (s * step0 + a0, s * step1 + a1) if s < n else (float(b0), float(b1))
+        i, j = int(np.rint(y0)), int(np.rint(y1))
+        if not free[i, j] or penalty[i, j] > limit + 1e-9:
+            return False
+    return True
 
 
 def densify(points: np.ndarray, spacing: float) -> np.ndarray:
     """Points every `spacing` along a polyline (the follower counts path points)."""
-    out = [points[0]]
+    out = [points[:1]]
     for a, b in itertools.pairwise(points):
         n = max(1, int(np.ceil(np.hypot(*(b - a)) / spacing)))
-        out.extend(a + (b - a) * k / n for k in range(1, n + 1))
-    return np.array(out)
+        out.append(a + (b - a) * np.arange(1, n + 1)[:, None] / n)
+    return np.concatenate(out)
 
 
 def plan(grid, start: tuple[float, float], goal: tuple[float, float],

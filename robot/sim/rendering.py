@@ -21,7 +21,7 @@ import numpy as np
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D
-from franklin_bt.core.lazy_jit import compiled
+from franklin_bt.core.lazy_jit import array, compiled
 from franklin_bt.robot.sim.clutter import Colour, palette
 from franklin_bt.robot.sim.world import World
 
@@ -508,7 +508,9 @@ _FLOOR, _ROOM_WALL, _BACKGROUND = range(3)
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 
 
-@compiled(**_JIT)
+@compiled(**_JIT, warm=[(
+    *[array("float32", 1)] * 6, "int64", array("float64", 2), array("float64", 1),
+    *[array("float64", 2)] * 2, *["float64"] * 4, array("float32", 2), *[array("uint8", 2)] * 2)])
 def _cast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_floor_row,
           walls, floor_light, boxes, cylinders, oz, light_x, light_y, ambient, depth, material,
           gain):  # pragma: no cover - compiled; covered by its callers
@@ -525,7 +527,7 @@ def _cast(ray_fwd, ray_left, ray_up, t_floor, inv_floor, inv_room_top, first_flo
                   depth, material, gain)
 
 
-@compiled(**_JIT)
+@compiled(**_JIT, warm=[(*[array("uint8", 2)] * 2, array("uint8", 4), array("uint8", 3))])
 def _paint_pixels(material, gain, textures, bgr):  # pragma: no cover - compiled
     h, w = material.shape
     for v in range(h):
@@ -539,7 +541,7 @@ def _paint_pixels(material, gain, textures, bgr):  # pragma: no cover - compiled
                     bgr[v, u, ch] = (np.uint32(textures[m, v, u, ch]) * np.uint32(g) + 127) // 255
 
 
-@compiled(**_JIT)
+@compiled(**_JIT, warm=[(*[array("float32", 2)] * 2, "float64", array("float32", 2))])
 def _measured_depth(distance, noise, depth_max, depth):  # pragma: no cover - compiled
     """The sensor's depth: noise growing with the square of the distance, none beyond
     its range. Row views and a select, so the compiler vectorises the row."""
@@ -679,7 +681,8 @@ def _cylinder(c, ray_fwd, ray_left, ray_up, oz, light_x, light_y, ambient, depth
                 material[v, u] = int(c[11])
 
 
-@compiled(**_JIT)
+@compiled(**_JIT, warm=[(array("float32", 2, readonly=True), *[array("float32", 1)] * 2,
+                         "int64", "int64", array("float32", 3))])
 def _cloud_planes(depth, xn, yn, du, dv, planes):  # pragma: no cover - compiled
     """The organised cloud from the depth image: the point behind colour pixel (u, v) sits
     at (u + du, v + dv), offset by the registration shift."""

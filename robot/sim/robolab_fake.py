@@ -51,6 +51,7 @@ class FakeRobolab:
         self._owed = 0.0  # charged seconds not yet stepped (the simulator steps whole steps)
         self._mark = time.perf_counter()
         self._own = 0.0  # wall seconds of the fake's own work since the mark
+        self.own_seconds = 0.0  # wall seconds of its own work since launch, in all
         self._main = threading.main_thread()
         self.lock = threading.RLock()
         self.Turtlebot = type("Turtlebot", (FakeTurtlebot,), {"fake": self})
@@ -111,7 +112,9 @@ class FakeRobolab:
         try:
             yield
         finally:
-            self._own += time.perf_counter() - start
+            spent = time.perf_counter() - start
+            self._own += spent
+            self.own_seconds += spent
 
 
 class FakeTurtlebot:
