@@ -258,10 +258,11 @@ def test_a_whole_mission_through_the_adapter_parks_and_processes_each_frame_once
     fake = FakeRobolab(config, sim)
     lab = LabTurtlebot(config, module=fake)
     tree = load_tree(resolve_tree("park_visible"), config)
-    watch = MissionWatch(lab, sim, config, tree)  # presses the button, counts frames
+    watch = MissionWatch(lab, fake, sim, config, tree)  # presses the button, counts frames
     try:
         outcome = MissionRunner(tree, lab, config, out=None, time_limit=60.0,
-                                before_tick=watch.before, after_tick=watch.after).run()
+                                before_tick=watch.before, after_tick=watch.after,
+                                warm_up_first=True).run()
     finally:
         lab.close()
     sim.advance(0.5)
