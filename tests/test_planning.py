@@ -13,7 +13,6 @@ from franklin_bt.skills.planning import (
     ADMISSIBLE,
     HEURISTICS,
     astar_cells,
-    line_is_clear,
     path_cost,
     plan_on_grid,
     proximity_penalty,
@@ -107,6 +106,15 @@ def test_compiled_and_reference_agree():
     b = astar_cells.py_func(free, penalty, 0, 0, 39, 39, HEURISTICS["euclidean"])
     assert np.array_equal(a, b)
     assert path_cost(a) == pytest.approx(path_cost(b))
+
+
+def line_is_clear(free, penalty, a, b, limit) -> bool:
+    """Every cell on the straight segment a-b, sampled at half-cell steps, is free and has
+    a penalty of at most `limit`: the string-pulling's rule, in numpy."""
+    n = int(max(abs(b[0] - a[0]), abs(b[1] - a[1])) * 2) + 1
+    i = np.round(np.linspace(a[0], b[0], n + 1)).astype(np.int64)
+    j = np.round(np.linspace(a[1], b[1], n + 1)).astype(np.int64)
+    return bool(np.all(free[i, j]) and np.max(penalty[i, j]) <= limit + 1e-9)
 
 
 def pulled_by_line_checks(cells, free, penalty):

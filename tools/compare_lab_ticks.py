@@ -27,14 +27,10 @@ from contextlib import contextmanager
 from pathlib import Path
 
 
-def percentile(values: list[float], q: float) -> float:
-    ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
-
-
 def worker(minutes: float, seed: int) -> None:
     """perf lab's missions in this interpreter's franklin; prints the figures as JSON."""
     from franklin_bt.bench import lab
+    from franklin_bt.bench.runs import percentile  # perf lab's own, in every version
     from franklin_bt.core.config import load_config
     from franklin_bt.robot.sim import robolab_fake
 

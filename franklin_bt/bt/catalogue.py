@@ -12,9 +12,10 @@ from __future__ import annotations
 from typing import Any
 
 from franklin_bt.bt.blackboard import KEYS
-from franklin_bt.bt.node_spec import NodeSpec, Param, bounds, parameter_default
+from franklin_bt.bt.node_spec import NodeSpec, Param, bounds, parameter_default, shown_value
 from franklin_bt.bt.registry import broken, nodes
 from franklin_bt.core.config import Config, plugin_sections
+from franklin_bt.core.schema import UNITLESS
 
 
 def param_type(p: Param) -> str:
@@ -24,12 +25,10 @@ def param_type(p: Param) -> str:
 
 def param_entry(p: Param, config: Config) -> dict[str, Any]:
     minimum, maximum = bounds(p, config)
-    source = p.default[len("config:"):] if isinstance(p.default, str) and \
-        p.default.startswith("config:") else None
     return {"name": p.name, "type": param_type(p), "unit": p.unit, "doc": p.doc,
             "required": p.required,
             "default": None if p.required else parameter_default(p, config),
-            "config": source, "minimum": minimum, "maximum": maximum,
+            "config": p.config_name, "minimum": minimum, "maximum": maximum,
             "choices": list(p.choices)}
 
 
@@ -55,25 +54,18 @@ def catalogue(config: Config) -> dict[str, Any]:
             "broken": problems}
 
 
-def _value(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    return f"{value:g}" if isinstance(value, float) else str(value)
-
-
 def _param_line(p: dict[str, Any]) -> str:
-    words = [p["type"]] + ([p["unit"]] if p["unit"] not in ("", "name", "count", "node",
-                                                             "bool") else [])
+    words = [p["type"]] + ([p["unit"]] if p["unit"] not in UNITLESS else [])
     if p["required"]:
         words.append("required")
     else:
         source = f" ({p['config']})" if p["config"] else ""
-        words.append(f"default {_value(p['default'])}{source}")
+        words.append(f"default {shown_value(p['default'])}{source}")
     if p["choices"]:
         words.append("one of " + "|".join(p["choices"]))
     if p["minimum"] is not None or p["maximum"] is not None:
-        low = _value(p["minimum"]) if p["minimum"] is not None else ""
-        high = _value(p["maximum"]) if p["maximum"] is not None else ""
+        low = shown_value(p["minimum"]) if p["minimum"] is not None else ""
+        high = shown_value(p["maximum"]) if p["maximum"] is not None else ""
         words.append(f"{low}..{high}")
     return f"    {p['name']}: {', '.join(words)}. {p['doc']}"
 

@@ -24,6 +24,13 @@ class Param:
     required: bool = False
 
     @property
+    def config_name(self) -> str | None:
+        """The config parameter the default names ("section.name"), or None."""
+        if isinstance(self.default, str) and self.default.startswith("config:"):
+            return self.default[len("config:"):]
+        return None
+
+    @property
     def field(self) -> Field:
         """What the parameter may be, for the one check every file goes through."""
         kind = {float: NUMBER, int: WHOLE, bool: FLAG, str: TEXT}.get(self.type, TEXT)
@@ -54,9 +61,9 @@ class NodeSpec:
 def bounds(p: Param, config: Config) -> tuple[float | None, float | None]:
     """A parameter's bounds: a parameter whose default is a config parameter has that
     one's, which are stated once, in the config file."""
-    if isinstance(p.default, str) and p.default.startswith("config:"):
+    if p.config_name is not None:
         try:
-            named = config.parameter(p.default[len("config:"):])
+            named = config.parameter(p.config_name)
         except (KeyError, TypeError):
             return p.minimum, p.maximum
         return named.minimum, named.maximum
@@ -65,9 +72,14 @@ def bounds(p: Param, config: Config) -> tuple[float | None, float | None]:
 
 def parameter_default(p: Param, config: Config) -> Any:
     """A parameter's default: its value, or the config parameter it names."""
-    if isinstance(p.default, str) and p.default.startswith("config:"):
-        return config_value(p.default, config)
-    return p.default
+    return p.default if p.config_name is None else config_value(p.default, config)
+
+
+def shown_value(value: Any) -> str:
+    """A parameter's value as a tree file would write it: true/false, 0.15, text."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 def config_value(reference: str, config: Config) -> Any:

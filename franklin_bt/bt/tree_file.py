@@ -304,9 +304,8 @@ class TreeLoader:
         try:
             return parameter_default(p, self.config)
         except AttributeError:  # a node whose config section is missing (a broken plugin's)
-            name = p.default[len("config:"):]
-            raise doc.error(path, f"its default is {name}, which is not a config parameter"
-                            f"{unloaded_section(name)}") from None
+            raise doc.error(path, f"its default is {p.config_name}, which is not a config "
+                            f"parameter{unloaded_section(p.config_name)}") from None
 
     def _check(self, p: Param, value: Any, path: KeyPath, doc: YamlDocument) -> Any:
         """A parameter whose default is a config parameter has that one's bounds: they are

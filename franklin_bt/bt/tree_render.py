@@ -20,9 +20,9 @@ from pathlib import Path
 
 import py_trees
 
+from franklin_bt.bt.node_spec import shown_value
 from franklin_bt.core.schema import UNITLESS
 
-PARAMS_SHOWN = ("set", "all", "none")
 _SEQUENCE, _SELECTOR, _PARALLEL, _DECORATOR, _LEAF, _OTHER = range(6)
 _ASCII = {_SEQUENCE: "{-}", _SELECTOR: "{o}", _PARALLEL: "/_/", _DECORATOR: "-^-",
           _LEAF: "-->", _OTHER: "{*}"}
@@ -65,15 +65,8 @@ def parameter_lines(node: py_trees.behaviour.Behaviour, shown: str = "set") -> l
     for p in built.spec.params:
         if p.type is dict or p.name == "memory" or (shown == "set" and p.name not in built.given):
             continue  # a condition is a node; memory is the label's (M)
-        value = built.values.get(p.name)
-        if isinstance(value, bool):
-            text = "true" if value else "false"
-        elif isinstance(value, float):
-            text = f"{value:g}"
-        else:
-            text = str(value)
         unit = f" {p.unit}" if p.unit not in UNITLESS else ""
-        lines.append(f"{p.name}: {text}{unit}")
+        lines.append(f"{p.name}: {shown_value(built.values.get(p.name))}{unit}")
     return lines
 
 

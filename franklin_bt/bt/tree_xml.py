@@ -41,6 +41,7 @@ from franklin_bt.bt.tree_sources import Definitions
 from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.input_files import read_bounded
+from franklin_bt.core.schema import UNITLESS
 from franklin_bt.core.yamlfile import KeyPath, ReadLimits, YamlDocument
 
 FORMAT = "4"
@@ -361,9 +362,8 @@ def _model(models: ET.Element, spec: NodeSpec, config: Config) -> None:
 def _port_doc(p: Param, config: Config) -> str:
     """The port's description as Groot2 shows it: meaning, unit, choices or bounds, where
     the default comes from, and whether a tree must set it."""
-    unit = f" [{p.unit}]" if p.unit not in ("", "name", "count", "bool") else ""
-    source = f"; default from {p.default[len('config:'):]}" \
-        if isinstance(p.default, str) and p.default.startswith("config:") else ""
+    unit = f" [{p.unit}]" if p.unit not in UNITLESS else ""
+    source = f"; default from {p.config_name}" if p.config_name is not None else ""
     choices = f"; one of {', '.join(p.choices)}" if p.choices else ""
     low, high = bounds(p, config)
     limits = [f"at least {low:g}"] if low is not None else []

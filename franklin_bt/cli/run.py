@@ -79,7 +79,7 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
         raise InputError("franklin run", "--groot", f"expected a port 1-65534 (it takes the "
                          f"next one too), got {args.groot}")
     tree = resolve_tree(args.tree)
-    load_tree(tree, config)  # a tree that cannot load is refused before a robot starts
+    loaded = load_tree(tree, config)  # a tree that cannot load is refused before a robot starts
     warn_unloaded()
     stream = None if args.quiet else sys.stdout
     if args.robot == "turtlebot":
@@ -93,7 +93,7 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
     result = run_simulated(tree, world, config, seed=args.seed, time_limit=args.time_limit,
                            realtime=args.realtime, out_dir=args.out, record_dir=args.record,
                            show_tree=args.show_tree, stream=stream, groot_port=args.groot,
-                           btlog=args.btlog)
+                           btlog=args.btlog, tree=loaded)
     d = result.data
     lateral, _, heading = d["garage_offset"]
     said = d["outcome"] if d["reason"] == d["outcome"] else f"{d['outcome']} ({d['reason']})"

@@ -10,7 +10,7 @@ from typing import IO, Any
 
 from franklin_bt.bt.groot_mirror import open_mirror
 from franklin_bt.bt.runner import MissionRunner, RunOutcome
-from franklin_bt.bt.tree_file import load_tree
+from franklin_bt.bt.tree_file import Tree, load_tree
 from franklin_bt.core.config import Config, robot_only
 from franklin_bt.robot.interface import Turtlebot
 from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
@@ -38,9 +38,10 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
                   record_dir: Path | None = None,
                   show_tree: bool = False, stream: IO[str] | None = None,
                   world: World | None = None, groot_port: int | None = None,
-                  btlog: Path | None = None) -> MissionResult:
-    """Load (and so validate) tree and world first; only then start the robot."""
-    tree = load_tree(tree_path, config)
+                  btlog: Path | None = None, tree: Tree | None = None) -> MissionResult:
+    """Load (and so validate) tree and world first, unless given loaded; only then start
+    the robot."""
+    tree = tree or load_tree(tree_path, config)
     world = world or load_world(world_path, config)
     mirror = open_mirror(tree, groot_port, btlog)
     sim = SimulatedTurtlebot(world, config, seed=seed)

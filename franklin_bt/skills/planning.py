@@ -145,16 +145,6 @@ def plan_on_grid(free: np.ndarray, start: tuple[int, int], goal: tuple[int, int]
     return cells, ""
 
 
-def line_is_clear(free: np.ndarray, penalty: np.ndarray, a: np.ndarray, b: np.ndarray,
-                  limit: float) -> bool:
-    """Every cell on the straight segment a-b (sampled at half-cell steps) is free and
-    has a penalty of at most `limit`."""
-    n = int(max(abs(b[0] - a[0]), abs(b[1] - a[1])) * 2) + 1
-    i = np.round(np.linspace(a[0], b[0], n + 1)).astype(np.int64)
-    j = np.round(np.linspace(a[1], b[1], n + 1)).astype(np.int64)
-    return bool(np.all(free[i, j]) and np.max(penalty[i, j]) <= limit + 1e-9)
-
-
 def shortcut(cells: np.ndarray, free: np.ndarray, penalty: np.ndarray) -> np.ndarray:
     """String-pulling: keep a cell only where the straight line from the last kept one to
     the next would leave free space or come nearer to obstacles (a higher penalty) than
@@ -169,7 +159,7 @@ def shortcut(cells: np.ndarray, free: np.ndarray, penalty: np.ndarray) -> np.nda
 
 @compiled(cache=True, warm=[(array("int64", 2), array("bool", 2), array("float64", 2))])
 def _pulled(cells, free, penalty):  # pragma: no cover - compiled
-    """The indices of the cells `shortcut` keeps, each line checked as `line_is_clear`."""
+    """The indices of the cells `shortcut` keeps, in order."""
     kept = np.empty(len(cells), np.int64)
     kept[0], count, anchor = 0, 1, 0
     limit = max(penalty[cells[0, 0], cells[0, 1]], penalty[cells[1, 0], cells[1, 1]])
@@ -188,8 +178,10 @@ def _pulled(cells, free, penalty):  # pragma: no cover - compiled
 
 @compiled(cache=True)
 def _clear(free, penalty, a0, a1, b0, b1, limit):  # pragma: no cover - compiled
-    """`line_is_clear` for cells (a0, a1) and (b0, b1), with numpy's own arithmetic:
-    linspace's i * step + start (its last point the end itself), rounded half to even."""
+    """Every cell on the straight segment from cell (a0, a1) to (b0, b1) is free and has a
+    penalty of at most `limit`. The segment is sampled at half-cell steps with numpy's own
+    arithmetic, as `np.round(np.linspace(a, b, n + 1))` would: i * step + start, the last
+    point the end itself, rounded half to even."""
     n = int(max(abs(b0 - a0), abs(b1 - a1)) * 2) + 1
     step0, step1 = (b0 - a0) / n, (b1 - a1) / n
     for s in range(n + 1):
