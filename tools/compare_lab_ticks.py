@@ -34,6 +34,10 @@ def worker(minutes: float, seed: int) -> None:
     from franklin_bt.core.config import load_config
     from franklin_bt.robot.sim import robolab_fake
 
+    config = load_config()
+    # Untimed first: every kernel compiled or loaded, as in a version that warms up itself.
+    lab.lab_missions(config, "park_with_obstacles", 20.0, seed + 1000, lab.LabFigures())
+
     fakes = {"wall": 0.0, "cpu": 0.0}  # the fake's own work so far, in all
     own_work = robolab_fake.FakeRobolab.own_work
 
@@ -61,7 +65,7 @@ def worker(minutes: float, seed: int) -> None:
 
     lab.MissionWatch.before, lab.MissionWatch.after = timed_before, timed_after
     figures = lab.LabFigures()
-    lab.lab_missions(load_config(), "park_with_obstacles", 60.0 * minutes, seed, figures)
+    lab.lab_missions(config, "park_with_obstacles", 60.0 * minutes, seed, figures)
     out = {"ticks": len(ticks["wall"]), "outcomes": dict(figures.outcomes),
            "watchdog_trips": figures.watchdog_trips}
     for kind, values in ticks.items():
