@@ -17,13 +17,15 @@ class EmergencyStop(py_trees.decorators.Decorator):
     """After its child's tick, checks the newest cloud for anything inside the corridor the
     robot would sweep before it can stop at the commanded speed (`DangerZone`), the walls
     of the believed garage aside once the gate has placed it (parking drives toward them;
-    a walls-only estimate may be off by more than the clearance kept). If so, the
-    forward command is cancelled (turning in place stays allowed: a disc sweeps nothing new
-    turning), and the spot goes on the `hazards` key, which Perceive puts in the map before
-    the child's next plan, so that it goes round it. The cloud's points are carried from
-    where the robot stood at its capture to where it stands now (the pose history). With
-    no fresh frame or cloud for `safety.camera_timeout` the robot holds still. The child's
-    status passes through: the guard only vetoes motion."""
+    a walls-only estimate may be off by more than the clearance kept). If
+    `safety.confirm_clouds` clouds in a row show something there (a ghost cluster of false
+    depth lasts one; the corridor is longer by the wait), the forward command is cancelled
+    (turning in place stays allowed: a disc sweeps nothing new turning), and the spot goes
+    on the `hazards` key, which Perceive puts in the map before the child's next plan, so
+    that it goes round it. The cloud's points are carried from where the robot stood at its
+    capture to where it stands now (the pose history). With no fresh frame or cloud for
+    `safety.camera_timeout` the robot holds still. The child's status passes through: the
+    guard only vetoes motion."""
 
     KIND = "decorator"
     PARAMS = ()
@@ -37,6 +39,8 @@ class EmergencyStop(py_trees.decorators.Decorator):
         declare(self.bb, type(self).__name__, self.READS, self.WRITES, remap)
         self.stops = 0
         self.blind_ticks = 0
+        self.unconfirmed = 0  # clouds whose danger the next cloud did not show
+        self._clouds: list[tuple[float | None, bool]] = []  # (stamp, danger) newest last
 
     def setup(self, **kwargs) -> None:
         self.robot = kwargs["robot"]
@@ -46,10 +50,13 @@ class EmergencyStop(py_trees.decorators.Decorator):
         self.compensate = bool(config.perception.latency_compensation)
         camera = CameraModel.from_config(config, self.robot.get_rgb_K())
         self.zone = DangerZone(config, camera)
+        self.confirm = int(config.safety.confirm_clouds)
         self.bb.hazards = ()
 
     def update(self):
         linear, angular = read_or(self.bb, "cmd_vel", (0.0, 0.0))
+        if linear <= 0.0:
+            self._clouds = []  # clouds in a row are clouds checked in a row
         if (linear, angular) == (0.0, 0.0):
             return self.decorated.status
         now = self.clock.now()
@@ -77,6 +84,8 @@ class EmergencyStop(py_trees.decorators.Decorator):
             moved = history.motion(cloud_stamp.time, now)  # None while it is empty
         danger = self.zone.check(cloud, max(linear, measured), known_garage, moved,
                                  curvature=angular / linear)
+        if not self._confirmed(danger is not None, cloud_stamp):
+            return self.decorated.status
         if danger is not None:
             self.bb.cmd_vel = (0.0, angular)
             self.stops += 1
@@ -84,3 +93,18 @@ class EmergencyStop(py_trees.decorators.Decorator):
             if pose is not None:
                 self.bb.hazards = (*self.bb.hazards, pose.transform(danger.x, danger.y))
         return self.decorated.status
+
+    def _confirmed(self, danger: bool, stamp) -> bool:
+        """Whether the last `safety.confirm_clouds` distinct clouds all showed danger; a
+        cloud checked again keeps its newest verdict. Without stamps each check is a
+        cloud of its own."""
+        key = None if stamp is None else stamp.time
+        if self._clouds and key is not None and self._clouds[-1][0] == key:
+            self._clouds[-1] = (key, danger)
+        else:
+            if self._clouds and self._clouds[-1][1] and not danger:
+                self.unconfirmed += 1
+            self._clouds = [*self._clouds[-(self.confirm - 1):], (key, danger)] \
+                if self.confirm > 1 else [(key, danger)]
+        return danger and len(self._clouds) >= self.confirm and all(
+            d for _, d in self._clouds[-self.confirm:])

@@ -129,3 +129,34 @@ def test_the_corridor_follows_the_commanded_arc(make_sim, zone):
     danger = zone.check(cloud, 0.7, curvature=1.5)  # a 0.67 m turn to the left
     assert danger is not None and danger.y > 0.19
     assert zone.check(cloud, 0.7, curvature=-1.5) is None  # turning away from it
+
+
+def test_a_ghost_in_one_cloud_does_not_stop_the_robot_a_real_object_does(make_sim, config):
+    """Big ghost clusters a bumper-length ahead in a fifth of the clouds, on an empty floor:
+    each is in the corridor for one cloud, and the robot drives on; asking for one cloud
+    only, the same run stops for them."""
+    ghosts = ("sensors: {depth_camera: {ghost_rate: 0.2, ghost_depth: [0.22, 0.28], "
+              "ghost_radius: [40, 40]}}\n")
+    runs = {}
+    for confirm in (config.safety.confirm_clouds, 1):
+        blackboard.reset()
+        sim = make_sim("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [6.0, 3.0, 180]}\n"
+                       + ghosts, seed=3)
+        guard = EmergencyStop("EmergencyStop", DriveOn("DriveOn"))
+        root = py_trees.composites.Sequence("Franklin", memory=False, children=[
+            Localise("Localise"), Perceive("Perceive"), guard])
+        tree = py_trees.trees.BehaviourTree(root)
+        tree.setup(robot=sim, clock=sim.clock,
+                   config=config.with_values({"safety.confirm_clouds": confirm}))
+        board = py_trees.blackboard.Client(name="test")
+        board.register_key(key="cmd_vel", access=py_trees.common.Access.WRITE)
+        for _ in range(40):
+            board.cmd_vel = (0.0, 0.0)
+            tree.tick()
+            sim.cmd_velocity(*board.cmd_vel)
+            sim.advance(0.1)
+        runs[confirm] = guard
+    confirmed, single = runs[config.safety.confirm_clouds], runs[1]
+    assert single.stops >= 3  # the ghosts were in the corridor
+    # Only two ghosts in a row stop it now, and rarely: a fifth of the clouds have one.
+    assert confirmed.unconfirmed >= 3 and 3 * confirmed.stops <= single.stops

@@ -73,6 +73,25 @@ def test_seen_through_floor_clears_a_cell_after_clear_views_and_not_before(make_
     assert not _marked(layer, 1.0, 0.0)
 
 
+def test_a_cell_hit_in_one_view_is_cleared_by_the_next_free_view(make_sim, layer, config):
+    """False depth (a ghost cluster, flying pixels) is rarely there again in the next view:
+    a cell hit once goes with one view through it; hit twice, it needs clear_views."""
+    box = "clutter:\n  - {kind: box, pose: [1.0, 0.0, 0], size: [0.3, 0.3, 0.25]}\n"
+    with_box = room_ahead(make_sim, 2.4, box).get_point_cloud()
+    without = room_ahead(make_sim, 2.4).get_point_cloud()
+    layer.add_view(with_box, ORIGIN, 0.0)
+    assert _marked(layer, 0.86, 0.0)
+    layer.add_view(without, ORIGIN, 0.0)
+    assert not _marked(layer, 0.86, 0.0)
+    layer.add_view(with_box, ORIGIN, 0.0)
+    layer.add_view(with_box, ORIGIN, 0.0)
+    for _ in range(config.obstacle_layer.clear_views - 1):
+        layer.add_view(without, ORIGIN, 0.0)
+        assert _marked(layer, 0.86, 0.0)
+    layer.add_view(without, ORIGIN, 0.0)
+    assert not _marked(layer, 0.86, 0.0)
+
+
 def test_out_of_view_and_too_near_for_depth_is_remembered(make_sim, layer):
     cloud = room_ahead(make_sim).get_point_cloud()
     layer.add_hazard(0.0, 1.0, 0.0)  # beside the robot, out of the 55 deg view

@@ -146,7 +146,9 @@ def test_far_garage_is_seen_and_its_pillars_placed(config, perception):
                                          "garage: {pose: [3.5, 0, 180]}\n")
     result = perception.detect(image, cloud)
     assert result.garage_seen and len(result.pillars) == 2
-    assert all(p.placed and abs(p.x - 3.275) < 0.06 for p in result.pillars)
+    # A D435's depth error at 3.3 m: its bias and correlated waves, up to 3 % of range
+    # (2 % at 2 m, growing with range), which no averaging over the pillar removes.
+    assert all(p.placed and abs(p.x - 3.275) < 0.10 for p in result.pillars)
 
 
 def test_objects_cut_by_the_image_edge_start_no_landmark_and_update_a_known_one(config,

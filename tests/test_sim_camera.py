@@ -120,7 +120,8 @@ def test_depth_noise_grows_with_depth_squared(make_sim):
 
 def test_dropout_range_and_registration_shift(make_sim):
     text = FACING_GARAGE + """
-sensors: {depth_noise: 0.0, depth_dropout: 0.1, depth_max: 1.2, registration_shift: [3, -2]}
+sensors: {depth_model: ideal, depth_noise: 0.0, depth_dropout: 0.1, depth_max: 1.2,
+          registration_shift: [3, -2]}
 """
     frame = first_frame(make_sim(text))
     clean = first_frame(make_sim(FACING_GARAGE + NOISELESS))

@@ -29,6 +29,7 @@ room:
   size: [6.0, 6.0]
   centre: [0.0, 1.0]
 sensors:
+  depth_model: ideal
   depth_noise: 0.005
   depth_dropout: 0.01
   depth_max: 6.0
@@ -119,7 +120,19 @@ BAD = [
     (MINIMAL.replace("garage: {pose: [2, 0, 180]}",
                      "garage: {pose: [2, 0, 180], outer_width: 0.4}"), "garage.outer_width",
      "robot diameter"),
-    (MINIMAL + "sensors: {depth_noise: -0.01}\n", "sensors.depth_noise", "at least 0"),
+    (MINIMAL + "sensors: {depth_model: ideal, depth_noise: -0.01}\n", "sensors.depth_noise",
+     "at least 0"),
+    (MINIMAL + "sensors: {depth_noise: 0.01}\n", "sensors.depth_noise",
+     "belongs to depth_model ideal"),
+    (MINIMAL + "sensors: {depth_model: sonar}\n", "sensors.depth_model", "d435, ideal"),
+    (MINIMAL + "sensors: {depth_camera: {ghost_rate: 2.0}}\n", "sensors.depth_camera.ghost_rate",
+     "at most 1"),
+    (MINIMAL + "sensors: {depth_camera: {glare: 1}}\n", "sensors.depth_camera.glare",
+     "unknown key"),
+    (MINIMAL + "sensors: {depth_camera: {reflectance: {floor: -1}}}\n",
+     "sensors.depth_camera.reflectance.floor", "at least"),
+    (MINIMAL + "sensors: {depth_model: ideal, depth_camera: {ghost_rate: 0}}\n",
+     "sensors.depth_camera", "belongs to depth_model d435"),
     (MINIMAL + "sensors: {registration_shift: [1.5, 0]}\n", "sensors.registration_shift",
      "whole numbers"),
     (MINIMAL + "sensors: {exposure: 2}\n", "sensors.exposure", "unknown key"),

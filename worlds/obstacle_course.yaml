@@ -14,6 +14,5 @@ room:
   size: [5.5, 4.5]
   centre: [1.2, 0.5]
 sensors:
-  depth_noise: 0.005
   brightness: 0.9
 seed: 3

@@ -179,7 +179,7 @@ robot: {{pose: [0, 0, {start_deg}]}}
 garage: {{pose: [-3.0, 0.0, 0]}}
 obstacles:
   - {{position: [{distance}, 0.0], colour: red}}
-sensors: {{depth_noise: 0.0, depth_dropout: 0.0, registration_shift: [0, 0]}}
+sensors: {{depth_model: ideal, depth_noise: 0.0, depth_dropout: 0.0, registration_shift: [0, 0]}}
 odometry: {{scale_error: 0.0, yaw_drift: 0.0}}
 """
 

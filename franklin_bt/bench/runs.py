@@ -16,12 +16,14 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from itertools import zip_longest
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from franklin_bt.core.config import Config, load_config
+from franklin_bt.robot.sim.scoring import histogram_percentile
 
 OBSTACLE_LIKE = ("obstacle", "side_wall", "pillar", "clutter")
 
@@ -249,11 +251,29 @@ def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str,
         "faults_fired": sum(1 for r in runs if r.get("faults")),
         "frozen_frame_runs": sum(1 for r in runs if r.get("frames", {}).get("frozen", 0)),
         "phantom_obstacle_runs": sum(1 for r in runs if r.get("map", {}).get("phantoms", 0)),
+        **_depth_figures(runs),
         "failures_stopped_with_reason": all(r["reason"] for r in failures),
         "failure_reasons": _count(r["reason"] for r in failures),
         "wall_time_s": round(wall_time_s, 1),
     }
     return summary
+
+
+def _depth_figures(runs: list[dict]) -> dict[str, Any]:
+    """The emergency stop's halts with nothing real in the way, per 10 simulated minutes,
+    and the depth layers' final cells pooled: the 95th percentile of their distance to a
+    real surface."""
+    maps = [r.get("map", {}) for r in runs]
+    minutes = sum(r["sim_time_s"] for r in runs) / 60.0
+    false_halts = sum(m.get("false_halts", 0) for m in maps)
+    pooled: list[int] = []
+    for m in maps:
+        counts = m.get("layer_cm", [])
+        pooled = [a + b for a, b in zip_longest(pooled, counts, fillvalue=0)]
+    return {"halts": sum(m.get("halts", 0) for m in maps), "false_halts": false_halts,
+            "false_halts_per_10_min": round(10.0 * false_halts / minutes, 3) if minutes else 0.0,
+            "layer_cells": sum(pooled),
+            "layer_p95_m": rounded(histogram_percentile(pooled, 0.95))}
 
 
 def rounded(value: float | None) -> float | None:
@@ -277,6 +297,11 @@ def table(summary: dict[str, Any], title: str = "") -> str:
             ("runs in which a fault fired", summary.get("faults_fired", 0)),
             ("runs with frames judged frozen", summary.get("frozen_frame_runs", 0)),
             ("runs whose map has a phantom obstacle", summary.get("phantom_obstacle_runs", 0)),
+            ("emergency-stop halts with nothing real in the way",
+             f"{summary.get('false_halts', 0)} of {summary.get('halts', 0)} "
+             f"({summary.get('false_halts_per_10_min', 0.0):.2f} per 10 simulated minutes)"),
+            ("depth-layer cells: 95th pct distance to a real surface",
+             _fmt(summary.get("layer_p95_m"), " m") + f" ({summary.get('layer_cells', 0)} cells)"),
             ("median simulated time to park", _fmt(summary["median_sim_time_s"], " s")),
             ("90th pct |lateral offset|", _fmt(summary["p90_abs_lateral_m"], " m")),
             ("90th pct |heading offset|", _fmt(summary["p90_abs_yaw_deg"], " deg")),

@@ -289,6 +289,12 @@ def markdown_table(results: list[dict]) -> str:
          lambda s: str(s["frozen_frame_runs"]) if "frozen_frame_runs" in s else "-"),
         ("runs whose map has a phantom obstacle (bench.phantom_distance)",
          lambda s: str(s["phantom_obstacle_runs"]) if "phantom_obstacle_runs" in s else "-"),
+        ("emergency-stop halts with nothing real in the way (per 10 simulated minutes)",
+         lambda s: f"{s['false_halts']} of {s['halts']} ({s['false_halts_per_10_min']:.2f})"
+         if "false_halts" in s else "-"),
+        ("depth-layer cells: 95th pct distance to a real surface",
+         lambda s: f"{100 * s['layer_p95_m']:.0f} cm" if s.get("layer_p95_m") is not None
+         else "-"),
         ("parked within 3 cm and 5 deg", lambda s: pct(s["well_placed_rate"])),
         ("90th pct lateral / heading offset", lambda s: "-" if s["p90_abs_lateral_m"] is None
          else f"{100 * s['p90_abs_lateral_m']:.1f} cm / {s['p90_abs_yaw_deg']:.1f} deg"),

@@ -1,5 +1,5 @@
-"""`franklin perf sim|skills|lab|latency|mission|recording`: speed, accuracy and cost
-figures, printed."""
+"""`franklin perf sim|skills|lab|latency|mission|recording|depth`: speed, accuracy and
+cost figures, printed."""
 
 from __future__ import annotations
 
@@ -76,6 +76,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     _mission_options(recording, 5, "variant-3 worlds, each run three times: unrecorded, "
                      "to a bag, to a folder")
     recording.set_defaults(handler=bench_recording)
+    depth = psub.add_parser("depth", help="the simulated D435's depth on a flat board and at a "
+                            "depth edge, beside the published figures")
+    depth.add_argument("--frames", type=int, default=30, help="frames of each scene")
+    depth.add_argument("--seed", type=int, default=1, help="the scenes' seed")
+    depth.add_argument("--json", action="store_true", help="the figures as one JSON object")
+    depth.set_defaults(handler=bench_depth)
 
 
 def _cold_option(parser: argparse.ArgumentParser) -> None:
@@ -347,4 +353,23 @@ def bench_recording(args: argparse.Namespace, config: Config) -> int:
               f"max {size['max']:.0f})")
         print(f"{form + ' wall time:':28s}{ratio['median']:.2f}x unrecorded (median; max "
               f"{ratio['max']:.2f})")
+    return 0
+
+
+def bench_depth(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.depth_probe import measure
+
+    figures = measure(config, args.seed, args.frames).to_json()
+    if args.json:
+        print(json.dumps(figures))
+        return 0
+    print(f"{'board':>8s}  {'spatial RMS':>12s}  {'published':>10s}  ratio")
+    for wall in figures["walls"]:
+        print(f"{wall['distance_m']:7.1f}m  {wall['spatial_rms_mm']:10.1f}mm  "
+              f"{wall['published_rms_mm']:8.1f}mm  {wall['ratio']:.2f}")
+    print(f"60x100 px patch at 2 m:     mean moves {figures['patch_mean_jitter_mm']:.1f} mm "
+          f"frame to frame (std), {figures['patch_distinct_depths']} distinct depths")
+    print(f"cylinder 1 m before 3 m:    {figures['points_between_per_row']:.2f} points between "
+          f"per row; shadow {figures['shadow_px']:.0f} px (published "
+          f"{figures['published_shadow_px']:.1f})")
     return 0

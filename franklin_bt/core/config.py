@@ -122,7 +122,7 @@ def _parse_defaults(doc: YamlDocument) -> dict[str, Any]:
     return walk(doc.data, ())
 
 
-def _check_value(doc: YamlDocument, path: KeyPath, value: Any, default: Parameter) -> Any:
+def check_value(doc: YamlDocument, path: KeyPath, value: Any, default: Parameter) -> Any:
     field = Field.like(default.value, default.unit, default.minimum, default.maximum)
     if field.kind == LIST and default.value and isinstance(default.value[0], list):
         # A list of lists (colour bands): each one a list of numbers of the default's length.
@@ -147,7 +147,7 @@ def _apply_overrides(params: dict[str, Any], doc: YamlDocument) -> None:
                 raise doc.error(sub, f"unknown parameter (known here: {known})")
             default = target[key]
             if isinstance(default, Parameter):
-                checked = _check_value(doc, sub, value, default)
+                checked = check_value(doc, sub, value, default)
                 target[key] = Parameter(checked, default.unit, default.why,
                                         default.minimum, default.maximum)
             else:

@@ -14,7 +14,7 @@ from franklin_bt.bt.tree_file import Tree, load_tree
 from franklin_bt.core.config import Config, robot_only
 from franklin_bt.robot.interface import Turtlebot
 from franklin_bt.robot.recording import RecordingTurtlebot, RecordingWriter, intrinsics
-from franklin_bt.robot.sim.scoring import off_every_cylinder
+from franklin_bt.robot.sim.scoring import DepthTruth, off_every_cylinder
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
 from franklin_bt.skills.frozen_camera import FrameCounts
@@ -201,11 +201,14 @@ def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
     """The coloured obstacles in the robot's final map; how many are phantoms, placed
     farther than `bench.phantom_distance` from every real cylinder (a chair, a tape or a
     person's legs taken for one); how many more are that far off at the end only, carried
-    off by odometry drift since they were last seen; and the emergency stop's hazards (what
-    the cloud found in the way, of no colour)."""
+    off by odometry drift since they were last seen; the emergency stop's hazards (what
+    the cloud found in the way, of no colour), its halts and how many of them had nothing
+    real in the way; and the depth layer's cells counted by their distance to the nearest
+    real surface, per centimetre (`DepthTruth`)."""
     world_map, pose = outcome.board.get("map"), outcome.board.get("pose")
     if world_map is None or pose is None:
-        return {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0}
+        return {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0, "halts": 0,
+                "false_halts": 0, "layer_cm": []}
     coloured = world_map.obstacles
     distance = sim.config.bench.phantom_distance
     phantoms = drifted = 0
@@ -216,8 +219,13 @@ def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
             phantoms += 1
         elif off_every_cylinder(sim.world, sim.pose, pose, (lm.x, lm.y), distance):
             drifted += 1
+    truth = DepthTruth(sim.world, sim.config, sim.pose_in_trajectory, world_map.layer_views,
+                       (sim.pose, pose))
+    halts, false_halts = truth.halts(world_map.layer.hazard_views)
+    layer_cm = truth.layer(world_map.layer.occupied_points(), world_map.layer.occupied_views())
     return {"obstacles": len(coloured), "phantoms": phantoms, "drifted": drifted,
-            "hazards": world_map.layer.hazards}
+            "hazards": world_map.layer.hazards, "halts": halts, "false_halts": false_halts,
+            "layer_cm": layer_cm}
 
 
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:

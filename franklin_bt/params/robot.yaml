@@ -581,6 +581,10 @@ safety:
       why: "the base's braking, as the velocity smoother's limit (robot.max_linear_accel)"}
   min_points: {min: 1, max: 10000, value: 12, unit: count,
       why: "fewer points in the corridor are noise or flying pixels at depth edges, not an object"}
+  confirm_clouds: {min: 1, max: 5, value: 2, unit: clouds,
+      why: "something in the corridor stops the robot when this many clouds in a row show it: a
+      ghost cluster of false depth lasts one frame, a real object stays; the corridor is longer
+      by the wait (camera.cloud_rate), so the robot still stops short of it"}
   garage_margin: {min: 0.0, max: 0.5, value: 0.05, unit: m,
       why: "points this close to the believed garage are its walls (the estimate is good to about 1
       cm): parking drives toward them"}

@@ -65,6 +65,129 @@ simulator:
       why: "in the simulator the start button is pressed this long after launch, once the tree is
       waiting for it"}
 
+# The simulated D435's depth (robot/sim/depth_sensor.py, docs/depth-camera.md): stereo from
+# two infrared imagers, as the lab's realsense driver publishes it at 640x480, registered to
+# colour, with no post-processing filter. A world's `sensors.depth_camera` may override any of
+# these; `sensors.depth_model: ideal` replaces the whole model with true depth plus white noise.
+depth_camera:
+  baseline: {min: 0.01, max: 0.5, value: 0.050, unit: m,
+      why: "the distance between the D435's two infrared imagers: disparity is f B / z"}
+  focal: {min: 100.0, max: 2000.0, value: 385.0, unit: px,
+      why: "the depth imagers' focal length at 640x480: disparity, its steps and its noise are in
+      their pixels, not the colour camera's"}
+  principal_column: {min: 0.0, max: 2000.0, value: 320.0, unit: px,
+      why: "the left imager's principal column: the band at its left edge that the right imager
+      cannot see is as wide as the disparity there, and mostly outside the colour camera's
+      narrower field"}
+  subpixel_step: {min: 0.001, max: 1.0, value: 0.03125, unit: px,
+      why: "disparity is measured in 1/32 px steps: depth comes in steps of 1.6, 6.5 and 14.6 mm at
+      1, 2 and 3 m"}
+  white_noise: {min: 0.0, max: 1.0, value: 0.05, unit: px,
+      why: "the per-pixel part of the subpixel noise; with the waves it makes the 0.08 px RMS of a
+      D435 on a well-lit, textured surface"}
+  wave_noise: {min: 0.0, max: 1.0, value: 0.06, unit: px,
+      why: "the spatially correlated part: the 'egg carton' waves of a flat surface, which averaging
+      pixels or a few frames does not remove"}
+  wave_cell: {min: 4, max: 320, value: 40, unit: px,
+      why: "the waves' size on the colour image: a pattern of bumps a few centimetres across at 1 m,
+      as flat walls show in a D435's cloud"}
+  wave_period: {min: 0.1, max: 600.0, value: 4.0, unit: s,
+      why: "the waves drift: over this long the pattern turns into a new one, so a pixel's depth
+      varies slowly and ten frames (a third of a second) keep nearly the same waves"}
+  frame_jitter: {min: 0.0, max: 1.0, value: 0.02, unit: px,
+      why: "a whole frame's disparity moves by this much (std) from frame to frame: the mean of a
+      60x100 px patch at 2 m moves about 4 mm, as on a real D435"}
+  bias_max: {min: 0.0, max: 1.0, value: 0.06, unit: px,
+      why: "a disparity offset drawn once per run up to this: depth up to 0.6 % off at 2 m, within
+      the 2 % of Intel's Z-accuracy figure for a calibrated unit"}
+  search_range: {min: 16, max: 512, value: 126, unit: px,
+      why: "disparities the sensor searches: nearer than f B / 126 (0.15 m, its min-Z) there is no
+      depth"}
+  depth_unit: {min: 0.0001, max: 0.01, value: 0.001, unit: m,
+      why: "the driver's 16-bit depth unit: depth is rounded to it"}
+  edge_jump: {min: 0.1, max: 100.0, value: 1.0, unit: px,
+      why: "a disparity step larger than this between neighbouring pixels is a depth edge, where
+      the stereo match's window sees both sides"}
+  edge_window: {min: 0, max: 10, value: 2, unit: px,
+      why: "pixels this close to a depth edge (colour pixels, on either side) may match a mix of
+      both sides: the flying pixels of a D435 cloud"}
+  flying_share: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+      why: "the share of the pixels by an edge that come out somewhere between the two sides"}
+  thin_lost: {min: 0.0, max: 20.0, value: 1.0, unit: px,
+      why: "a foreground run narrower than this in the depth imagers' pixels gets no depth: its
+      background fills the match window"}
+  thin_full: {min: 0.0, max: 40.0, value: 3.0, unit: px,
+      why: "a run wider than this gets depth as any surface; between the two, a share of its pixels
+      in proportion: thin legs at range come out sparse"}
+  reflectance_lost: {min: 0.0, max: 1.0, value: 0.08, unit: ratio,
+      why: "a surface reflecting this little of the projector's infrared gives no depth: black
+      cloth, black plastic"}
+  reflectance_full: {min: 0.0, max: 1.0, value: 0.30, unit: ratio,
+      why: "a surface reflecting this much gives full depth; between the two, a share of its
+      pixels in proportion"}
+  return_range: {min: 0.1, max: 20.0, value: 2.5, unit: m,
+      why: "beyond this the projector's return weakens as the square of the range: a dark surface
+      that gives depth at 1 m comes out sparse at 4 m"}
+  grazing_lost: {min: 0.0, max: 90.0, value: 3.0, unit: deg,
+      why: "floor seen this flat or flatter gives no depth (5.7 m away for the camera's 0.30 m):
+      the pattern and the texture are smeared along the ray"}
+  grazing_full: {min: 0.0, max: 90.0, value: 8.0, unit: deg,
+      why: "floor seen at least this steeply (nearer than 2.1 m) gives full depth; between, a share
+      in proportion"}
+  shiny_patches: {min: 0, max: 50, value: 2, unit: count,
+      why: "patches of polished floor in a world, drawn once from its seed where the floor shows:
+      they mirror the projector away"}
+  shiny_radius: {value: [0.1, 0.3], unit: m, why: "the patches' radii are drawn from this range"}
+  shiny_loss: {min: 0.0, max: 1.0, value: 0.9, unit: ratio,
+      why: "the share of a shiny patch's pixels without depth"}
+  ghost_rate: {min: 0.0, max: 1.0, value: 0.01, unit: per frame,
+      why: "a cluster of false points in free space, a mismatch of a repeated pattern, in one frame
+      of a hundred: about nine a minute at the cloud's 15 Hz"}
+  ghost_radius: {value: [3, 12], unit: px, why: "a ghost cluster's radius is drawn from this range"}
+  ghost_depth: {value: [0.3, 2.5], unit: m, why: "a ghost cluster's depth is drawn from this range"}
+  # The near-infrared reflectance of each paint (850 nm, the projector's): what decides
+  # whether a surface gives depth; a colour a world gives as HSV reflects its value's share.
+  reflectance:
+    floor: {min: 0.0, max: 1.0, value: 0.35, unit: ratio, why: "grey linoleum, a mid reflector"}
+    room_wall: {min: 0.0, max: 1.0, value: 0.6, unit: ratio,
+        why: "light grey painted board reflects well"}
+    background: {min: 0.0, max: 1.0, value: 0.4, unit: ratio,
+        why: "the lab beyond the arena, on average"}
+    yellow: {min: 0.0, max: 1.0, value: 0.6, unit: ratio,
+        why: "painted cardboard reflects infrared well"}
+    violet: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+        why: "painted cardboard: violet paint reflects infrared well"}
+    red: {min: 0.0, max: 1.0, value: 0.55, unit: ratio,
+        why: "painted cylinders: red reflects infrared well"}
+    green: {min: 0.0, max: 1.0, value: 0.45, unit: ratio, why: "painted cylinders, a mid reflector"}
+    blue: {min: 0.0, max: 1.0, value: 0.45, unit: ratio, why: "painted cylinders, a mid reflector"}
+    metal: {min: 0.0, max: 1.0, value: 0.2, unit: ratio,
+        why: "dark steel legs: mostly mirrored away, sparse depth"}
+    chair_red: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+        why: "red plastic seats, a mid reflector"}
+    wood_orange: {min: 0.0, max: 1.0, value: 0.6, unit: ratio,
+        why: "lacquered wood reflects infrared well"}
+    wood_brown: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+        why: "brown wood and chipboard, mid reflectors"}
+    table_red: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+        why: "a painted edge band, a mid reflector"}
+    table_yellow: {min: 0.0, max: 1.0, value: 0.6, unit: ratio,
+        why: "a painted edge band, a mid reflector"}
+    denim: {min: 0.0, max: 1.0, value: 0.45, unit: ratio,
+        why: "indigo dye reflects near infrared: jeans give depth"}
+    shirt: {min: 0.0, max: 1.0, value: 0.7, unit: ratio, why: "light cloth reflects infrared well"}
+    skin: {min: 0.0, max: 1.0, value: 0.6, unit: ratio, why: "skin reflects near infrared well"}
+    tape_yellow: {min: 0.0, max: 1.0, value: 0.6, unit: ratio,
+        why: "a painted blade reflects infrared well"}
+    chipboard: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+        why: "pressed wood chips, a mid reflector"}
+    cardboard: {min: 0.0, max: 1.0, value: 0.65, unit: ratio,
+        why: "brown card reflects infrared well"}
+    robot_dark: {min: 0.0, max: 1.0, value: 0.1, unit: ratio,
+        why: "black plastic, another robot's shell: carbon black absorbs the infrared, so its
+        depth is sparse"}
+    white: {min: 0.0, max: 1.0, value: 0.8, unit: ratio, why: "white paint reflects infrared best"}
+
 # Paint colours in OpenCV HSV (H 0-179), mean and per-pixel texture standard deviation,
 # measured on real lab frames (third-party data, not in this repository).
 colours:
@@ -103,7 +226,7 @@ colours:
   wood_orange: {value: [12, 150, 170], unit: hsv, why: "orange lacquered wooden chairs"}
   wood_orange_std: {value: [2.0, 18, 20], unit: hsv,
       why: "the grain of lacquered wood varies a few levels"}
-  wood_brown: {value: [15, 120, 110], unit: hsv, why: "brown wood and chipboard"}
+  wood_brown: {value: [15, 120, 110], unit: hsv, why: "brown wood and chipboard, mid reflectors"}
   wood_brown_std: {value: [2.5, 18, 18], unit: hsv,
       why: "the grain of plain wood varies a few levels"}
   table_red: {value: [2, 190, 140], unit: hsv, why: "the red edge band of the lab tables"}
@@ -235,6 +358,12 @@ clutter_generator:
 
 # The benchmark (franklin bench).
 bench:
+  published_subpixel_rms: {min: 0.0, max: 1.0, value: 0.08, unit: px,
+      why: "the D435's subpixel RMS in Intel's depth tuning guide, on a well-lit textured wall: what
+      franklin perf depth holds the model's spatial noise to"}
+  depth_probe_gap: {min: 0.0, max: 1.0, value: 0.25, unit: m,
+      why: "a point counts as between the cylinder and the board when it is this far from both:
+      seven times the noise at 3 m, so the board's own noise never counts"}
   scheduler_timeout: {min: 1.0, max: 600.0, value: 10.0, unit: s,
       why: "a Dask scheduler on the lab's network answers within a second; after this long
       --scheduler names an address where none is running"}
@@ -268,6 +397,16 @@ bench:
   clutter_pictures: {min: 0, max: 1000, value: 4, unit: frames,
       why: "franklin perf clutter --pictures: the first frames drawn with their verdicts, enough
       to show each kind of rejection in a report"}
+  false_halt_distance: {min: 0.0, max: 1.0, value: 0.1, unit: m,
+      why: "an emergency-stop halt with nothing real this near any point it reported stopped for
+      nothing: the points of a real object lie on it to within the depth noise and the odometry's
+      drift over a few seconds"}
+  halt_views: {min: 0, max: 100, value: 2, unit: views,
+      why: "the stop's reports in views this few apart are one halt: it reports each tick it
+      holds the robot back"}
+  layer_distance_bins: {min: 2, max: 1000, value: 31, unit: cm,
+      why: "result.json counts the depth layer's cells by their distance to a real surface in
+      whole centimetres up to 30, the last bin holding the farther ones"}
   phantom_distance: {min: 0.0, max: 1.0, value: 0.1, unit: m,
       why: "a map obstacle farther than this from every real cylinder is a phantom: a real one is
       mapped within a few centimetres"}

@@ -13,8 +13,13 @@ obstacle:
   radius: {value: 0.0265, unit: m, why: "the obstacle cylinders' radius"}
   height: {value: 0.35, unit: m, why: "the obstacle cylinders: as tall as the garage"}
 sensors:
-  depth_noise: {value: 0.005, unit: m, why: "D435 depth std at 1 m; grows with depth squared"}
-  depth_dropout: {value: 0.01, unit: ratio, why: "share of cloud pixels without depth"}
+  depth_model: {value: d435, unit: name,
+      why: "d435: the stereo model of simulator.yaml's depth_camera section (docs/depth-camera.md);
+      ideal: the true depth plus depth_noise and depth_dropout, for tests that need a clean cloud"}
+  depth_noise: {value: 0.005, unit: m,
+      why: "the ideal model's depth std at 1 m; grows with depth squared"}
+  depth_dropout: {value: 0.01, unit: ratio,
+      why: "the ideal model's share of cloud pixels without depth"}
   depth_max: {value: 6.0, unit: m, why: "no depth beyond this"}
   registration_shift: {value: [2, 1], unit: px, why: "cloud offset from the colour image (u, v)"}
   brightness: {value: 1.0, unit: ratio, why: "scales the colour image's value channel"}

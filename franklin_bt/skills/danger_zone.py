@@ -5,8 +5,9 @@ top, inside the disc's width, and nearer than the stopping distance at the comma
 speed is in the way, whatever its colour. The corridor follows the commanded arc: driving
 and turning at once, the disc sweeps a curved band, and a straight one misses what
 stands beside the robot on the inside of the turn. The stopping distance is what the robot covers
-during the latency (frame age, a tick, the base's response) plus its braking distance,
-plus a margin in front of the bumper.
+during the latency (frame age, a tick, the base's response, and the clouds that confirm
+an object, `safety.confirm_clouds`) plus its braking distance, plus a margin in front of
+the bumper.
 """
 
 from __future__ import annotations
@@ -38,11 +39,14 @@ class DangerZone:
         self.radius = config.robot.radius
         self.camera = camera
         self.stride = int(self.s.cloud_stride)
+        # Waiting for the clouds that confirm an object is driving too.
+        self.latency = float(self.s.latency) + (int(self.s.confirm_clouds) - 1) / float(
+            config.camera.cloud_rate)
 
     def reach(self, speed: float) -> float:
         """How far past the bumper the robot may still travel at `speed` (m/s)."""
         v = max(0.0, speed)
-        return v * self.s.latency + v * v / (2.0 * self.s.deceleration) + self.s.front_margin
+        return v * self.latency + v * v / (2.0 * self.s.deceleration) + self.s.front_margin
 
     def check(self, cloud: np.ndarray, speed: float,
               garage: tuple[Pose2D, GarageShape] | None = None,

@@ -123,6 +123,9 @@ class WorldMap:
         self.garage_exclusion = float(config.obstacle_layer.garage_exclusion)
         self._layer_cache: tuple | None = None  # (layer version, garage pose, points)
         self._hazards_taken = self._looks_taken = 0  # of the reports seen so far
+        # The time and pose of each of the layer's views, by its number less one: where a
+        # cell was last hit from, to judge it against the world's truth.
+        self.layer_views: list[tuple[float | None, Pose2D]] = []
 
     def add_view(self, detections: Detections, pose: Pose2D,
                  garage: Pose2D | None = None, seen_at: float | None = None,
@@ -174,6 +177,7 @@ class WorldMap:
         self.viewed.add_view(pose, placed)
         if cloud is not None:
             self.layer.add_view(cloud, pose, self.odometer)
+            self.layer_views.append((seen_at, pose))
 
     def _update(self, lm: Landmark, x: float, y: float, measured: float) -> None:
         """The Kalman update of one landmark by one view at (x, y), unless the views show

@@ -7,11 +7,14 @@ grid in the odometry frame centred where the mission started:
 1. Each view's cloud is taken to the floor frame. A point higher than the floor band and
    lower than the robot's top (the emergency stop's own band, `safety.floor_clearance`
    to `safety.top`), within `max_range`, is a hit; a cell with `min_points` hits in one
-   view is marked occupied.
+   view is marked occupied (fewer are isolated points: flying pixels at depth edges).
 2. Free space is ray-traced: along each bearing of the view, the cells between the
    nearest point the camera measured and the nearest of (the farthest floor point, the
-   nearest hit less a cell) lose one step of evidence. A cell marked needs `clear_views`
-   such views to be free again, so one noisy view does not open a wall.
+   nearest hit less a cell) lose one step of evidence. A cell hit in two views needs
+   `clear_views` such views to be free again, so one noisy view does not open a wall; a
+   cell hit in one view only is free after one (a ghost cluster, a cell of flying pixels
+   behind a cylinder). Where the camera measured nothing (an occlusion shadow, a dark
+   or shiny surface without depth) no ray passes, so nothing is cleared there.
 3. What is out of view, below the view, or nearer than the sensor's minimum range is
    remembered: no ray passes there.
 4. Drift. A cell keeps the odometer reading of its last hit. Odometry drifts with
@@ -48,6 +51,7 @@ class ObstacleLayer:
         self.half = n * self.res / 2.0
         self.evidence = np.zeros((n, n), dtype=np.int8)  # views of clear space still needed
         self.hit_odometer = np.zeros((n, n), dtype=np.float32)  # m driven at the last hit
+        self.hit_view = np.zeros((n, n), dtype=np.int64)  # the view of the last hit (1, 2 ..)
         # Where in its cell the last view's hits were (their mean): a wall's face to within
         # the depth noise, not to half a cell.
         self.hit_x = np.zeros((n, n), dtype=np.float32)
@@ -77,6 +81,7 @@ class ObstacleLayer:
         self.version = 0  # bumped whenever a cell turns occupied or free
         self._checked_at = 0.0  # odometer at the last look for cells to forget
         self.hazards = 0  # cells the emergency stop marked
+        self.hazard_views: list[tuple[float, float, int]] = []  # each (x, y, views then)
 
     def add_view(self, cloud: np.ndarray, pose: Pose2D, odometer: float) -> None:
         """One organised cloud (H, W, 3, optical frame, NaN: no depth) seen from `pose`
@@ -95,14 +100,15 @@ class ObstacleLayer:
             self.bins, self.steps, self._ray_cos, self._ray_sin, cam.mount_x, cam.mount_y,
             pose.x, pose.y, math.cos(pose.yaw), math.sin(pose.yaw), self.half, self.res,
             self.min_points, self.hold, odometer, self._views, self.evidence,
-            self.hit_odometer, self.hit_x, self.hit_y, self._cleared_in, self._count,
-            self._sum_x, self._sum_y)
+            self.hit_odometer, self.hit_view, self.hit_x, self.hit_y, self._cleared_in,
+            self._count, self._sum_x, self._sum_y)
         if changed:
             self.version += 1
 
     def add_hazard(self, x: float, y: float, odometer: float) -> None:
         """Something the emergency stop found in the robot's way."""
         self.hazards += 1
+        self.hazard_views.append((x, y, self._views))
         self._mark(np.array([[x, y]]), odometer, 1)
         self.version += 1
 
@@ -110,6 +116,11 @@ class ObstacleLayer:
         """Where the occupied cells were hit (N, 2), odometry frame."""
         cells = np.flatnonzero(self.evidence)  # one pass, in the same row-major order
         return np.column_stack((self.hit_x.flat[cells], self.hit_y.flat[cells])).astype(float)
+
+    def occupied_views(self) -> np.ndarray:
+        """The view (1, 2, ..; for a hazard the view before it) that last hit each
+        occupied cell, in `occupied_points`' order."""
+        return self.hit_view.flat[np.flatnonzero(self.evidence)]
 
     def _cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Row and column of each point (rows are x, columns y) and which fall inside."""
@@ -133,6 +144,7 @@ class ObstacleLayer:
         was_free = bool(np.any(self.evidence[ci, cj] == 0))
         self.evidence[ci, cj] = self.hold
         self.hit_odometer[ci, cj] = odometer
+        self.hit_view[ci, cj] = self._views
         self.hit_x[ci, cj], self.hit_y[ci, cj] = mean_x, mean_y
         return was_free
 
@@ -167,12 +179,13 @@ class ObstacleLayer:
 @compiled(cache=True, nogil=True, error_model="numpy", warm=[(
     array("float32", 3, "A", readonly=True), array("float32", 1), array("float32", 1),
     *["float32"] * 6, "int64", *[array("float64", 1)] * 3, *["float64"] * 8,
-    "int64", "int64", "float64", "int64", array("int8", 2), *[array("float32", 2)] * 3,
-    *[array("int64", 2)] * 2, *[array("float64", 2)] * 2)])
+    "int64", "int64", "float64", "int64", array("int8", 2), array("float32", 2),
+    array("int64", 2), *[array("float32", 2)] * 2, *[array("int64", 2)] * 2,
+    *[array("float64", 2)] * 2)])
 def _add_view(sample, tilt, mount, half_fov, bearing_step, ray_step,
               max_range, floor, top, bins, steps, ray_cos, ray_sin, ray_x0, ray_y0,
               pose_x, pose_y, cos_yaw, sin_yaw, half, res, min_points, hold, odometer,
-              view, evidence, hit_odometer, hit_x, hit_y, cleared_in, count, sum_x,
+              view, evidence, hit_odometer, hit_view, hit_x, hit_y, cleared_in, count, sum_x,
               sum_y):  # pragma: no cover - compiled
     """The view's update, point by point in the cloud's precision: the optical frame to
     the robot's, each point's bearing bin and ray step; then per bin the ray from the
@@ -246,8 +259,11 @@ def _add_view(sample, tilt, mount, half_fov, bearing_step, ray_step,
         i, j = cells[m] // n, cells[m] % n
         if count[i, j] >= min_points:
             changed |= evidence[i, j] == 0
-            evidence[i, j] = hold
+            # Seen once, one free view clears it: false depth (a ghost cluster, a
+            # flying pixel's cell) is rarely where the next view looks again.
+            evidence[i, j] = hold if evidence[i, j] > 0 else 1
             hit_odometer[i, j] = odometer
+            hit_view[i, j] = view
             hit_x[i, j] = sum_x[i, j] / count[i, j]
             hit_y[i, j] = sum_y[i, j] / count[i, j]
         count[i, j], sum_x[i, j], sum_y[i, j] = 0, 0.0, 0.0

@@ -22,7 +22,8 @@ FIRST_FRAMES = 0.2
 
 # A world's `sensors:` and `odometry:` for a clean camera and exact wheels.
 NOISELESS = """
-sensors: {depth_noise: 0.0, depth_dropout: 0.0, registration_shift: [0, 0], colour_jitter: 4}
+sensors: {depth_model: ideal, depth_noise: 0.0, depth_dropout: 0.0, registration_shift: [0, 0],
+          colour_jitter: 4}
 odometry: {scale_error: 0.0, yaw_drift: 0.0}
 """
 

@@ -77,6 +77,12 @@ class ContactGeometry:
                     out.append(Touch(ROOM_WALL, name, distance - self.radius, point))
         return out
 
+    def surface_distance(self, x: float, y: float) -> float:
+        """From the point (x, y) to the nearest thing the robot could touch (with a disc of
+        radius 0: a point's distance)."""
+        return min((t.gap for t in self.touches(x, y, math.inf)), default=math.inf) \
+            + self.radius
+
     def penetrates(self, x: float, y: float) -> bool:
         return any(t.gap < 0.0 for t in self.touches(x, y, 0.0))
 

@@ -23,6 +23,7 @@ from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.core.lazy_jit import array, compiled
 from franklin_bt.robot.sim.clutter import Colour, palette
+from franklin_bt.robot.sim.depth_sensor import Capture, IdealDepth, StereoDepth
 from franklin_bt.robot.sim.world import World
 
 MATERIALS = ("floor", "room_wall", "background", "yellow", "violet", "red", "green", "blue")
@@ -38,7 +39,7 @@ class Frame:
 
     A rendered frame is developed on first read: its colour when `bgr` is read, its depth
     and cloud when `depth` or `cloud()` is (`_Shot`), so a capture that only the colour
-    topic carries never pays for depth noise and its cloud, nor a cloud for paint.
+    topic carries never pays for the depth model and its cloud, nor a cloud for paint.
     """
 
     def __init__(self, index: int, time: float, bgr: np.ndarray | None,
@@ -145,16 +146,17 @@ def _cloud_of(depth: np.ndarray, camera: CameraModel, shift: tuple[int, int]) ->
 
 @dataclass
 class _Shot:
-    """A capture's ray-cast scene (what each pixel sees, how far, how lit) and its noise
-    draws, developed into colour or depth when a reader first asks for one."""
+    """A capture's ray-cast scene (what each pixel sees, how far, how lit), developed into
+    colour or depth when a reader first asks for one."""
 
     material: np.ndarray
     gain: np.ndarray
     distance: np.ndarray  # noise-free depth along the optical axis (m), inf: nothing
     textures: np.ndarray
     grain: tuple[np.ndarray, np.ndarray, int]  # brighter, darker, first row
-    depth_noise: np.ndarray
-    depth_max: float
+    sensor: IdealDepth | StereoDepth
+    capture: Capture
+    seed: int
     camera: CameraModel
     shift: tuple[int, int]
 
@@ -168,8 +170,8 @@ class _Shot:
         return bgr
 
     def depth_and_cloud(self) -> tuple[np.ndarray, np.ndarray]:
-        depth = np.empty_like(self.distance)
-        _measured_depth(self.distance, self.depth_noise, self.depth_max, depth)
+        pick = np.random.default_rng([self.seed, 5, self.capture.index])
+        depth = self.sensor.measure(self.distance, self.material, self.capture, pick)
         depth.flags.writeable = False
         return depth, _cloud_of(depth, self.camera, self.shift)
 
@@ -268,18 +270,39 @@ class Renderer:
         self.light = (math.cos(azimuth), math.sin(azimuth))
         self.ambient = sim.ambient
         self._bank_rng = rng
+        self.depth_sensor = self._depth_sensor()
         self.set_world(world)
 
     @functools.cached_property
-    def _banks(self) -> tuple[np.ndarray, np.ndarray]:
-        """The depth noise and the colour image's grain (no two real frames are the same
-        pixel for pixel), drawn at the first render, not before a run's first tick."""
+    def _grain(self) -> np.ndarray:
+        """The colour image's grain (no two real frames are the same pixel for pixel),
+        drawn at the first render, not before a run's first tick."""
         sim, shape = self._config.simulator, (self.camera.height, self.camera.width)
-        depth = self._noise_bank(int(sim.noise_bank_size), shape, self.world.sensors,
-                                 self._bank_rng)
-        colour = _grain_bank(int(sim.noise_bank_size), (*shape, 3), sim.colour_noise,
-                             self._bank_rng)
-        return depth, colour
+        return _grain_bank(int(sim.noise_bank_size), (*shape, 3), sim.colour_noise,
+                           self._bank_rng)
+
+    def _depth_sensor(self) -> IdealDepth | StereoDepth:
+        """The world's depth model (`sensors.depth_model`), each drawing from its own
+        stream of the seed."""
+        sensors, cam = self.world.sensors, self.camera
+        size = int(self._config.simulator.noise_bank_size)
+        if sensors.depth_model == "ideal":
+            return IdealDepth(sensors, (cam.height, cam.width), size,
+                              np.random.default_rng([self.seed, 6]))
+        params = self._config.depth_camera.with_values(dict(sensors.depth_camera))
+        return StereoDepth(params, float(sensors.depth_max), cam, self.materials,
+                           self._floor_area(), size, self.seed)
+
+    def _floor_area(self) -> tuple[float, float, float, float]:
+        """Where the floor may show (x0, x1, y0, y1): the room, or a metre round the arena."""
+        room = self.world.room
+        if room is not None:
+            return (room.centre_x - room.size_x / 2, room.centre_x + room.size_x / 2,
+                    room.centre_y - room.size_y / 2, room.centre_y + room.size_y / 2)
+        w = self.world
+        xs = [w.garage_pose.x, w.robot_pose.x, *(ob.x for ob in w.obstacles)]
+        ys = [w.garage_pose.y, w.robot_pose.y, *(ob.y for ob in w.obstacles)]
+        return min(xs) - 1.0, max(xs) + 1.0, min(ys) - 1.0, max(ys) + 1.0
 
     def set_world(self, world: World) -> None:
         """The objects to draw (a fault may add one mid-run); textures and noise stay."""
@@ -311,13 +334,6 @@ class Renderer:
         return self.materials.index(colour)
 
     # -- setup ---------------------------------------------------------------------
-
-    @staticmethod
-    def _noise_bank(n: int, shape: tuple[int, int], sensors, rng) -> np.ndarray:
-        """Unit depth noise already scaled by the sensor's std at 1 m, NaN at dropouts."""
-        bank = rng.standard_normal((n, *shape), dtype=_FLOAT) * _FLOAT(sensors.depth_noise)
-        bank[rng.random((n, *shape)) < sensors.depth_dropout] = np.nan
-        return bank
 
     def _build_prisms(self) -> list[tuple]:
         """Boxes: ("box", frame, (x0, x1, y0, y1), z0, z1, pillar_from, side, pillar, cap);
@@ -372,17 +388,17 @@ class Renderer:
         material = np.empty(shape, dtype=np.uint8)
         gain = np.empty(shape, dtype=np.uint8)
         rng = np.random.default_rng([self.seed, 2, index])
-        depth_noise, colour_noise = self._banks
-        pick = rng.integers(len(depth_noise), size=2)
-        brighter, darker = colour_noise[pick[1]]
+        grain = self._grain
+        pick = rng.integers(len(grain), size=2)
+        brighter, darker = grain[pick[1]]
         grain_row = int(rng.integers(cam.height))
         _cast(self.ray_fwd, self.ray_left, self.ray_up, self.t_floor, self.inv_floor,
               self.inv_room_top, self.first_floor_row, self._room_planes(ox, oy, pose.yaw),
               self._floor_light(ox, oy, pose.yaw), boxes, cylinders, cam.mount_z,
               self.light[0], self.light[1], self.ambient, distance, material, gain)
         shot = _Shot(material, gain, distance, self.textures, (brighter, darker, grain_row),
-                     depth_noise[pick[0]], float(self.world.sensors.depth_max), cam,
-                     self.world.sensors.registration_shift)
+                     self.depth_sensor, Capture(index, time, ox, oy, pose.yaw), self.seed,
+                     cam, self.world.sensors.registration_shift)
         return Frame(index, time, None, None, cam, shot.shift, shot=shot)
 
     def _floor_light(self, ox: float, oy: float, yaw: float) -> np.ndarray:
@@ -497,7 +513,8 @@ def _clipped_at(near: float, x: np.ndarray, y: np.ndarray, z: np.ndarray
 
 # -- the kernel ----------------------------------------------------------------------
 # Compiled passes over the pixels: floor and room walls everywhere, then each object inside
-# its pixel box (nearest hit wins, as in a z-buffer), then paint, shade and sensor noise.
+# its pixel box (nearest hit wins, as in a z-buffer), then paint and shade; depth_sensor.py
+# makes the depth.
 # Rows of `boxes`: v0 v1 u0 u1, camera (lx, ly) and ray rotation (cos, sin) in the box's
 # frame, x0 x1 y0 y1, z0 z1, x where the pillar's paint starts, the gains of its -x +x -y
 # +y faces, then of its top and bottom, its side, pillar and cap materials. Rows of
@@ -539,19 +556,6 @@ def _paint_pixels(material, gain, textures, bgr):  # pragma: no cover - compiled
             else:
                 for ch in range(3):
                     bgr[v, u, ch] = (np.uint32(textures[m, v, u, ch]) * np.uint32(g) + 127) // 255
-
-
-@compiled(**_JIT, warm=[(*[array("float32", 2)] * 2, "float64", array("float32", 2))])
-def _measured_depth(distance, noise, depth_max, depth):  # pragma: no cover - compiled
-    """The sensor's depth: noise growing with the square of the distance, none beyond
-    its range. Row views and a select, so the compiler vectorises the row."""
-    h, w = distance.shape
-    for v in range(h):
-        distance_row, noise_row, depth_row = distance[v], noise[v], depth[v]
-        for u in range(w):
-            d = distance_row[u]
-            noisy = d + d * d * noise_row[u]
-            depth_row[u] = noisy if d <= depth_max else np.float32(np.nan)
 
 
 @compiled(**_JIT)

@@ -8,9 +8,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from franklin_bt.core.config import Config
 from franklin_bt.core.garage_model import GarageShape
 from franklin_bt.core.geometry import Pose2D, wrap_angle
-from franklin_bt.robot.sim.contacts import CLUTTER, OBSTACLE, PILLAR, SIDE_WALL
+from franklin_bt.robot.sim.contacts import CLUTTER, OBSTACLE, PILLAR, SIDE_WALL, ContactGeometry
 from franklin_bt.robot.sim.world import World
 
 
@@ -66,3 +67,68 @@ def off_every_cylinder(world: World, true_pose: Pose2D, believed_pose: Pose2D,
     return all(math.hypot(x - rx, y - ry) > distance
                for rx, ry in (believed_pose.transform(*true_pose.inverse_transform(ob.x, ob.y))
                               for ob in world.obstacles))
+
+
+class DepthTruth:
+    """The depth layer's cells and the emergency stop's halts judged against the world:
+    each point, in the odometry frame of the view it came from, is carried into the world
+    by where the robot was and where it believed it was at that view, then measured to
+    the nearest thing the robot could touch."""
+
+    def __init__(self, world: World, config: Config, true_pose_at, views,
+                 final: tuple[Pose2D, Pose2D]) -> None:
+        """`true_pose_at(t)`: the true pose at a past time; `views`: the map's layer views,
+        (time, believed pose) by view number less one; `final`: the true and believed pose
+        at the end, for a view of unknown time."""
+        self.geometry = ContactGeometry(world, 0.0, config)
+        self._true_pose_at, self._views, self._final = true_pose_at, views, final
+        self._carry: dict[int, tuple[Pose2D, Pose2D]] = {}
+        b = config.bench
+        self.surface_bins = int(b.layer_distance_bins)
+        self.halt_distance = float(b.false_halt_distance)
+        self.halt_gap = int(b.halt_views)
+
+    def distance(self, x: float, y: float, view: int) -> float:
+        if view not in self._carry:
+            seen_at, believed = self._views[view - 1] if 0 < view <= len(self._views) \
+                else (None, None)
+            self._carry[view] = self._final if seen_at is None else \
+                (self._true_pose_at(seen_at), believed)
+        true, believed = self._carry[view]
+        return self.geometry.surface_distance(*true.transform(*believed.inverse_transform(x, y)))
+
+    def layer(self, points: np.ndarray, views: np.ndarray) -> list[int]:
+        """The cells by their distance to a real surface in whole centimetres, a count per
+        centimetre; the last bin holds everything farther."""
+        counts = [0] * self.surface_bins
+        for (x, y), view in zip(points, views, strict=True):
+            cm = int(100.0 * self.distance(float(x), float(y), int(view)))
+            counts[min(max(cm, 0), self.surface_bins - 1)] += 1  # < 0: inside the thing
+        return counts
+
+    def halts(self, hazards: list[tuple[float, float, int]]) -> tuple[int, int]:
+        """The emergency stop's halts (its reports in views at most `halt_views` apart are
+        one), and how many had nothing real within `false_halt_distance` of any report."""
+        groups: list[list[tuple[float, float, int]]] = []
+        for report in hazards:
+            if groups and report[2] - groups[-1][-1][2] <= self.halt_gap:
+                groups[-1].append(report)
+            else:
+                groups.append([report])
+        false = sum(1 for g in groups
+                    if all(self.distance(x, y, view) > self.halt_distance for x, y, view in g))
+        return len(groups), false
+
+
+def histogram_percentile(counts: list[int], q: float) -> float | None:
+    """The q-th percentile (m) of a per-centimetre histogram: the upper edge of the bin the
+    share q of the counts reaches."""
+    total = sum(counts)
+    if not total:
+        return None
+    running = 0
+    for cm, n in enumerate(counts):
+        running += n
+        if running >= q * total:
+            return (cm + 1) / 100.0
+    return len(counts) / 100.0

@@ -13,7 +13,7 @@ from typing import Any
 
 import yaml
 
-from franklin_bt.core.config import Config, load_config, world_defaults
+from franklin_bt.core.config import Config, check_value, load_config, world_defaults
 from franklin_bt.core.garage_model import GarageShape
 from franklin_bt.core.geometry import Pose2D, Rectangle
 from franklin_bt.core.yamlfile import (
@@ -53,12 +53,14 @@ class Room:
 
 @dataclass(frozen=True)
 class Sensors:
-    depth_noise: float
-    depth_dropout: float
+    depth_noise: float  # the ideal depth model's
+    depth_dropout: float  # the ideal depth model's
     depth_max: float
     registration_shift: tuple[int, int]
     brightness: float
     colour_jitter: float
+    depth_model: str = "d435"  # or "ideal"
+    depth_camera: tuple[tuple[str, Any], ...] = ()  # d435: overrides of config depth_camera
 
 
 @dataclass(frozen=True)
@@ -100,6 +102,63 @@ class World:
 
 def _defaults_of(section: Config) -> dict[str, Any]:
     return {name: p.value for name, p in section.items()}
+
+
+DEPTH_MODELS = ("d435", "ideal")
+_IDEAL_ONLY = ("depth_noise", "depth_dropout")
+
+
+def _parse_sensors(r: Reader, given: Any, defaults: Config, config: Config) -> Sensors:
+    """The camera's settings; `depth_noise` and `depth_dropout` belong to the ideal depth
+    model, `depth_camera` (overrides of the config's section) to the d435 one."""
+    s_defaults = _defaults_of(defaults.sensors)
+    given = r.mapping(given, ("sensors",), {*s_defaults, "depth_camera"})
+    s = {**s_defaults, **given}
+    model = s["depth_model"]
+    if model not in DEPTH_MODELS:
+        raise r.doc.error(("sensors", "depth_model"),
+                          f"expected one of {', '.join(DEPTH_MODELS)}, got {model!r}")
+    for key in (_IDEAL_ONLY if model == "d435" else ("depth_camera",)):
+        if key in given:
+            other = "ideal" if model == "d435" else "d435"
+            raise r.doc.error(("sensors", key), f"belongs to depth_model {other}; this world's "
+                              f"depth model is {model}")
+    shift = s["registration_shift"]
+    if (not isinstance(shift, list) or len(shift) != 2
+            or not all(isinstance(v, int) and not isinstance(v, bool) for v in shift)):
+        raise r.doc.error(("sensors", "registration_shift"),
+                          f"expected a list of 2 whole numbers (px), got {shift!r}")
+    return Sensors(
+        depth_noise=r.number(s["depth_noise"], ("sensors", "depth_noise"), "m", 0.0),
+        depth_dropout=r.number(s["depth_dropout"], ("sensors", "depth_dropout"), "ratio", 0.0,
+                               maximum=0.99),
+        depth_max=r.number(s["depth_max"], ("sensors", "depth_max"), "m", 0.0, exclusive=True),
+        registration_shift=(int(shift[0]), int(shift[1])),
+        brightness=r.number(s["brightness"], ("sensors", "brightness"), "ratio", 0.0,
+                            exclusive=True, maximum=5.0),
+        colour_jitter=r.number(s["colour_jitter"], ("sensors", "colour_jitter"), "hsv", 0.0),
+        depth_model=model,
+        depth_camera=_depth_overrides(r, given.get("depth_camera", {}), config),
+    )
+
+
+def _depth_overrides(r: Reader, given: Any, config: Config) -> tuple[tuple[str, Any], ...]:
+    """`sensors.depth_camera`: values for the config's depth_camera parameters, by the same
+    names (`reflectance: {floor: 0.2}` for one paint), each checked as a config file's."""
+    out: list[tuple[str, Any]] = []
+
+    def walk(node: Any, section: Config, path: tuple[str, ...]) -> None:
+        names = {name.split(".")[0] for name, _ in section.items()}
+        for key, value in r.mapping(node, path, names).items():
+            dotted = ".".join((*path[2:], key))
+            parameter = dict(section.items()).get(key)
+            if parameter is None:
+                walk(value, getattr(section, key), (*path, key))
+            else:
+                out.append((dotted, check_value(r.doc, (*path, key), value, parameter)))
+
+    walk(given, config.depth_camera, ("sensors", "depth_camera"))
+    return tuple(out)
 
 
 def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
@@ -147,23 +206,7 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
     obstacles = _parse_obstacles(r, top.get("obstacles", []), defaults)
     room = _parse_room(r, top["room"]) if "room" in top else None
 
-    s_defaults = _defaults_of(defaults.sensors)
-    s = {**s_defaults, **r.mapping(top.get("sensors", {}), ("sensors",), set(s_defaults))}
-    shift = s["registration_shift"]
-    if (not isinstance(shift, list) or len(shift) != 2
-            or not all(isinstance(v, int) and not isinstance(v, bool) for v in shift)):
-        raise doc.error(("sensors", "registration_shift"),
-                        f"expected a list of 2 whole numbers (px), got {shift!r}")
-    sensors = Sensors(
-        depth_noise=r.number(s["depth_noise"], ("sensors", "depth_noise"), "m", 0.0),
-        depth_dropout=r.number(s["depth_dropout"], ("sensors", "depth_dropout"), "ratio", 0.0,
-                               maximum=0.99),
-        depth_max=r.number(s["depth_max"], ("sensors", "depth_max"), "m", 0.0, exclusive=True),
-        registration_shift=(int(shift[0]), int(shift[1])),
-        brightness=r.number(s["brightness"], ("sensors", "brightness"), "ratio", 0.0,
-                            exclusive=True, maximum=5.0),
-        colour_jitter=r.number(s["colour_jitter"], ("sensors", "colour_jitter"), "hsv", 0.0),
-    )
+    sensors = _parse_sensors(r, top.get("sensors", {}), defaults, config)
     o_defaults = _defaults_of(defaults.odometry)
     o = {**o_defaults, **r.mapping(top.get("odometry", {}), ("odometry",), set(o_defaults))}
     odometry = OdometryNoise(
@@ -338,8 +381,12 @@ def world_to_dict(world: World) -> dict[str, Any]:
     if world.room is not None:
         data["room"] = {"size": [r6(world.room.size_x), r6(world.room.size_y)],
                         "centre": [r6(world.room.centre_x), r6(world.room.centre_y)]}
-    data["sensors"] = {"depth_noise": s.depth_noise, "depth_dropout": s.depth_dropout,
-                       "depth_max": s.depth_max,
+    sensors: dict[str, Any] = {"depth_model": s.depth_model}
+    if s.depth_model == "ideal":
+        sensors.update(depth_noise=s.depth_noise, depth_dropout=s.depth_dropout)
+    elif s.depth_camera:
+        sensors["depth_camera"] = _nested(s.depth_camera)
+    data["sensors"] = {**sensors, "depth_max": s.depth_max,
                        "registration_shift": list(s.registration_shift),
                        "brightness": s.brightness, "colour_jitter": s.colour_jitter}
     data["odometry"] = {"scale_error": o.scale_error, "yaw_drift": o.yaw_drift}
@@ -354,6 +401,18 @@ def world_to_dict(world: World) -> dict[str, Any]:
                          "gradient": world.light.gradient,
                          "gradient_direction": r6(math.degrees(world.light.gradient_direction))}
     return data
+
+
+def _nested(pairs: tuple[tuple[str, Any], ...]) -> dict[str, Any]:
+    """Dotted names back to the nested mapping a world file writes."""
+    out: dict[str, Any] = {}
+    for dotted, value in pairs:
+        *head, last = dotted.split(".")
+        node = out
+        for part in head:
+            node = node.setdefault(part, {})
+        node[last] = value
+    return out
 
 
 def write_world(world: World, path: str | Path) -> None:
