@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from franklin_bt.core.geometry import Pose2D
@@ -122,3 +123,24 @@ def test_a_landmark_is_judged_as_the_odometry_frame_stood_when_it_was_last_seen(
     assert off_every_cylinder(world, true_then, believed_then, off_cylinder, 0.1)
     drifted_end = Pose2D(1.3, 0.0, 0.0)  # the robot believes itself 0.3 m further on
     assert off_every_cylinder(world, true_at_end, drifted_end, on_cylinder, 0.1)
+
+
+def test_layer_cells_and_halts_are_judged_where_the_robot_was_at_their_view(config):
+    """A view at t = 2 s from a robot that believes itself 0.3 m behind where it is: a
+    cell it put on the cylinder (in its own frame) is on it; one 0.5 m from everything is
+    far; a halt for the cylinder is real, one for nothing is false; reports in views
+    next to each other are one halt."""
+    from franklin_bt.robot.sim.scoring import DepthTruth, histogram_percentile
+
+    world = parse_world_text("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [3, 0, 0]}\n"
+                             "obstacles: [{position: [1.0, 0.5], colour: red}]\n", "w.yaml",
+                             config)
+    true_then, believed_then = Pose2D(1.0, 0.0, 0.0), Pose2D(0.7, 0.0, 0.0)
+    truth = DepthTruth(world, config, lambda t: true_then if t == 2.0 else Pose2D(9, 9, 0),
+                       [(2.0, believed_then)], (Pose2D(0, 0, 0), Pose2D(0, 0, 0)))
+    on_cylinder = (1.0 - 0.3 - 0.0265, 0.5)  # its face toward the robot, in the belief
+    nowhere = (0.7, -1.0)
+    counts = truth.layer(np.array([on_cylinder, nowhere]), np.array([1, 1]))
+    assert counts[0] == 1 and counts[-1] == 1 and sum(counts) == 2
+    assert histogram_percentile(counts, 0.5) == 0.01
+    assert truth.halts([(*on_cylinder, 1), (*on_cylinder, 2), (*nowhere, 9)]) == (2, 1)

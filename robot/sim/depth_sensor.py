@@ -111,7 +111,7 @@ class StereoDepth:
             float(p.subpixel_step), float(p.white_noise), offset, float(p.depth_unit),
             self.depth_max, float(p.edge_jump), float(p.edge_window), float(p.flying_share),
             float(p.thin_lost), float(p.thin_full), float(p.reflectance_lost),
-            float(p.reflectance_full), float(p.return_range), 0.0, 0.0, float(p.shiny_loss),
+            float(p.reflectance_full), float(p.return_range), float(p.shiny_loss),
             capture.x, capture.y, math.cos(capture.yaw), math.sin(capture.yaw)])
         depth = np.empty_like(distance)
         _stereo_depth(distance, material, self.reflectance, white[k[0]], uniform[k[1]],
@@ -231,16 +231,16 @@ def _stereo_depth(distance, material, reflectance, white, uniform, mix, waves, f
                   floor_ahead, floor_aside, imager_columns, shiny, s,
                   depth):  # pragma: no cover - compiled
     """Steps 1-4 of the module's list, row by row (the baseline is horizontal, so every
-    artefact but the waves lives within a row). `uniform` decides which pixels keep
-    depth, `mix` which pixels by an edge fly and where to; `floor_share`: the share of floor pixels
-    that give depth for how flat they are seen; `floor_ahead`, `floor_aside`: where each
-    pixel's ray meets the floor, in the camera's level frame; `s`: the settings
-    `StereoDepth.measure` packs, in its order."""
+    artefact but the waves lives within a row). `uniform` draws which pixels keep depth,
+    `mix` which pixels by an edge fly and to where, and which lose it on a shiny patch;
+    `floor_share`: the share of floor pixels that give depth for how flat they are seen;
+    `floor_ahead`, `floor_aside`: where each pixel's ray meets the floor, in the camera's
+    level frame; `s`: the settings `StereoDepth.measure` packs, in its order."""
     fb, to_colour, search, step, white_std, offset, unit, depth_max = \
         s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]
     jump, window, flying, thin_lost, thin_full = s[8], int(s[9]), s[10], s[11], s[12]
-    r_lost, r_full, return_range, shiny_loss = s[13], s[14], s[15], s[18]
-    cam_x, cam_y, cos_yaw, sin_yaw = s[19], s[20], s[21], s[22]
+    r_lost, r_full, return_range, shiny_loss = s[13], s[14], s[15], s[16]
+    cam_x, cam_y, cos_yaw, sin_yaw = s[17], s[18], s[19], s[20]
     h, w = distance.shape
     range2_fb2 = return_range * return_range / (fb * fb)
     per_step, per_flying = 1.0 / step, 1.0 / max(flying, 1e-9)
@@ -303,8 +303,7 @@ def _stereo_depth(distance, material, reflectance, white, uniform, mix, waves, f
             d = lo[u] + span * (mix[v, u] * per_flying) if flies else d
             steps = np.rint((d + offset + waves[v, u] + white_std * white[v, u]) * per_step)
             z_out = np.rint(fb_units / steps) * unit
-            measured = steps
-            valid = (disparity[u] > 0.0) & (uniform[v, u] < chance) & (measured > 0.0) \
+            valid = (disparity[u] > 0.0) & (uniform[v, u] < chance) & (steps > 0.0) \
                 & (z_out <= depth_max)
             depth[v, u] = z_out if valid else np.nan
         if shiny.shape[0]:
@@ -317,8 +316,6 @@ def _stereo_depth(distance, material, reflectance, white, uniform, mix, waves, f
                 for k in range(shiny.shape[0]):
                     dx, dy = fx - shiny[k, 0], fy - shiny[k, 1]
                     if dx * dx + dy * dy <= shiny[k, 2] * shiny[k, 2]:
-                        # kept so far by uniform < chance: kept on a patch with the share
-                        # 1 - shiny_loss of that
                         if mix[v, u] < shiny_loss:
                             depth[v, u] = np.nan
                         break
