@@ -345,7 +345,10 @@ obstacle_layer:
       why: "points farther than this neither mark nor clear: the D435's depth noise there nears the
       floor band's 4 cm"}
   min_points: {min: 1, max: 100, value: 3, unit: count,
-      why: "hits one view needs in a cell to mark it: one or two are flying pixels at depth edges"}
+      why: "hits one view needs in a cell to mark it: one or two are stray points"}
+  flying_gap: {min: 0.0, max: 1.0, value: 0.017, unit: m at 1 m,
+      why: "a point farther than this times its range squared from each neighbour in its row is a
+      flying pixel: four times the D435's depth noise (0.08 px of disparity, 4.2 mm at 1 m)"}
   clear_views: {min: 1, max: 20, value: 2, unit: views,
       why: "views that see through a marked cell before it is free: one noisy view does not open a
       wall, a person who walked away is gone within a fifth of a second"}

@@ -7,7 +7,11 @@ grid in the odometry frame centred where the mission started:
 1. Each view's cloud is taken to the floor frame. A point higher than the floor band and
    lower than the robot's top (the emergency stop's own band, `safety.floor_clearance`
    to `safety.top`), within `max_range`, is a hit; a cell with `min_points` hits in one
-   view is marked occupied (fewer are isolated points: flying pixels at depth edges).
+   view is marked occupied (fewer are isolated points). A point farther from each of its
+   neighbours in the row than `flying_gap` (the depth noise allows, scaled by range
+   squared) is a flying pixel, a mix of a depth edge's two sides, and is left out: the
+   D435's flying pixels behind a cylinder, in the same columns view after view, would
+   otherwise wall in the space behind it.
 2. Free space is ray-traced: along each bearing of the view, the cells between the
    nearest point the camera measured and the nearest of (the farthest floor point, the
    nearest hit less a cell) lose one step of evidence. A cell hit in two views needs
@@ -60,6 +64,7 @@ class ObstacleLayer:
         self.stride = int(o.cloud_stride)
         self.max_range = float(o.max_range)
         self.min_points = int(o.min_points)
+        self.flying_gap = float(o.flying_gap)
         self.hold = int(o.clear_views)
         self.forget_distance = float(o.forget_distance)
         self.own_radius = float(config.robot.radius) - self.res
@@ -89,14 +94,18 @@ class ObstacleLayer:
         changed = self._forget(odometer) | self._clear_disc(pose)
         k = self.stride
         sample = cloud[::k, ::k]
+        # Each sampled point's neighbours in its row, a pixel to either side: the left one
+        # of column q k is column q k - 1 (so index q - 1 here), the right one q k + 1.
+        left, right = cloud[::k, k - 1::k, 2], cloud[::k, 1::k, 2]
         real = sample.dtype.type  # the camera's constants in the cloud's own precision
         cam = self.camera
         tilt = np.array([math.sin(cam.pitch), math.cos(cam.pitch)], dtype=sample.dtype)
         mount = np.array([cam.mount_x, cam.mount_y, cam.mount_z], dtype=sample.dtype)
         self._views += 1
         changed |= _add_view(
-            sample, tilt, mount, real(self.half_fov), real(self.bearing_step),
-            real(self.step), real(self.max_range), real(self.floor), real(self.top),
+            sample, left, right, real(self.flying_gap), tilt, mount, real(self.half_fov),
+            real(self.bearing_step), real(self.step), real(self.max_range), real(self.floor),
+            real(self.top),
             self.bins, self.steps, self._ray_cos, self._ray_sin, cam.mount_x, cam.mount_y,
             pose.x, pose.y, math.cos(pose.yaw), math.sin(pose.yaw), self.half, self.res,
             self.min_points, self.hold, odometer, self._views, self.evidence,
@@ -177,13 +186,14 @@ class ObstacleLayer:
 
 
 @compiled(cache=True, nogil=True, error_model="numpy", warm=[(
-    array("float32", 3, "A", readonly=True), array("float32", 1), array("float32", 1),
+    array("float32", 3, "A", readonly=True), *[array("float32", 2, "A", readonly=True)] * 2,
+    "float32", array("float32", 1), array("float32", 1),
     *["float32"] * 6, "int64", *[array("float64", 1)] * 3, *["float64"] * 8,
     "int64", "int64", "float64", "int64", array("int8", 2), array("float32", 2),
     array("int64", 2), *[array("float32", 2)] * 2, *[array("int64", 2)] * 2,
     *[array("float64", 2)] * 2)])
-def _add_view(sample, tilt, mount, half_fov, bearing_step, ray_step,
-              max_range, floor, top, bins, steps, ray_cos, ray_sin, ray_x0, ray_y0,
+def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_step,
+              ray_step, max_range, floor, top, bins, steps, ray_cos, ray_sin, ray_x0, ray_y0,
               pose_x, pose_y, cos_yaw, sin_yaw, half, res, min_points, hold, odometer,
               view, evidence, hit_odometer, hit_view, hit_x, hit_y, cleared_in, count, sum_x,
               sum_y):  # pragma: no cover - compiled
@@ -207,6 +217,13 @@ def _add_view(sample, tilt, mount, half_fov, bearing_step, ray_step,
             xo, yo, zo = sample[r, q, 0], sample[r, q, 1], sample[r, q, 2]
             up = (-s * zo - c * yo) + mount[2]
             if not np.isfinite(up):
+                continue
+            # A flying pixel: farther than the noise allows from each neighbour there is.
+            gap = flying_gap * zo * zo
+            z_left = left[r, q - 1] if q >= 1 else np.nan
+            z_right = right[r, q] if q < right.shape[1] else np.nan
+            if (np.isfinite(z_left) or np.isfinite(z_right)) \
+                    and not abs(z_left - zo) <= gap and not abs(z_right - zo) <= gap:
                 continue
             x = (c * zo - s * yo) + mount[0]
             y = -xo + mount[1]

@@ -42,7 +42,8 @@ class WorldGenerator:
         self.obstacle_defaults = defaults.obstacle
         s, o = defaults.sensors, defaults.odometry
         self.sensors = Sensors(s.depth_noise, s.depth_dropout, s.depth_max,
-                               tuple(s.registration_shift), s.brightness, s.colour_jitter)
+                               tuple(s.registration_shift), s.brightness, s.colour_jitter,
+                               s.depth_model)
         self.odometry = OdometryNoise(o.scale_error, o.yaw_drift)
 
     def generate(self, index: int) -> World:

@@ -59,7 +59,7 @@ class Sensors:
     registration_shift: tuple[int, int]
     brightness: float
     colour_jitter: float
-    depth_model: str = "d435"  # or "ideal"
+    depth_model: str  # d435 or ideal
     depth_camera: tuple[tuple[str, Any], ...] = ()  # d435: overrides of config depth_camera
 
 
