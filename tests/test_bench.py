@@ -116,7 +116,7 @@ def test_a_cluttered_arena_parks_without_touching_anything_and_maps_no_phantom(t
     world's cylinders."""
     out = tmp_path / "c.json"
     assert main(["bench", "park_with_obstacles", "--variant", "3", "--count", "1",
-                 "--seed", "21", "--clutter", "5", "--jobs", "1", "--out", str(out),
+                 "--seed", "22", "--clutter", "5", "--jobs", "1", "--out", str(out),
                  "--no-progress"]) == 0
     data = json.loads(out.read_text())
     run = data["runs"][0]

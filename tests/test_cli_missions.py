@@ -32,8 +32,12 @@ def test_run_writes_result_and_trajectory(tmp_path, capsys):
     assert set(data) == RESULT_KEYS
     assert data["outcome"] == "parked" and data["parked"] and data["seed"] == 4
     assert len(data["final_pose"]) == 3 and len(data["garage_offset"]) == 3
-    # the world has no cylinder
-    assert data["map"] == {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0}
+    # the world has no cylinder, and nothing stood in the robot's way
+    judged = {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0, "halts": 0,
+              "false_halts": 0}
+    assert {k: data["map"][k] for k in judged} == judged
+    cells = data["map"]["layer_cm"]  # the garage's walls, each within 8 cm of them
+    assert len(cells) == 31 and sum(cells) > 50 and sum(cells[9:]) <= 0.05 * sum(cells)
     picture = cv2.imread(str(tmp_path / "trajectory.png"))
     assert picture is not None and picture.shape[0] > 400 and picture.shape[1] > 600
     robot_map = cv2.imread(str(tmp_path / "map.png"))

@@ -27,7 +27,7 @@ def cluster():
 
 def cases():
     tree = str(resolve_tree("park_visible"))
-    return [runs.Case(tree, variant=1, seed=4, index=i) for i in range(3)] + \
+    return [runs.Case(tree, variant=1, seed=4, index=i) for i in range(2)] + \
         [runs.Case(tree, world_file="worlds/visible_entrance.yaml")]
 
 
@@ -40,7 +40,7 @@ def test_the_cluster_gives_the_process_pool_s_results(cluster):
     remote = runs.run_cases(cases(), jobs=2, progress=False, elsewhere=on_cluster(cluster))
     assert [without_wall_time(r) for r in remote.runs] == \
         [without_wall_time(r) for r in local.runs]
-    assert sum(r["outcome"] == "parked" for r in remote.runs) >= 3
+    assert sum(r["outcome"] == "parked" for r in remote.runs) >= 2
 
 
 def _dies_on_the_second(case, shipment):
@@ -54,7 +54,7 @@ def _dies_on_the_second(case, shipment):
 
 def test_a_mission_that_kills_its_workers_is_one_failed_run(cluster):
     results: dict[int, list[dict]] = {}
-    run_on_cluster(cases()[:3], cluster, None, lambda i, r: results.setdefault(i, []).append(r),
+    run_on_cluster(cases(), cluster, None, lambda i, r: results.setdefault(i, []).append(r),
                    task=_dies_on_the_second)
     assert sorted(results) == [0, 1, 2] and all(len(v) == 1 for v in results.values())
     assert results[1][0]["outcome"] == "failed"

@@ -28,8 +28,11 @@ def test_tree_parks_on_a_generated_world(config, variant, index):
     assert d["parked"] and not any(c["object"] in ("obstacle", "side_wall", "pillar")
                                    for c in d["contacts"])
     assert result.sim.sounds and result.sim.sounds[-1][1] == 6  # beeped at the end
-    frames = d["frames"]  # no fault: every new picture is fresh, none taken for frozen
-    assert frames["frozen"] == frames["repeated"] == 0 and frames["fresh"] > 100
+    # No fault: no picture taken for frozen. The simulator's grain repeats a picture of a
+    # robot at rest once in 3,840 frames (8 grains from any of 480 rows), and the tree
+    # skips such a repeat; a run may meet one.
+    frames = d["frames"]
+    assert frames["frozen"] == 0 and frames["repeated"] <= 1 and frames["fresh"] > 100
     assert result.sim.commands[-1][1:] == (0.0, 0.0)
     lateral, _, yaw = d["garage_offset"]
     assert abs(lateral) < 0.05 and abs(yaw) < 8
