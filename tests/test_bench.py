@@ -159,10 +159,13 @@ def test_ctrl_c_during_a_bench_writes_the_finished_runs(tmp_path):
     import time
 
     out = tmp_path / "b.json"
+    # As from a terminal: Ctrl-C's default action, even where this runner was started in
+    # the background (a shell's background job inherits SIGINT ignored).
     bench = subprocess.Popen(
         [sys.executable, "-m", "franklin_bt.cli", "bench", "park_visible", "--variant", "1",
          "--count", "8", "--jobs", "2", "--out", str(out)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     progress = ""
     deadline = time.monotonic() + 300
     while "1/8" not in progress and time.monotonic() < deadline:
