@@ -98,27 +98,31 @@ class StereoDepth:
         self._imager_columns = (float(params.principal_column)
                                 + float(params.focal) * camera.normalised_columns()
                                 ).astype(np.float64)
+        p = params
+        # The kernel's settings; a frame fills in its offset and the camera's floor pose.
+        self._settings = np.array([
+            float(p.focal) * float(p.baseline), camera.fx / float(p.focal),
+            float(p.search_range), float(p.subpixel_step), float(p.white_noise), 0.0,
+            float(p.depth_unit), depth_max, float(p.edge_jump), float(p.edge_window),
+            float(p.flying_share), float(p.thin_lost), float(p.thin_full),
+            float(p.reflectance_lost), float(p.reflectance_full), float(p.return_range),
+            float(p.shiny_loss), 0.0, 0.0, 0.0, 0.0])
+        self._frame_jitter, self._ghost_rate = float(p.frame_jitter), float(p.ghost_rate)
 
     def measure(self, distance: np.ndarray, material: np.ndarray, capture: Capture,
                 pick: np.random.Generator) -> np.ndarray:
         """The depth image (float32 m, NaN: none) of one capture."""
-        p, cam = self.p, self.camera
         white, uniform = self._noise_banks()
         k = pick.integers(self._size, size=3)
-        offset = self.bias + float(pick.standard_normal()) * float(p.frame_jitter)
-        settings = np.array([
-            float(p.focal) * float(p.baseline), cam.fx / float(p.focal), float(p.search_range),
-            float(p.subpixel_step), float(p.white_noise), offset, float(p.depth_unit),
-            self.depth_max, float(p.edge_jump), float(p.edge_window), float(p.flying_share),
-            float(p.thin_lost), float(p.thin_full), float(p.reflectance_lost),
-            float(p.reflectance_full), float(p.return_range), float(p.shiny_loss),
-            capture.x, capture.y, math.cos(capture.yaw), math.sin(capture.yaw)])
+        settings = self._settings.copy()
+        settings[5] = self.bias + float(pick.standard_normal()) * self._frame_jitter
+        settings[17:21] = capture.x, capture.y, math.cos(capture.yaw), math.sin(capture.yaw)
         depth = np.empty_like(distance)
         _stereo_depth(distance, material, self.reflectance, white[k[0]], uniform[k[1]],
                       uniform[k[2]], self._waves_at(capture.time), self._floor_share,
                       self._floor_ahead, self._floor_aside, self._imager_columns, self.shiny,
                       settings, depth)
-        if pick.random() < float(p.ghost_rate):
+        if pick.random() < self._ghost_rate:
             self._ghost(depth, pick)
         return depth
 
