@@ -127,3 +127,34 @@ def test_the_ideal_model_is_exact_without_noise(config):
     truth, depth = depth_of(config, text)
     seen = np.isfinite(truth)
     np.testing.assert_allclose(depth[seen], truth[seen])
+
+
+@pytest.mark.parametrize("pose, patch", [((0.0, 0.0, 0.0), (1.2, 0.25)),
+                                         ((1.0, -2.0, 90.0), (0.75, -0.8))])
+def test_a_shiny_patch_loses_depth_where_it_lies_on_the_floor(config, pose, patch):
+    """Each floor pixel's own point, from its true depth through the camera model, decides
+    whether it lies on the patch: the model's floor geometry must agree, at any heading."""
+    text = BOARD.format(x=9.0, colour="room_wall", extra="").replace(
+        "version: 1", "version: 1\nsensors: {depth_camera: {ghost_rate: 0.0}}")
+    renderer = Renderer(world_from(text, config), config, seed=1)
+    radius = 0.25
+    renderer.depth_sensor.shiny = np.array([[*patch, radius]])
+    robot = Pose2D(pose[0], pose[1], np.radians(pose[2]))
+    frame = renderer.render(robot, 0, 0.0)
+    floor = frame._shot.material == 0
+    truth = np.where(floor, frame._shot.distance, np.nan)
+    depth = np.array(frame.depth)
+    camera = renderer.camera
+    optical = np.stack((camera.normalised_columns()[None, :] * truth,
+                        camera.normalised_rows()[:, None] * truth, truth), axis=-1)
+    ahead_left = camera.optical_to_robot(optical)[..., :2]
+    c, s = np.cos(robot.yaw), np.sin(robot.yaw)
+    wx = robot.x + c * ahead_left[..., 0] - s * ahead_left[..., 1]
+    wy = robot.y + s * ahead_left[..., 0] + c * ahead_left[..., 1]
+    near = np.hypot(wx - patch[0], wy - patch[1])
+    on, off = floor & (near < radius - 0.02), floor & (near > radius + 0.02) & (near < 0.6)
+    assert np.count_nonzero(on) > 2000 and np.count_nonzero(off) > 2000
+    kept_on = np.isfinite(depth[on]).mean()
+    kept_off = np.isfinite(depth[off]).mean()
+    assert kept_on < 1.0 - config.depth_camera.shiny_loss + 0.05
+    assert kept_off > 0.9

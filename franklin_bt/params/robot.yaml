@@ -678,9 +678,9 @@ bag:
       why: "colour frames as JPEG at this quality: at 90 a frame is about 110 kB; above it the
       size grows fast and perception still differs from the raw frame on a frame in a hundred"}
   png_level: {min: 0, max: 9, value: 1, unit: zlib level,
-      why: "depth PNG compression (run-length strategy): level 1 takes about 9 ms a frame on
-      the writer thread; the sensor noise leaves level 9 only 5 % smaller at twenty times the
-      cost"}
+      why: "depth PNG compression (zlib's default strategy, with PNG's row filters, which suit
+      depth in disparity steps): level 1 takes about 12 ms a frame on the writer thread;
+      level 9 is 8 % smaller at fifteen times the cost"}
 
 # Limits on the files the tools read (franklin_bt/core/yamlfile.py and the readers on it).
 # Files travel between users: one built to be expensive is refused in one line before it

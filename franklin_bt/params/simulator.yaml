@@ -82,9 +82,13 @@ depth_camera:
   subpixel_step: {min: 0.001, max: 1.0, value: 0.03125, unit: px,
       why: "disparity is measured in 1/32 px steps: depth comes in steps of 1.6, 6.5 and 14.6 mm at
       1, 2 and 3 m"}
-  white_noise: {min: 0.0, max: 1.0, value: 0.05, unit: px,
-      why: "the per-pixel part of the subpixel noise; with the waves it makes the 0.08 px RMS of a
-      D435 on a well-lit, textured surface"}
+  pixel_noise: {min: 0.0, max: 1.0, value: 0.05, unit: px,
+      why: "the pixel-scale part of the subpixel noise; with the waves it makes the 0.08 px RMS of
+      a D435 on a well-lit, textured surface"}
+  pixel_noise_width: {min: 0.0, max: 10.0, value: 1.5, unit: px,
+      why: "the pixel-scale noise is smoothed over this (a Gaussian's std, colour px): the
+      matcher's window spans several pixels, so neighbours share most of their support, as the
+      D435's published lateral noise of 1-2 px shows; 0 makes it white"}
   wave_noise: {min: 0.0, max: 1.0, value: 0.06, unit: px,
       why: "the spatially correlated part: the 'egg carton' waves of a flat surface, which averaging
       pixels or a few frames does not remove"}

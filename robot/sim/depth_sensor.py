@@ -17,7 +17,8 @@ material it sees. `StereoDepth` turns that into what the lab's realsense driver 
 3. Edges. Pixels within `edge_window` of a depth edge match a mix of both sides: flying
    pixels between the object and what is behind it.
 4. Noise. A bias drawn once per run, a whole-frame jitter per frame, spatially correlated
-   waves that drift over `wave_period`, and white noise per pixel, all in disparity; then
+   waves that drift over `wave_period`, and pixel-scale noise smoothed over the match
+   window's few pixels, all in disparity; then
    the 1/32 px quantisation, and depth rounded to the driver's unit.
 5. Ghosts. Now and then a cluster of false depth in free space.
 
@@ -102,7 +103,7 @@ class StereoDepth:
         # The kernel's settings; a frame fills in its offset and the camera's floor pose.
         self._settings = np.array([
             float(p.focal) * float(p.baseline), camera.fx / float(p.focal),
-            float(p.search_range), float(p.subpixel_step), float(p.white_noise), 0.0,
+            float(p.search_range), float(p.subpixel_step), float(p.pixel_noise), 0.0,
             float(p.depth_unit), depth_max, float(p.edge_jump), float(p.edge_window),
             float(p.flying_share), float(p.thin_lost), float(p.thin_full),
             float(p.reflectance_lost), float(p.reflectance_full), float(p.return_range),
@@ -112,13 +113,13 @@ class StereoDepth:
     def measure(self, distance: np.ndarray, material: np.ndarray, capture: Capture,
                 pick: np.random.Generator) -> np.ndarray:
         """The depth image (float32 m, NaN: none) of one capture."""
-        white, uniform = self._noise_banks()
+        noise, uniform = self._noise_banks()
         k = pick.integers(self._size, size=3)
         settings = self._settings.copy()
         settings[5] = self.bias + float(pick.standard_normal()) * self._frame_jitter
         settings[17:21] = capture.x, capture.y, math.cos(capture.yaw), math.sin(capture.yaw)
         depth = np.empty_like(distance)
-        _stereo_depth(distance, material, self.reflectance, white[k[0]], uniform[k[1]],
+        _stereo_depth(distance, material, self.reflectance, noise[k[0]], uniform[k[1]],
                       uniform[k[2]], self._waves_at(capture.time), self._floor_share,
                       self._floor_ahead, self._floor_aside, self._imager_columns, self.shiny,
                       settings, depth)
@@ -127,12 +128,18 @@ class StereoDepth:
         return depth
 
     def _noise_banks(self) -> tuple[np.ndarray, np.ndarray]:
-        """Per-pixel draws, cycled at random: unit normals for the white noise, uniforms
-        for which pixels keep depth and which by an edge fly."""
+        """Per-pixel draws, cycled at random: the pixel-scale noise (unit std, smoothed over
+        `pixel_noise_width`), and uniforms for which pixels keep depth and which by an edge
+        fly."""
         if self._banks is None:
             rng = self._bank_rng
-            self._banks = (rng.standard_normal((self._size, *self._shape), dtype=_FLOAT),
-                           rng.random((self._size, *self._shape), dtype=_FLOAT))
+            noise = rng.standard_normal((self._size, *self._shape), dtype=_FLOAT)
+            width = float(self.p.pixel_noise_width)
+            if width > 0.0:
+                for entry in noise:
+                    smooth = cv2.GaussianBlur(entry, (0, 0), width)
+                    np.multiply(smooth, _FLOAT(1.0 / smooth.std()), out=entry)
+            self._banks = (noise, rng.random((self._size, *self._shape), dtype=_FLOAT))
         return self._banks
 
     def _waves_at(self, time: float) -> np.ndarray:
@@ -190,9 +197,8 @@ def _floor_rays(camera: CameraModel, params: Config
     share = np.clip((slant - low) / max(full - low, 1e-9), 0.0, 1.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         t = np.where(up < 0.0, camera.mount_z / -up, np.nan)
-    return (np.ascontiguousarray(share, dtype=_FLOAT),
-            np.ascontiguousarray(t * fwd, dtype=_FLOAT), np.ascontiguousarray(t * left,
-                                                                              dtype=_FLOAT))
+    ahead = np.broadcast_to(t * fwd, left.shape)  # the same along a row: rays share fwd(v)
+    return tuple(np.ascontiguousarray(a, dtype=_FLOAT) for a in (share, ahead, t * left))
 
 
 def _reflectance(material: Colour, params: Config) -> float:
@@ -231,7 +237,7 @@ def _ideal_depth(distance, noise, depth_max, depth):  # pragma: no cover - compi
 @compiled(**_JIT, warm=[(
     array("float32", 2), array("uint8", 2), array("float32", 1), *[array("float32", 2)] * 7,
     array("float64", 1), array("float64", 2), array("float64", 1), array("float32", 2))])
-def _stereo_depth(distance, material, reflectance, white, uniform, mix, waves, floor_share,
+def _stereo_depth(distance, material, reflectance, noise, uniform, mix, waves, floor_share,
                   floor_ahead, floor_aside, imager_columns, shiny, s,
                   depth):  # pragma: no cover - compiled
     """Steps 1-4 of the module's list, row by row (the baseline is horizontal, so every
@@ -240,7 +246,7 @@ def _stereo_depth(distance, material, reflectance, white, uniform, mix, waves, f
     `floor_share`: the share of floor pixels that give depth for how flat they are seen;
     `floor_ahead`, `floor_aside`: where each pixel's ray meets the floor, in the camera's
     level frame; `s`: the settings `StereoDepth.measure` packs, in its order."""
-    fb, to_colour, search, step, white_std, offset, unit, depth_max = \
+    fb, to_colour, search, step, noise_std, offset, unit, depth_max = \
         s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]
     jump, window, flying, thin_lost, thin_full = s[8], int(s[9]), s[10], s[11], s[12]
     r_lost, r_full, return_range, shiny_loss = s[13], s[14], s[15], s[16]
@@ -305,7 +311,7 @@ def _stereo_depth(distance, material, reflectance, white, uniform, mix, waves, f
             span = hi[u] - lo[u]
             flies = (span > jump) & (mix[v, u] < flying)
             d = lo[u] + span * (mix[v, u] * per_flying) if flies else d
-            steps = np.rint((d + offset + waves[v, u] + white_std * white[v, u]) * per_step)
+            steps = np.rint((d + offset + waves[v, u] + noise_std * noise[v, u]) * per_step)
             z_out = np.rint(fb_units / steps) * unit
             valid = (disparity[u] > 0.0) & (uniform[v, u] < chance) & (steps > 0.0) \
                 & (z_out <= depth_max)

@@ -564,15 +564,18 @@ def _floor_and_room(ray_fwd, ray_left, t_floor, inv_floor, inv_room_top, first_f
     """A room wall's inverse depth is affine in the ray's components; the wall a ray leaves
     the room by is the one with the largest."""
     h, w = depth.shape
+    room = walls.shape[0] > 0
     for v in range(h):
         fwd = ray_fwd[v]
         below = _FLOOR if v >= first_floor_row else _BACKGROUND
-        a0, a1 = walls[0, 0] * fwd, walls[1, 0] * fwd
-        a2, a3 = walls[2, 0] * fwd, walls[3, 0] * fwd
+        a0 = a1 = a2 = a3 = 0.0
+        if room:
+            a0, a1 = walls[0, 0] * fwd, walls[1, 0] * fwd
+            a2, a3 = walls[2, 0] * fwd, walls[3, 0] * fwd
         for u in range(w):
             left = ray_left[u]
             d, m = t_floor[v], below
-            if walls.shape[0] > 0:
+            if room:
                 inverse = max(max(a0 + walls[0, 1] * left, a1 + walls[1, 1] * left),
                               max(a2 + walls[2, 1] * left, a3 + walls[3, 1] * left))
                 if inverse > inv_floor[v]:
