@@ -150,6 +150,17 @@ def stamp_fields(stamp: Stamp | None) -> dict[str, Any]:
     return {} if stamp is None else {"stamp": round(stamp.time, 6), "seq": int(stamp.seq)}
 
 
+class _Closed:
+    """The writer of a recording already closed: a robot outliving its recording (the
+    simulator's button still coming up after the run) goes on unrecorded."""
+
+    def event(self, t: float, kind: str, **fields: Any) -> None:
+        pass
+
+    def frame(self, t: float, kind: str, array: np.ndarray, stamp: Stamp | None) -> None:
+        pass
+
+
 class RecordingTurtlebot(Turtlebot):
     """Any robot, with everything the tree reads and does written to a recording."""
 
@@ -159,6 +170,11 @@ class RecordingTurtlebot(Turtlebot):
         self.writer = writer
         self._last: dict[str, Any] = {}
         self._shutdown_logged = False
+
+    def close(self, **summary: Any) -> None:
+        """Closes the recording with its summary; the robot goes on unrecorded."""
+        writer, self.writer = self.writer, _Closed()
+        writer.close(**summary)
 
     def _now(self) -> float:
         return self.clock.now()

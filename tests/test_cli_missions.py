@@ -179,3 +179,27 @@ def test_show_tree_piped_is_short_plain_lines(tmp_path):
     assert all(len(line) <= 100 for line in lines)
     assert any("Park in time (Timeout)" in line and "[ok]" in line for line in lines)
     assert not any("\x1b[" in line for line in lines)  # no terminal codes in a file
+
+
+def test_ctrl_c_on_run_exits_130_with_the_outputs_written(tmp_path):
+    import signal
+    import time
+
+    run = subprocess.Popen(
+        [sys.executable, "-m", "franklin_bt.cli", "run", "park_visible", "--world",
+         "worlds/visible_entrance.yaml", "--realtime", "--out", str(tmp_path),
+         "--record", str(tmp_path / "run.bag")],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    seen, deadline = "", time.monotonic() + 120
+    while "GoToGoal" not in seen and time.monotonic() < deadline:  # moving, camera on
+        seen += run.stdout.readline()
+    run.send_signal(signal.SIGINT)
+    out, err = run.communicate(timeout=60)
+    assert run.returncode == 130, seen + out + err
+    data = json.loads((tmp_path / "result.json").read_text())
+    assert data["outcome"] == "failed" and data["reason"] == "interrupted"
+    assert "Traceback" not in err
+    replayed = franklin("replay", str(tmp_path / "run.bag"), "-o", str(tmp_path / "r.gif"),
+                        "--quiet")
+    assert "recorded run: failure (interrupted)" in replayed.stdout, replayed.stderr

@@ -73,3 +73,36 @@ def test_generate_tight_rooms(tmp_path, capsys):
                  "--out", str(wide)]) == 0
     for tight, plain in zip(files, sorted(wide.glob("*.yaml")), strict=True):
         assert load_world(tight).room.size_x < load_world(plain).room.size_x
+
+
+def test_the_arena_has_metres_a_legend_and_every_clutter_item_whole(config, monkeypatch):
+    import io
+
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from franklin_bt.testing import world_from
+    from franklin_bt.viz.run_figures import Title, arena_figure
+
+    world = world_from("""version: 1
+robot: {pose: [0, 0, 0]}
+garage: {pose: [1.5, 0, 180]}
+room: {size: [3.0, 2.0], centre: [0.8, 0]}
+clutter:
+  - {kind: box, pose: [3.2, 0.65, 30], size: [0.8, 0.5, 0.7], colour: chipboard}
+""", config=config)
+    figures = []
+    close = plt.close
+    monkeypatch.setattr(plt, "close", lambda fig: (figures.append(fig), close(fig)))
+    legend = arena_figure(io.BytesIO(), world, Title("t", "laid out"), robot_radius=0.18,
+                          field_of_view=1.2)
+    assert {"room walls", "clutter on the floor", "garage", "pillars", "robot (start)",
+            "camera's field of view"} <= set(legend)
+    ax = figures[0].axes[0]
+    assert ax.get_xlabel() == "x (m)" and ax.get_ylabel() == "y (m)"
+    # The box stands 0.9 m past the right wall; all of it is in the picture.
+    corners = np.array([c for item in world.clutter for s in item.solids()
+                        for c in s.rectangle().corners()])
+    (x_lo, x_hi), (y_lo, y_hi) = ax.get_xlim(), ax.get_ylim()
+    assert x_lo < corners[:, 0].min() and corners[:, 0].max() < x_hi
+    assert y_lo < corners[:, 1].min() and corners[:, 1].max() < y_hi

@@ -22,7 +22,7 @@ clutter:
 
 
 def depth_of(config, text: str, seed: int = 1, index: int = 0, time: float = 0.0):
-    frame = Renderer(world_from(text, config), config, seed).render(Pose2D(0, 0, 0), index,
+    frame = Renderer(world_from(text, config=config), config, seed).render(Pose2D(0, 0, 0), index,
                                                                    time)
     truth = frame._shot.distance.copy()
     return truth, np.array(frame.depth)
@@ -136,7 +136,7 @@ def test_a_shiny_patch_loses_depth_where_it_lies_on_the_floor(config, pose, patc
     whether it lies on the patch: the model's floor geometry must agree, at any heading."""
     text = BOARD.format(x=9.0, colour="room_wall", extra="").replace(
         "version: 1", "version: 1\nsensors: {depth_camera: {ghost_rate: 0.0}}")
-    renderer = Renderer(world_from(text, config), config, seed=1)
+    renderer = Renderer(world_from(text, config=config), config, seed=1)
     radius = 0.25
     renderer.depth_sensor.shiny = np.array([[*patch, radius]])
     robot = Pose2D(pose[0], pose[1], np.radians(pose[2]))

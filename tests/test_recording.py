@@ -125,6 +125,10 @@ def test_replay_cli_writes_a_video(recorded, tmp_path):
                           "-o", str(out), "--every", "5", "--quiet"],
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
+    # The recording stops at 6 s with the tree still running: a replay says so, and names
+    # the recorded run's own end.
+    assert "the recording ended with the tree running" in run.stdout
+    assert "recorded run: failure (time limit)" in run.stdout
     video = cv2.VideoCapture(str(out))
     assert int(video.get(cv2.CAP_PROP_FRAME_COUNT)) >= 10
     ok, picture = video.read()

@@ -44,12 +44,14 @@ class MissionRunner:
                  out: IO[str] | None = sys.stdout,
                  before_tick: Callable[[float], None] | None = None,
                  after_tick: Callable[[int, float, str, dict[str, Any]], None] | None = None,
-                 mirror: GrootMirror | None = None, warm_up_first: bool = False) -> None:
+                 mirror: GrootMirror | None = None, warm_up_first: bool = False,
+                 limit_reason: str = "time limit") -> None:
         """`before_tick(now)` and `after_tick(tick, now, active_path, board)` are hooks for
         the simulator's button and for drawing a replay (`board`: every key's value).
         `mirror` is ticked after the tree: Groot2 and BT.CPP's log (groot_mirror).
         `warm_up_first`: the first tick waits for the warm-up (core.warm_up), as on the lab
-        robot, whose clock runs on while a tick computes."""
+        robot, whose clock runs on while a tick computes. `limit_reason`: what the end at
+        `time_limit` is called (a replay's limit is the recording's end)."""
         self.tree = tree
         self.robot = robot
         self.config = config
@@ -66,6 +68,7 @@ class MissionRunner:
         self.max_linear, self.max_angular = limits.max_linear_speed, limits.max_angular_speed
         self.mirror = mirror
         self.warm_up_first = warm_up_first
+        self.limit_reason = limit_reason
         self._start = 0.0
         self._view = None
 
@@ -131,7 +134,7 @@ class MissionRunner:
                     reason = board.failure_reason or _failed_leaf(bt.root) or "tree failed"
                     break
                 if now - self._start + period > self.time_limit + 1e-9:
-                    reason = "time limit"
+                    reason = self.limit_reason
                     break
                 if self.robot.is_shutting_down():
                     reason = "shutdown"

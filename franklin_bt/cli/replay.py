@@ -29,14 +29,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run_replay(args: argparse.Namespace, config: Config) -> int:
-    from franklin_bt.missions.replay_video import replay
+    from franklin_bt.missions.replay_video import RECORDING_ENDED, replay
 
     result = replay(args.recording, args.output, config, tree=args.tree, every=args.every,
                     stream=None if args.quiet else sys.stdout, log_path=args.log)
     o = result.outcome
-    print(f"replayed {o.ticks} ticks ({o.sim_time_s:.1f} s): the tree ended "
-          f"{o.status} ({o.reason}); recorded run: {result.recorded_outcome}; "
-          f"{len(result.robot.commands)} commands logged, not sent")
+    ended = f"{RECORDING_ENDED} with the tree running" if o.reason == RECORDING_ENDED \
+        else f"the tree ended {o.status} ({o.reason})"
+    print(f"replayed {o.ticks} ticks ({o.sim_time_s:.1f} s): {ended}; recorded run: "
+          f"{result.recorded_outcome}; {len(result.robot.commands)} commands logged, not sent")
     print(f"wrote {args.output} ({result.pictures} pictures)")
     damaged = result.robot.recording.damaged
     for line in damaged[:5]:

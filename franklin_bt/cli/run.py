@@ -108,7 +108,18 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
             else args.record / "replay.mp4"
         print(f"recorded to {args.record}; replay with: franklin replay {args.record} "
               f"-o {video}")
-    return 0 if result.parked else 1
+    return _exit_code(result.parked, d["reason"])
+
+
+def _exit_code(parked: bool, reason: str) -> int:
+    """0 parked, 130 for Ctrl-C (as the shell reports a SIGINT, so a script can tell it
+    from a failed mission; the robot is stopped and the outputs written all the same), 1
+    any other end."""
+    from franklin_bt.cli.command_line import EXIT_INTERRUPTED, EXIT_MISSION_FAILED, EXIT_OK
+
+    if parked:
+        return EXIT_OK
+    return EXIT_INTERRUPTED if reason == "interrupted" else EXIT_MISSION_FAILED
 
 
 def _on_lab_robot(args: argparse.Namespace, tree: Path, config: Config, stream) -> int:
@@ -123,4 +134,4 @@ def _on_lab_robot(args: argparse.Namespace, tree: Path, config: Config, stream) 
                                groot_port=args.groot, btlog=args.btlog)
     print(f"{'parked' if outcome.status == 'success' else 'failed'}: {outcome.reason} after "
           f"{outcome.sim_time_s:.1f} s, {outcome.ticks} ticks")
-    return 0 if outcome.status == "success" else 1
+    return _exit_code(outcome.status == "success", outcome.reason)

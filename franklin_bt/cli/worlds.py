@@ -81,20 +81,27 @@ def generate(args: argparse.Namespace, config: Config) -> int:
 
 
 def arena_picture(world_path: Path, config: Config):
+    """The arena from above, in metres with its legend, beside the robot's first camera
+    frame."""
+    import io
+
+    import cv2
+    import numpy as np
+
     from franklin_bt.core.geometry import half_view_angle
     from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
     from franklin_bt.robot.sim.world import load_world
-    from franklin_bt.viz.arena_drawing import TopDownCanvas, side_by_side
+    from franklin_bt.viz.arena_drawing import side_by_side
+    from franklin_bt.viz.run_figures import Title, arena_figure
 
     world = load_world(world_path, config)
-    sim = SimulatedTurtlebot(world, config)
-    view = sim.wait_for_rgb_image()
-    canvas = TopDownCanvas(world)
-    canvas.draw_world()
-    fov = 2 * half_view_angle(config.camera)
-    canvas.draw_robot(world.robot_pose, config.robot.radius, fov=fov)
-    canvas.label(world.name or world_path.name)
-    return side_by_side(canvas.image, view)
+    view = SimulatedTurtlebot(world, config).wait_for_rgb_image()
+    png = io.BytesIO()
+    arena_figure(png, world, Title(world.name or world_path.name, "the world as laid out"),
+                 robot_radius=config.robot.radius,
+                 field_of_view=2 * half_view_angle(config.camera))
+    top = cv2.imdecode(np.frombuffer(png.getvalue(), np.uint8), cv2.IMREAD_COLOR)
+    return side_by_side(top, view)
 
 
 def show_world(args: argparse.Namespace, config: Config) -> int:

@@ -114,9 +114,9 @@ class Recorder:
     def __exit__(self, *exc: object) -> None:
         if self.writer is not None:
             o = self.outcome
-            self.writer.close(outcome=o.status if o else "interrupted",
-                              reason=o.reason if o else "", ticks=o.ticks if o else 0,
-                              end_time=self.robot.clock.now())
+            self.robot.close(outcome=o.status if o else "interrupted",
+                             reason=o.reason if o else "", ticks=o.ticks if o else 0,
+                             end_time=self.robot.clock.now())
 
 
 def run_on_lab_robot(tree_path: str | Path, config: Config, *,

@@ -31,12 +31,24 @@ PANEL = (640, 480)  # width, height of the camera and the map panels
 STRIP = 80  # px of text under them
 
 
+RECORDING_ENDED = "the recording ended"  # the replay's end when the tree had not decided
+
+
 @dataclass
 class ReplayResult:
     outcome: RunOutcome
     pictures: int
-    recorded_outcome: str
+    recorded_outcome: str  # how the recorded run ended, as its recorder wrote it
     robot: ReplayTurtlebot
+
+
+def recorded_end(manifest: dict) -> str:
+    """The recorded run's end: its outcome and reason ("failure (interrupted)"), or that a
+    bag from `rosbag record` does not say."""
+    outcome, reason = manifest.get("outcome"), manifest.get("reason")
+    if outcome is None:
+        return "not recorded (no franklin run topic)"
+    return f"{outcome} ({reason})" if reason and reason != outcome else str(outcome)
 
 
 class PictureSink:
@@ -104,12 +116,13 @@ def replay(folder: Path, out_file: Path, config: Config, *, tree: str | None = N
     # Not a tick past the recording's last: there is nothing to see there.
     duration = recording.end - recording.start
     runner = MissionRunner(loaded, robot, config, time_limit=duration, out=stream,
-                           log_paths=(log_path,) if log_path else (), after_tick=draw)
+                           log_paths=(log_path,) if log_path else (), after_tick=draw,
+                           limit_reason=RECORDING_ENDED)
     try:
         outcome = runner.run()
     finally:
         sink.close()
-    return ReplayResult(outcome, sink.count, str(recording.manifest.get("outcome", "?")), robot)
+    return ReplayResult(outcome, sink.count, recorded_end(recording.manifest), robot)
 
 
 def open_recording(path: Path, config: Config):

@@ -8,6 +8,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO
 
 import numpy as np
 
@@ -64,6 +65,24 @@ def trajectory_figure(path: Path, world: World, title: Title, *, start: Pose2D,
                 label="contact" if k == 0 else None)
         ax.annotate(what, (x, y), textcoords="offset points", xytext=(6, 6), fontsize=7)
     return _finish(fig, ax, title, path, list(driven))
+
+
+def arena_figure(path: Path | IO[bytes], world: World, title: Title, *, robot_radius: float,
+                 field_of_view: float, view_reach: float = 1.0) -> list[str]:
+    """The arena as the world file lays it out, before a run: the room, the clutter whole
+    where it stands, the garage, the cylinders, and the robot at its start with the
+    camera's field of view (`field_of_view` rad wide, drawn `view_reach` m long); returns
+    the legend's entries. `path` may be an open binary file."""
+    fig, ax = _axes()
+    _draw_world(ax, world)
+    start = world.robot_pose
+    edges = [(start.x + view_reach * math.cos(start.yaw + side * field_of_view / 2),
+              start.y + view_reach * math.sin(start.yaw + side * field_of_view / 2))
+             for side in (1, -1)]
+    ax.plot([edges[0][0], start.x, edges[1][0]], [edges[0][1], start.y, edges[1][1]],
+            color=COLOURS["start"], lw=1, ls="--", label="camera's field of view")
+    _robot(ax, start, robot_radius, COLOURS["start"], "robot (start)")
+    return _finish(fig, ax, title, path, [])
 
 
 def map_figure(path: Path, title: Title, *, garage_shape: GarageShape,
@@ -187,7 +206,8 @@ def _robot(ax, pose: Pose2D, radius: float, colour: str, label: str) -> None:
             [pose.y, pose.y + radius * math.sin(pose.yaw)], color=colour, lw=2)
 
 
-def _finish(fig, ax, title: Title, path: Path, points: Sequence[tuple[float, float]], *,
+def _finish(fig, ax, title: Title, path: Path | IO[bytes],
+            points: Sequence[tuple[float, float]], *,
             extra_handles=(), limits_set: bool = False) -> list[str]:
     """Axes in metres with a 0.5 m grid, equal scale, a scale bar, the legend outside the
     plot and the title block above it; written as a PNG and closed."""
@@ -215,7 +235,7 @@ def _finish(fig, ax, title: Title, path: Path, points: Sequence[tuple[float, flo
     legend = ax.legend(handles=[*handles, *extra_handles], loc="upper left",
                        bbox_to_anchor=(1.02, 1.0), fontsize=8, frameon=False)
     ax.set_title(title.lines(), loc="left", fontsize=10)
-    fig.savefig(path, bbox_inches="tight")
+    fig.savefig(path, bbox_inches="tight", format="png")
     plt.close(fig)
     return [t.get_text() for t in legend.get_texts()]
 
