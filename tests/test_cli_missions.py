@@ -203,3 +203,40 @@ def test_ctrl_c_on_run_exits_130_with_the_outputs_written(tmp_path):
     replayed = franklin("replay", str(tmp_path / "run.bag"), "-o", str(tmp_path / "r.gif"),
                         "--quiet")
     assert "recorded run: failure (interrupted)" in replayed.stdout, replayed.stderr
+
+
+@pytest.mark.slow
+def test_show_tree_on_a_24x80_terminal_keeps_the_running_leaf_and_the_status_line(
+        monkeypatch, config):
+    import io
+
+    from franklin_bt.bt import mission_view
+    from franklin_bt.bt.tree_paths import resolve_tree
+    from franklin_bt.missions.mission import run_simulated
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    monkeypatch.setenv("COLUMNS", "80")
+    monkeypatch.setenv("LINES", "24")
+    screens = []
+    draw = mission_view.LiveView._picture
+
+    def seen(self, now, root, board):
+        picture = draw(self, now, root, board)
+        lines = ["".join(seg.text for seg in line)
+                 for line in self.console.render_lines(picture, self.console.options,
+                                                       pad=False)]
+        screens.append((lines, root.tip().name if root.tip() else "",
+                        mission_view.status_line(now, root, board)))
+        return picture
+
+    monkeypatch.setattr(mission_view.LiveView, "_picture", seen)
+    result = run_simulated(resolve_tree("park_with_obstacles"), "worlds/obstacle_course.yaml",
+                           config, stream=Terminal(), show_tree=True)
+    assert result.parked and len(screens) > 20
+    for lines, leaf, status in screens:
+        assert len(lines) <= 24
+        assert any(leaf in line for line in lines[:-1]), lines
+        assert lines[-1].rstrip() == status[:80].rstrip() or lines[-1].endswith("…"), lines

@@ -2,7 +2,9 @@
 
 On a terminal: one status line redrawn in place (time, phase, active leaf, speed,
 distance to the goal), and with `--show-tree` the tree above it, statuses coloured,
-messages only from nodes that are running or just ended (rich's Live display). Anywhere
+messages only from nodes that are running or just ended (rich's Live display). A tree
+taller than the terminal is folded (`folded_rows`) so that the running leaf and the
+status line always show. Anywhere
 else (a pipe, a file, a CI log): a plain line whenever the phase or the active leaf
 changes, at most `LINE` characters, and with `--show-tree` the tree once, as it ended.
 
@@ -57,6 +59,43 @@ def status_line(now: float, root, board: dict[str, Any]) -> str:
     if message:
         parts.append(message)
     return " | ".join(parts)
+
+
+def folded_rows(root: py_trees.behaviour.Behaviour, height: int
+                ) -> list[tuple[int, str, py_trees.behaviour.Behaviour]]:
+    """At most `height` of `tree_rows`' (depth, line, node), the running leaf always among
+    them. The whole tree where it fits; else the active branch (root to the running leaf)
+    with its nodes' other children folded into one line each, "(+N)" counting what each
+    hides; where even that is too tall, the folded siblings nearest the running leaf are
+    kept first, and the active branch's deepest nodes last of all."""
+    rows = list(tree_rows(root, files=False))
+    if len(rows) <= height:
+        return rows
+    tip = root.tip()
+    branch: list[py_trees.behaviour.Behaviour] = []
+    node = tip
+    while node is not None:
+        branch.append(node)
+        node = node.parent
+    branch.reverse()  # root first
+    if not branch:
+        branch = [root]
+    label = {id(node): (depth, line) for depth, line, node in rows}
+    on_branch = {id(node) for node in branch}
+    keep = {id(node) for node in branch[-height:]}
+    # Siblings of the branch's nodes, nearest the running leaf first.
+    for node in reversed(branch[:-1]):
+        for child in node.children:
+            if len(keep) >= height:
+                break
+            keep.add(id(child))
+    out = []
+    for depth, line, node in rows:
+        if id(node) not in keep:
+            continue
+        hidden = 0 if id(node) in on_branch else sum(1 for _ in node.iterate()) - 1
+        out.append((depth, f"{label[id(node)][1]}  (+{hidden})" if hidden else line, node))
+    return out
 
 
 def _short(text: str) -> str:
@@ -121,12 +160,17 @@ class LiveView:
         from rich.console import Group
         from rich.text import Text
 
-        line = Text(status_line(now, root, board), style="bold")
+        # One terminal row each, cut at its width: a wrapped row would push the status
+        # line off the screen.
+        line = Text(status_line(now, root, board), style="bold", no_wrap=True,
+                    overflow="ellipsis")
         if not self.show_tree:
             return line
         rows = []
-        for depth, label, node in tree_rows(root, files=False):  # compact: a terminal's rows
-            text = Text("  " * depth + label, style=_STYLES.get(node.status, ""))
+        room = max(1, self.console.size.height - 2)  # below it: a blank line, the status line
+        for depth, label, node in folded_rows(root, room):
+            text = Text("  " * depth + label, style=_STYLES.get(node.status, ""),
+                        no_wrap=True, overflow="ellipsis")
             if node.status in (Status.RUNNING, Status.FAILURE) and node.feedback_message:
                 text.append(f"  {node.feedback_message}", style="italic")
             rows.append(text)
