@@ -36,7 +36,7 @@ def _version() -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from franklin_bt.cli import bench, detect, perf, replay, run, trees, worlds
+    from franklin_bt.cli import bench, check, detect, perf, replay, run, trees, worlds
 
     parser = _Parser(prog="franklin", description="TurtleBot garage-parking missions as "
                      "behaviour trees, on the simulated or the lab robot.")
@@ -47,6 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
                                 metavar="COMMAND")
     run.add_parser(sub)
+    check.add_parser(sub)
     trees.add_parsers(sub)
     worlds.add_parser(sub)
     replay.add_parser(sub)

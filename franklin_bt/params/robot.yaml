@@ -617,6 +617,42 @@ lab:
       why: "waiting longer than this for the first odometry and camera messages means the driver is
       not running"}
 
+# The pre-flight check (franklin check --robot turtlebot, franklin_bt/missions/preflight.py).
+check:
+  listen: {min: 0.5, max: 60.0, value: 3.0, unit: s,
+      why: "ROS time spent reading the topics: 90 colour frames and 45 clouds, enough for a rate
+      and a 95th-percentile latency"}
+  poll: {min: 0.001, max: 0.1, value: 0.005, unit: s,
+      why: "how often a topic's newest message is looked at: a latency is measured to within this"}
+  rate_share: {min: 0.1, max: 1.0, value: 0.8, unit: ratio,
+      why: "a topic slower than this share of its configured rate (camera.frame_rate,
+      camera.cloud_rate, robot.odometry_rate) starves what the tree reads"}
+  stale_periods: {min: 1.0, max: 100.0, value: 5.0, unit: periods,
+      why: "a topic with nothing for this many of its periods at the end of the listening has
+      stopped"}
+  max_colour_latency: {min: 0.0, max: 2.0, value: 0.15, unit: s,
+      why: "colour frames older than this on arrival leave the detections of a turning robot off
+      by more than the detector's own error (0.15 s at 1 rad/s is 8.6 degrees before the
+      latency compensation)"}
+  max_cloud_latency: {min: 0.0, max: 2.0, value: 0.2, unit: s,
+      why: "the emergency stop's corridor is sized for a cloud this old (safety.latency): an older
+      one and the robot may not stop short"}
+  max_odometry_latency: {min: 0.0, max: 1.0, value: 0.05, unit: s,
+      why: "the Kobuki publishes at 50 Hz with about 10 ms delay; beyond this the pose a frame is
+      matched to is stale"}
+  min_depth_share: {min: 0.0, max: 1.0, value: 0.2, unit: ratio,
+      why: "a cloud with depth in fewer pixels than this is a covered lens, a wrong emitter
+      setting or depth not streaming: a standing robot sees at least the floor ahead"}
+  focal_share: {min: 0.0, max: 1.0, value: 0.05, unit: ratio,
+      why: "a focal length this far from the config's is another camera or resolution: the
+      cloud and the detections would disagree"}
+  centre_px: {min: 0.0, max: 200.0, value: 20.0, unit: px,
+      why: "a principal point this far from the config's is another calibration or resolution"}
+  push_distance: {min: 0.005, max: 1.0, value: 0.05, unit: m,
+      why: "the push by hand odometry must follow: far beyond its noise, an easy shove"}
+  prompt_timeout: {min: 1.0, max: 600.0, value: 20.0, unit: s,
+      why: "how long a hands-on line waits, after Enter, for what it asked for"}
+
 # Recording a mission (--record DIR) and replaying it (franklin replay).
 recording:
   compress_level: {min: 0, max: 9, value: 1, unit: zlib level,
