@@ -240,3 +240,15 @@ def test_show_tree_on_a_24x80_terminal_keeps_the_running_leaf_and_the_status_lin
         assert len(lines) <= 24
         assert any(leaf in line for line in lines[:-1]), lines
         assert lines[-1].rstrip() == status[:80].rstrip() or lines[-1].endswith("…"), lines
+
+
+def test_groot_takes_port_or_every_interface_and_refuses_an_address_it_cannot_bind():
+    from franklin_bt.cli.run import groot_port
+    from franklin_bt.core.errors import InputError
+
+    assert groot_port("1667") == 1667 and groot_port("*:1700") == 1700
+    assert groot_port("0.0.0.0:1800") == 1800
+    with pytest.raises(InputError, match=r"--groot.*127\.0\.0\.1 alone.*takes no address"):
+        groot_port("127.0.0.1:1667")
+    with pytest.raises(InputError, match="expected a port 1-65534"):
+        groot_port("65535")

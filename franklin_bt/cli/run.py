@@ -36,10 +36,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="record what the tree read and did: FILE.bag, a ROS 1 bag of "
                      "standard messages (JPEG colour, PNG depth), or DIR, a new folder keeping "
                      "every frame exactly (docs/recording-format.md)")
-    run.add_argument("--groot", type=int, nargs="?", const=GROOT_PORT, default=None,
-                     metavar="PORT",
-                     help="publish the running tree to Groot2 (BT.CPP's Groot2Publisher; "
-                     "default port 1667; needs the groot extra)")
+    run.add_argument("--groot", nargs="?", const=str(GROOT_PORT), default=None,
+                     metavar="[*:]PORT",
+                     help="publish the running tree to Groot2 (BT.CPP's Groot2Publisher, on "
+                     "PORT and PORT+1 of every interface: it takes no address; default port "
+                     "1667; needs the groot extra)")
     run.add_argument("--btlog", type=Path, default=None, metavar="FILE",
                      help="write BT.CPP's FileLogger2 log, which Groot2 replays (groot extra)")
     run.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
@@ -59,6 +60,20 @@ def require_folder(path: Path | None, flag: str) -> None:
         raise InputError(str(path), flag, "expected a folder, found a file")
 
 
+def groot_port(given: str) -> int:
+    """`--groot`'s port from PORT or *:PORT. BT.CPP's Groot2Publisher binds every
+    interface and takes no address, so any other host is refused rather than ignored."""
+    host, _, port = given.rpartition(":")
+    if host not in ("", "*", "0.0.0.0"):
+        raise InputError("franklin run", "--groot", f"cannot listen on {host} alone: BT.CPP's "
+                         "Groot2Publisher binds every interface (tcp://*:PORT) and takes no "
+                         "address; give PORT or *:PORT")
+    if not port.isdigit() or not 1 <= int(port) <= 65534:
+        raise InputError("franklin run", "--groot", f"expected a port 1-65534 (it takes the "
+                         f"next one too), got {port!r}")
+    return int(port)
+
+
 def run_mission(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.bt.tree_file import load_tree
     from franklin_bt.bt.tree_paths import resolve_tree
@@ -75,13 +90,15 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
     if args.groot is not None or args.btlog is not None:
         from franklin_bt.bt.groot_mirror import require_bindings
         require_bindings()
-    if args.groot is not None and not 1 <= args.groot <= 65534:
-        raise InputError("franklin run", "--groot", f"expected a port 1-65534 (it takes the "
-                         f"next one too), got {args.groot}")
+    if args.groot is not None:
+        args.groot = groot_port(args.groot)
     tree = resolve_tree(args.tree)
     loaded = load_tree(tree, config)  # a tree that cannot load is refused before a robot starts
     warn_unloaded()
     stream = None if args.quiet else sys.stdout
+    if args.groot is not None:
+        print(f"Groot2: BT.CPP publishes the tree on every interface, ports {args.groot} and "
+              f"{args.groot + 1} (tcp://*:{args.groot})")
     if args.robot == "turtlebot":
         return _on_lab_robot(args, tree, config, stream)
     if args.world is None:
