@@ -45,7 +45,7 @@ class MissionRunner:
                  before_tick: Callable[[float], None] | None = None,
                  after_tick: Callable[[int, float, str, dict[str, Any]], None] | None = None,
                  mirror: GrootMirror | None = None, warm_up_first: bool = False,
-                 limit_reason: str = "time limit") -> None:
+                 limit_reason: str = "time limit", live: Any = None) -> None:
         """`before_tick(now)` and `after_tick(tick, now, active_path, board)` are hooks for
         the simulator's button and for drawing a replay (`board`: every key's value).
         `mirror` is ticked after the tree: Groot2 and BT.CPP's log (groot_mirror).
@@ -69,6 +69,7 @@ class MissionRunner:
         self.mirror = mirror
         self.warm_up_first = warm_up_first
         self.limit_reason = limit_reason
+        self.live = live
         self._start = 0.0
         self._view = None
 
@@ -125,8 +126,12 @@ class MissionRunner:
                 if self.after_tick:
                     self.after_tick(ticks, now, names[tip.id] if tip is not None else "",
                                     blackboard.values())
-                if self._view is not None:
-                    self._view.tick(now - self._start, bt.root, blackboard.values())
+                if self._view is not None or self.live is not None:
+                    values = blackboard.values()
+                    if self._view is not None:
+                        self._view.tick(now - self._start, bt.root, values)
+                    if self.live is not None:
+                        self.live.tick(now - self._start, bt.root, values)
                 if bt.root.status == Status.SUCCESS:
                     status, reason = "success", "parked"
                     break
@@ -155,6 +160,8 @@ class MissionRunner:
             self.say(f"mission {'succeeded' if status == 'success' else 'failed'}: {reason}")
             if self._view is not None:
                 self._view.close()
+            if self.live is not None:
+                self.live.close()
         return RunOutcome(status, reason, ticks, self.clock.now() - self._start,
                           time.perf_counter() - wall_start, paths, blackboard.values())
 

@@ -76,6 +76,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     _mission_options(recording, 5, "variant-3 worlds, each run three times: unrecorded, "
                      "to a bag, to a folder")
     recording.set_defaults(handler=bench_recording)
+    view = psub.add_parser("view", help="what `run --view` costs a tick: the same variant-3 "
+                           "missions with and without the live view")
+    _mission_options(view, 5, "variant-3 worlds, each run twice: without and with the view")
+    view.set_defaults(handler=bench_view)
     depth = psub.add_parser("depth", help="the simulated D435's depth on a flat board and at a "
                             "depth edge, beside the published figures")
     depth.add_argument("--frames", type=int, default=30, help="frames of each scene")
@@ -353,6 +357,25 @@ def bench_recording(args: argparse.Namespace, config: Config) -> int:
               f"max {size['max']:.0f})")
         print(f"{form + ' wall time:':28s}{ratio['median']:.2f}x unrecorded (median; max "
               f"{ratio['max']:.2f})")
+    return 0
+
+
+def bench_view(args: argparse.Namespace, config: Config) -> int:
+    from franklin_bt.bench.view_cost import measure
+    from franklin_bt.viz.live_view import require_rerun
+
+    require_rerun()
+    figures = measure(config, args.tree, args.count, args.seed).to_json()
+    if args.json:
+        print(json.dumps(figures))
+        return 0
+    print(f"missions:                   {figures['missions']} ({figures['same_runs']} ended the "
+          "same with and without the view)")
+    for name, key in (("tick, wall", "wall_ratio"), ("tick, main thread CPU", "cpu_ratio")):
+        print(f"{name + ':':28s}{figures[key]['median']:.2f}x without the view (median; max "
+              f"{figures[key]['max']:.2f})")
+    print(f"{'tick without / with:':28s}{figures['plain_tick_ms']['median']:.1f} / "
+          f"{figures['viewed_tick_ms']['median']:.1f} ms wall (median)")
     return 0
 
 

@@ -24,6 +24,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         help="draw every Nth tick (default 1: every tick)")
     replay.add_argument("--log", type=Path, default=None,
                         help="write the replayed ticks (ticks.jsonl format) here")
+    replay.add_argument("--view", nargs="?", const="", default=None, metavar="FILE.rrd",
+                        help="also send the replay to Rerun, as `run --view` does (the view "
+                        "extra)")
     replay.add_argument("--quiet", action="store_true", help="no status lines")
     replay.set_defaults(handler=run_replay)
 
@@ -32,7 +35,8 @@ def run_replay(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.missions.replay_video import RECORDING_ENDED, replay
 
     result = replay(args.recording, args.output, config, tree=args.tree, every=args.every,
-                    stream=None if args.quiet else sys.stdout, log_path=args.log)
+                    stream=None if args.quiet else sys.stdout, log_path=args.log,
+                    view=args.view)
     o = result.outcome
     ended = f"{RECORDING_ENDED} with the tree running" if o.reason == RECORDING_ENDED \
         else f"the tree ended {o.status} ({o.reason})"

@@ -41,6 +41,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="publish the running tree to Groot2 (BT.CPP's Groot2Publisher, on "
                      "PORT and PORT+1 of every interface: it takes no address; default port "
                      "1667; needs the groot extra)")
+    run.add_argument("--view", nargs="?", const="", default=None, metavar="FILE.rrd",
+                     help="show the run live in Rerun (a viewer already running on this "
+                     "machine, or a new one), or write the same stream to FILE.rrd (the view "
+                     "extra)")
     run.add_argument("--btlog", type=Path, default=None, metavar="FILE",
                      help="write BT.CPP's FileLogger2 log, which Groot2 replays (groot extra)")
     run.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
@@ -92,6 +96,8 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
         require_bindings()
     if args.groot is not None:
         args.groot = groot_port(args.groot)
+    from franklin_bt.viz.live_view import check_target
+    check_target(args.view)
     tree = resolve_tree(args.tree)
     loaded = load_tree(tree, config)  # a tree that cannot load is refused before a robot starts
     warn_unloaded()
@@ -110,7 +116,7 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
     result = run_simulated(tree, world, config, seed=args.seed, time_limit=args.time_limit,
                            realtime=args.realtime, out_dir=args.out, record_dir=args.record,
                            show_tree=args.show_tree, stream=stream, groot_port=args.groot,
-                           btlog=args.btlog, tree=loaded)
+                           btlog=args.btlog, tree=loaded, view=args.view)
     d = result.data
     lateral, _, heading = d["garage_offset"]
     said = d["outcome"] if d["reason"] == d["outcome"] else f"{d['outcome']} ({d['reason']})"
@@ -148,7 +154,7 @@ def _on_lab_robot(args: argparse.Namespace, tree: Path, config: Config, stream) 
             raise InputError("franklin run", flag, "only for the simulated robot (--robot sim)")
     outcome = run_on_lab_robot(tree, config, time_limit=args.time_limit, out_dir=args.out,
                                record_dir=args.record, show_tree=args.show_tree, stream=stream,
-                               groot_port=args.groot, btlog=args.btlog)
+                               groot_port=args.groot, btlog=args.btlog, view=args.view)
     print(f"{'parked' if outcome.status == 'success' else 'failed'}: {outcome.reason} after "
           f"{outcome.sim_time_s:.1f} s, {outcome.ticks} ticks")
     return _exit_code(outcome.status == "success", outcome.reason)

@@ -18,6 +18,7 @@ from franklin_bt.robot.sim.scoring import DepthTruth, off_every_cylinder
 from franklin_bt.robot.sim.simulated import SimulatedTurtlebot
 from franklin_bt.robot.sim.world import World, load_world
 from franklin_bt.skills.frozen_camera import FrameCounts
+from franklin_bt.viz.live_view import open_live_view
 from franklin_bt.viz.run_figures import Title, map_figure, trajectory_figure
 
 
@@ -38,7 +39,8 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
                   record_dir: Path | None = None,
                   show_tree: bool = False, stream: IO[str] | None = None,
                   world: World | None = None, groot_port: int | None = None,
-                  btlog: Path | None = None, tree: Tree | None = None) -> MissionResult:
+                  btlog: Path | None = None, tree: Tree | None = None,
+                  view: str | None = None) -> MissionResult:
     """Load (and so validate) tree and world first, unless given loaded; only then start
     the robot."""
     tree = tree or load_tree(tree_path, config)
@@ -58,10 +60,13 @@ def run_simulated(tree_path: str | Path, world_path: str | Path, config: Config,
         out_dir.mkdir(parents=True, exist_ok=True)
     with Recorder(sim, record_dir, config, tree_path, "sim", world=str(world_path),
                   seed=sim.seed) as recorder:
+        live = open_live_view(view, recorder.robot, config, Path(str(tree_path)).stem,
+                              truth=lambda: sim.pose, out=stream)
         runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
                                realtime=realtime, log_paths=_logs(out_dir, record_dir),
                                log_sinks=recorder.tick_sinks, show_tree=show_tree,
-                               out=stream, before_tick=press_button, mirror=mirror)
+                               out=stream, before_tick=press_button, mirror=mirror,
+                               live=live)
         outcome = recorder.outcome = runner.run()
     sim.advance(0.5)  # let the base come to rest before judging "stopped"
     data = result_json(sim, outcome, str(tree_path), str(world_path))
@@ -123,7 +128,7 @@ def run_on_lab_robot(tree_path: str | Path, config: Config, *,
                      time_limit: float | None = None, out_dir: Path | None = None,
                      record_dir: Path | None = None, show_tree: bool = False,
                      stream: IO[str] | None = None, groot_port: int | None = None,
-                     btlog: Path | None = None) -> RunOutcome:
+                     btlog: Path | None = None, view: str | None = None) -> RunOutcome:
     """The tree on the real TurtleBot: the adapter is built only after the tree loaded,
     and closed (watchdog off, base stopped) whatever happens."""
     from franklin_bt.robot.lab import LabTurtlebot
@@ -136,10 +141,13 @@ def run_on_lab_robot(tree_path: str | Path, config: Config, *,
         if out_dir:
             out_dir.mkdir(parents=True, exist_ok=True)
         with Recorder(lab, record_dir, config, tree_path, "turtlebot") as recorder:
+            live = open_live_view(view, recorder.robot, config, Path(str(tree_path)).stem,
+                                  out=stream)
             runner = MissionRunner(tree, recorder.robot, config, time_limit=time_limit,
                                    log_paths=_logs(out_dir, record_dir),
                                    log_sinks=recorder.tick_sinks, show_tree=show_tree,
-                                   out=stream, mirror=mirror, warm_up_first=True)
+                                   out=stream, mirror=mirror, warm_up_first=True,
+                                   live=live)
             outcome = recorder.outcome = runner.run()
             robot_summary = {"outcome": "parked" if outcome.status == "success" else "failed",
                              "reason": outcome.reason, "ticks": outcome.ticks,

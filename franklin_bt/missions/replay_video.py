@@ -23,6 +23,7 @@ from franklin_bt.core.errors import InputError
 from franklin_bt.robot.replay import Recording, ReplayTurtlebot
 from franklin_bt.skills.perception import Detections
 from franklin_bt.viz.arena_drawing import BGR
+from franklin_bt.viz.live_view import check_target, open_live_view
 from franklin_bt.viz.map_drawing import draw_map
 
 VIDEO_CODECS = {".mp4": "mp4v", ".avi": "MJPG"}
@@ -88,12 +89,13 @@ class PictureSink:
 
 def replay(folder: Path, out_file: Path, config: Config, *, tree: str | None = None,
            every: int = 1, stream: IO[str] | None = None,
-           log_path: Path | None = None) -> ReplayResult:
+           log_path: Path | None = None, view: str | None = None) -> ReplayResult:
     """Check everything first (recording, tree, output), then run and draw."""
     if out_file.suffix not in FORMATS:
         raise InputError(str(out_file), "-o", f"expected a file ending in {', '.join(FORMATS)}")
     if every < 1:
         raise InputError("franklin replay", "--every", "expected 1 or more ticks")
+    check_target(view)
     recording = open_recording(folder, config)
     if tree is None and "tree" not in recording.manifest:
         raise InputError(str(folder), "--tree", "the recording names no tree (a bag from "
@@ -117,7 +119,9 @@ def replay(folder: Path, out_file: Path, config: Config, *, tree: str | None = N
     duration = recording.end - recording.start
     runner = MissionRunner(loaded, robot, config, time_limit=duration, out=stream,
                            log_paths=(log_path,) if log_path else (), after_tick=draw,
-                           limit_reason=RECORDING_ENDED)
+                           limit_reason=RECORDING_ENDED,
+                           live=open_live_view(view, robot, config, f"replay {folder.name}",
+                                               out=stream))
     try:
         outcome = runner.run()
     finally:

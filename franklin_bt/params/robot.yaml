@@ -653,6 +653,22 @@ check:
   prompt_timeout: {min: 1.0, max: 600.0, value: 20.0, unit: s,
       why: "how long a hands-on line waits, after Enter, for what it asked for"}
 
+# The live view in Rerun (franklin run --view, franklin_bt/viz/live_view.py).
+view:
+  rate: {min: 0.1, max: 30.0, value: 5.0, unit: Hz,
+      why: "views a second of the mission's clock: a person follows the run at this rate, and the
+      tick pays for a snapshot only this often"}
+  cloud_stride: {min: 1, max: 64, value: 8, unit: px,
+      why: "every 8th row and column of the cloud, 4,800 points: the scene's shape, at a
+      sixty-fourth of the cost"}
+  jpeg_quality: {min: 10, max: 100, value: 75, unit: percent,
+      why: "colour frames to the viewer as JPEG: about 40 kB a frame instead of 900 kB raw"}
+  height_colours: {value: [0.0, 0.5], unit: m,
+      why: "cloud points from the floor (blue) to the top of the garage and above (red)"}
+  viewer_port: {min: 1, max: 65535, value: 9876, unit: port,
+      why: "Rerun's own default: a viewer already listening on 127.0.0.1 there is used, else one
+      is started there"}
+
 # Recording a mission (--record DIR) and replaying it (franklin replay).
 recording:
   compress_level: {min: 0, max: 9, value: 1, unit: zlib level,
