@@ -15,7 +15,7 @@ import pytest
 
 pytest.importorskip("rerun", reason="rerun-sdk is not installed (the view extra)")
 
-from rerun.chunk import RrdReader  # noqa: E402
+from rerun.chunk import RrdReader
 
 DOC = Path(__file__).parent.parent / "docs" / "live-view.md"
 WORLD = "worlds/visible_entrance.yaml"

@@ -75,6 +75,24 @@ def test_detect_command_reports_json_with_floor_positions(tmp_path, config):
     assert [o["colour"] for o in data["obstacles"]] == ["green"] and len(data["pillars"]) == 2
     assert [(r["colour"], r["reason"]) for r in data["rejected"]] == [
         ("red", "above the horizon: not standing on the floor")]
+    # The overlay: the frame with the detections and the rejected seat's box beside every
+    # band's mask painted in its colour.
+    subprocess.run([sys.executable, "-m", "franklin_bt.cli", "detect", str(tmp_path / "seat.png"),
+                    "-o", str(tmp_path / "overlay.png")], capture_output=True, check=True)
+    picture = cv2.imread(str(tmp_path / "overlay.png"))
+    assert picture.shape == (480, 2 * 640 + 6, 3)
+    masks = picture[:, 646:]
+    from franklin_bt.skills.perception import Perception
+    from franklin_bt.viz.arena_drawing import BGR
+    perception = Perception(config)
+    for band in ("yellow", "violet", "red", "green"):
+        painted = (masks == BGR[band]).all(axis=2)
+        mask = perception.mask(perception.colour_bands(seat), band) > 0
+        mask[:24] = False  # under the band shares written along the top
+        painted[:24] = False
+        assert mask.sum() > 100 and (painted & mask).sum() >= 0.99 * mask.sum(), band
+    frame = picture[:, :640]
+    assert (frame[42:68, 400] >= 200).all()  # the rejected seat's light box
     bad = subprocess.run([sys.executable, "-m", "franklin_bt.cli", "detect",
                           str(tmp_path / "f.png"), "--cloud", str(tmp_path / "f.png")],
                          capture_output=True, text=True)

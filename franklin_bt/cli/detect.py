@@ -24,6 +24,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     detect.add_argument("--cloud", type=Path, default=None,
                         help="organised 480x640x3 cloud, optical frame, metres (.npy)")
     detect.add_argument("--json", action="store_true", help="print JSON")
+    detect.add_argument("-o", "--overlay", type=Path, default=None, metavar="FILE.png",
+                        help="also draw the detections, the rejected blobs with their reasons "
+                        "and each colour band's mask, beside each other")
     detect.set_defaults(handler=run_detect)
 
 
@@ -87,7 +90,18 @@ def run_detect(args: argparse.Namespace, config: Config) -> int:
     image = load_image(args.image, int(cam.width), int(cam.height), int(limits.image_bytes))
     cloud = load_cloud(args.cloud, image.shape[:2], int(limits.cloud_bytes)) \
         if args.cloud else None
-    result = Perception(config).detect(image, cloud).to_json()
+    if args.overlay is not None and args.overlay.suffix.lower() not in (".png", ".jpg"):
+        raise InputError(str(args.overlay), "-o", "expected a .png or .jpg file name")
+    perception = Perception(config)
+    detections = perception.detect(image, cloud)
+    if args.overlay is not None:
+        import cv2
+
+        from franklin_bt.viz.detection_drawing import overlay
+
+        if not cv2.imwrite(str(args.overlay), overlay(image, perception, detections)):
+            raise InputError(str(args.overlay), "-o", "could not write the picture there")
+    result = detections.to_json()
     if args.json:
         print(json.dumps(result))
         return 0

@@ -21,8 +21,7 @@ from franklin_bt.bt.tree_paths import resolve_tree
 from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.robot.replay import Recording, ReplayTurtlebot
-from franklin_bt.skills.perception import Detections
-from franklin_bt.viz.arena_drawing import BGR
+from franklin_bt.viz.detection_drawing import camera_view
 from franklin_bt.viz.live_view import check_target, open_live_view
 from franklin_bt.viz.map_drawing import draw_map
 
@@ -158,25 +157,6 @@ def tick_picture(robot: ReplayTurtlebot, board: dict, trail: list[tuple[float, f
         cv2.putText(strip, text, (10, 28 + 30 * row), cv2.FONT_HERSHEY_SIMPLEX, 0.6,
                     (30, 30, 30), 1, cv2.LINE_AA)
     return np.vstack([np.hstack([cv2.resize(camera, PANEL), panel]), strip])
-
-
-def camera_view(image: np.ndarray, detections: Detections | None) -> np.ndarray:
-    """The frame with a box round each detection, and its floor position when placed."""
-    view = np.ascontiguousarray(image).copy()
-    if detections is None:
-        return view
-    for kind, items in (("pillar", detections.pillars), ("obstacle", detections.obstacles)):
-        for item in items:
-            u0, v0, u1, v1 = item.blob.box
-            colour = BGR.get(item.colour, (0, 0, 0)) if kind == "obstacle" else (255, 255, 255)
-            cv2.rectangle(view, (u0, v0), (u1, v1), colour, 2)
-            text = f"{item.x:.2f},{item.y:+.2f} m" if item.placed else "not placed"
-            cv2.putText(view, text, (u0, max(12, v0 - 5)), cv2.FONT_HERSHEY_SIMPLEX, 0.45,
-                        colour, 1, cv2.LINE_AA)
-    if detections.yellow_u is not None:
-        u = int(detections.yellow_u)
-        cv2.line(view, (u, 0), (u, 20), BGR["yellow"], 3)
-    return view
 
 
 def letterbox(image: np.ndarray, size: tuple[int, int]) -> np.ndarray:
