@@ -36,7 +36,7 @@ def _version() -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from franklin_bt.cli import bench, check, detect, perf, replay, run, trees, worlds
+    from franklin_bt.cli import bench, calibrate, check, detect, perf, replay, run, trees, worlds
 
     parser = _Parser(prog="franklin", description="TurtleBot garage-parking missions as "
                      "behaviour trees, on the simulated or the lab robot.")
@@ -53,6 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_parser(sub)
     bench.add_parsers(sub)
     detect.add_parser(sub)
+    calibrate.add_parser(sub)
     perf.add_parser(sub)
     config = sub.add_parser("config", help="print every parameter with its unit and reason")
     config.set_defaults(handler=_print_config)

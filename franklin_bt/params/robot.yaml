@@ -653,6 +653,28 @@ check:
   prompt_timeout: {min: 1.0, max: 600.0, value: 20.0, unit: s,
       why: "how long a hands-on line waits, after Enter, for what it asked for"}
 
+# Fitting the colour bands to labelled frames (franklin calibrate,
+# franklin_bt/skills/colour_fit.py).
+calibrate:
+  steps: {value: [8, 4, 2, 1], unit: hue steps,
+      why: "a bound moves by the first step while that helps, then by each smaller one: warm or
+      dim light moves a paint's hue by a few steps and its value by tens, and 1 is the finest"}
+  sv_scale: {min: 0.1, max: 20.0, value: 3.0, unit: ratio,
+      why: "saturation and value bounds move this many times the hue's step: their scale is 255
+      to the hue's 180, and the light moves them further"}
+  background_weight: {min: 0.0, max: 100.0, value: 3.0, unit: ratio,
+      why: "of bands that agree with as many labels, the one taking more of the frames with the
+      colour and less of those without wins; a pixel of background costs this many of paint, so
+      a band does not grow into what both kinds of frame show"}
+  floor_rows: {min: 1, max: 480, value: 80, unit: rows,
+      why: "the bottom of a frame is floor, as on the lab's frames (colour-stats' floor rows)"}
+  max_floor_share: {min: 0.0, max: 1.0, value: 0.02, unit: ratio,
+      why: "a band taking more of the floor rows than this, in a frame labelled without its
+      colour, is a band of the floor: refused"}
+  max_frame_share: {min: 0.0, max: 1.0, value: 0.15, unit: ratio,
+      why: "a band taking more of a frame labelled without its colour than this is a band of the
+      walls or the room: refused"}
+
 # The live view in Rerun (franklin run --view, franklin_bt/viz/live_view.py).
 view:
   rate: {min: 0.1, max: 30.0, value: 5.0, unit: Hz,
