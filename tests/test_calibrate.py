@@ -62,7 +62,7 @@ def test_bands_fitted_under_a_changed_light_detect_the_frames_held_out(config, r
 @pytest.mark.skipif(not HAS_FRAMES, reason=NO_FRAMES)
 def test_under_the_usual_light_a_fit_is_no_worse_than_today_s_bands(config, real):
     images, labels, fitting = real
-    fitted, fits = fit(config, {n: images[n] for n in fitting}, labels)
+    fitted, _ = fit(config, {n: images[n] for n in fitting}, labels)
     held_out = {n: images[n] for n in images if n not in fitting}
     before, after = agreement(config, held_out, labels), agreement(fitted, held_out, labels)
     for column in COLUMNS:
