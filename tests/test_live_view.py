@@ -61,6 +61,7 @@ def test_run_and_replay_stream_every_documented_entity_on_the_run_s_clock(tmp_pa
     rows = read(rrd)
     static = {"/world/robot/body"}  # logged once, with no time
     assert documented_paths() - static <= set(rows), documented_paths() - set(rows)
+    assert {c.entity_path for c in RrdReader(rrd).stream() if c.is_static} >= static
     # On the simulated clock, from the first tick to the last, at the view's rate.
     last = max(t for entity in rows.values() for t, _ in entity)
     assert last == pytest.approx(result["sim_time_s"], abs=0.11)

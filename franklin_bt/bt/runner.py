@@ -51,7 +51,9 @@ class MissionRunner:
         `mirror` is ticked after the tree: Groot2 and BT.CPP's log (groot_mirror).
         `warm_up_first`: the first tick waits for the warm-up (core.warm_up), as on the lab
         robot, whose clock runs on while a tick computes. `limit_reason`: what the end at
-        `time_limit` is called (a replay's limit is the recording's end)."""
+        `time_limit` is called (a replay's limit is the recording's end). `live`: a live
+        view (`viz.live_view.LiveView`), given each tick's tree and board, closed at the
+        end."""
         self.tree = tree
         self.robot = robot
         self.config = config

@@ -98,13 +98,13 @@ class LiveView:
         self.camera = CameraModel.from_config(config)
         self.robot_radius = float(config.robot.radius)
         self.stream = rr.RecordingStream(f"franklin {name}")
+        say(self._open(target))
         self.stream.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         circle = [[self.robot_radius * math.cos(a), self.robot_radius * math.sin(a), 0.0]
                   for a in np.linspace(0.0, 2 * math.pi, 33)]
         self.stream.log("world/robot/body", rr.LineStrips3D(
             [circle, [[0, 0, 0], [self.robot_radius, 0, 0]]], colors=[(90, 90, 90)]),
             static=True)
-        say(self._open(target))
         self._next = -math.inf
         self._skipped: tuple | None = None  # the last tick, when it was not shown
         self._map_version: tuple | None = None
