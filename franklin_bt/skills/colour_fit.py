@@ -17,7 +17,9 @@ colour its own presence), so the colours are fitted one at a time:
    then, of equals, the band's share of the frames labelled with the colour less
    `calibrate.background_weight` times its share of those labelled without: a move onto
    the paint gains, a move onto what every frame shows (floor, shadows, furniture) loses.
-4. Refusal: a band is never taken when, in a frame labelled without its colour, it holds
+4. Refusal: a band is never taken where it shares a colour with another colour's band (a
+   pixel is of one colour at most: a garage band reaching into green would see the garage
+   in every green cylinder), nor when, in a frame labelled without its colour, it holds
    more than `calibrate.max_floor_share` of the floor (the bottom `calibrate.floor_rows`
    rows) or more than `calibrate.max_frame_share` of the whole frame: it would swallow the
    floor or the walls, which frame-level labels alone cannot forbid.
@@ -149,6 +151,8 @@ def _fit_colour(config: Config, colour: str, images: dict[str, np.ndarray],
     hsv = {name: cv2.cvtColor(image, cv2.COLOR_BGR2HSV) for name, image in images.items()}
     positives = [hsv[n] for n in images if labels[n].has(colour)]
     negatives = [hsv[n] for n in images if labels[n].has(colour) is False]
+    others = [list(map(int, band)) for other in COLOURS if other != colour
+              for band in getattr(config.perception, other)]
 
     def score(bands: list[Band]) -> tuple[int, float]:
         agree, _ = _column_agreement(config, colour, bands, images, labels)
@@ -167,7 +171,8 @@ def _fit_colour(config: Config, colour: str, images: dict[str, np.ndarray],
                     candidate = _moved(best, bound, sign * float(step), float(c.sv_scale))
                     if candidate is None or candidate == best:
                         continue
-                    if _swallows_background(candidate, negatives, c):
+                    if _overlaps(candidate, others) or \
+                            _swallows_background(candidate, negatives, c):
                         refused += 1
                         continue
                     candidate_score = score(candidate)
@@ -214,6 +219,13 @@ def _in_bands(bands: list[Band], hsv: np.ndarray) -> np.ndarray:
     for band in bands:
         mask |= cv2.inRange(hsv, np.array(band[:3]), np.array(band[3:])) > 0
     return mask
+
+
+def _overlaps(bands: list[Band], others: list[Band]) -> bool:
+    """Whether a band shares a pixel colour with another colour's band: a pixel is of one
+    colour at most."""
+    return any(all(a[k] <= b[k + 3] and b[k] <= a[k + 3] for k in range(3))
+               for a in bands for b in others)
 
 
 def _swallows_background(bands: list[Band], negatives: list[np.ndarray], c: Config) -> bool:
