@@ -233,8 +233,8 @@ def test_show_tree_on_a_24x80_terminal_keeps_the_running_leaf_and_the_status_lin
         return picture
 
     monkeypatch.setattr(mission_view.LiveView, "_picture", seen)
-    result = run_simulated(resolve_tree("park_with_obstacles"), "worlds/obstacle_course.yaml",
-                           config, stream=Terminal(), show_tree=True)
+    result = run_simulated(resolve_tree("park_visible"), "worlds/visible_entrance.yaml",
+                           config, stream=Terminal(), show_tree=True)  # 38 rows of tree
     assert result.parked and len(screens) > 20
     for lines, leaf, status in screens:
         assert len(lines) <= 24

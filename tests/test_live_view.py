@@ -122,3 +122,47 @@ def test_a_slow_viewer_loses_views_never_ticks(config, tmp_path, monkeypatch):
     view.close()
     assert spent < 1.0  # the ticks did not wait for the stuck viewer
     assert view.dropped >= 40 and logged[-1] == pytest.approx(9.9)  # the newest, and the last
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_view_connects_to_a_running_viewer_or_says_why_it_cannot(tmp_path):
+    import os
+    import shutil
+    import time
+
+    port = _free_port()
+    config = tmp_path / "view.yaml"
+    config.write_text(f"view:\n  viewer_port: {port}\n")
+    args = ("--config", str(config), "run", "park_visible", "--world", WORLD,
+            "--time-limit", "3", "--view")
+    headless = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    nothing = subprocess.run([sys.executable, "-m", "franklin_bt.cli", *args],
+                             capture_output=True, text=True, env=headless)
+    assert nothing.returncode == 2 and len(nothing.stderr.strip().splitlines()) == 1
+    assert f"no Rerun viewer listens on 127.0.0.1:{port}" in nothing.stderr
+    rerun = shutil.which("rerun", path=str(Path(sys.executable).parent)) or "rerun"
+    relay = subprocess.Popen([rerun, "--serve-relay", "--port", str(port)],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:  # until the relay listens
+            import socket
+            with socket.socket() as probe:
+                if probe.connect_ex(("127.0.0.1", port)) == 0:
+                    break
+            time.sleep(0.2)
+        done = subprocess.run([sys.executable, "-m", "franklin_bt.cli", *args],
+                              capture_output=True, text=True, env=headless)
+    finally:
+        relay.terminate()
+        relay.wait(timeout=30)
+    assert done.returncode == 1, done.stderr  # the time limit, not the viewer
+    assert done.stdout.startswith(f"view: connected to the Rerun viewer on 127.0.0.1:{port}")
+    assert "Traceback" not in done.stderr

@@ -97,7 +97,7 @@ def run_mission(args: argparse.Namespace, config: Config) -> int:
     if args.groot is not None:
         args.groot = groot_port(args.groot)
     from franklin_bt.viz.live_view import check_target
-    check_target(args.view)
+    check_target(args.view, int(config.view.viewer_port))
     tree = resolve_tree(args.tree)
     loaded = load_tree(tree, config)  # a tree that cannot load is refused before a robot starts
     warn_unloaded()

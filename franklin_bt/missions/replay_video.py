@@ -94,7 +94,7 @@ def replay(folder: Path, out_file: Path, config: Config, *, tree: str | None = N
         raise InputError(str(out_file), "-o", f"expected a file ending in {', '.join(FORMATS)}")
     if every < 1:
         raise InputError("franklin replay", "--every", "expected 1 or more ticks")
-    check_target(view)
+    check_target(view, int(config.view.viewer_port))
     recording = open_recording(folder, config)
     if tree is None and "tree" not in recording.manifest:
         raise InputError(str(folder), "--tree", "the recording names no tree (a bag from "

@@ -14,8 +14,10 @@ The entity paths, and what each shows: docs/live-view.md.
 from __future__ import annotations
 
 import math
+import os
 import queue
 import socket
+import sys
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -63,15 +65,26 @@ class _Snapshot:
     map: dict[str, Any] | None = field(default=None)  # only when the map changed
 
 
-def check_target(target: str | None) -> None:
-    """`--view`'s value refused before anything runs: the SDK missing, or a file that is
-    not .rrd (no value: a viewer)."""
+def check_target(target: str | None, port: int) -> None:
+    """`--view`'s value refused before anything runs: the SDK missing, a file that is not
+    .rrd, or (no value: a viewer) no viewer listening and no display to start one on."""
     if target is None:
         return
     require_rerun()
     if target and Path(target).suffix != ".rrd":
         raise InputError(target, "--view", "expected a file ending in .rrd, or no value for "
                          "a viewer")
+    if not target and not _listening(port) and sys.platform.startswith("linux") and \
+            not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise InputError("--view", "", f"no Rerun viewer listens on 127.0.0.1:{port} and "
+                         "there is no display to start one on: start `rerun` where you "
+                         "watch, or give --view FILE.rrd")
+
+
+def _listening(port: int) -> bool:
+    with socket.socket() as probe:
+        probe.settimeout(0.2)
+        return probe.connect_ex(("127.0.0.1", port)) == 0
 
 
 def open_live_view(target: str | None, robot: Turtlebot, config: Config, name: str,
@@ -80,7 +93,7 @@ def open_live_view(target: str | None, robot: Turtlebot, config: Config, name: s
     """The live view `--view` asked for, or None; where it goes is said on `out`."""
     if target is None:
         return None
-    check_target(target)
+    check_target(target, int(config.view.viewer_port))
     return LiveView(target, robot, config, name=name, truth=truth,
                     say=lambda text: print(text, file=out) if out is not None else None)
 
@@ -92,7 +105,7 @@ class LiveView:
                  truth: Callable[[], Pose2D] | None = None,
                  say: Callable[[str], None] = print) -> None:
         rr = require_rerun()
-        self.rr = rr
+        self.rr, self.say = rr, say
         self.p = config.view
         self.robot, self.truth = robot, truth
         self.camera = CameraModel.from_config(config)
@@ -122,11 +135,8 @@ class LiveView:
             self.stream.save(target)
             return f"view: writing {target} (open it with `rerun {target}`)"
         port = int(self.p.viewer_port)
-        with socket.socket() as probe:
-            probe.settimeout(0.2)
-            running = probe.connect_ex(("127.0.0.1", port)) == 0
-        if running:
-            self.stream.connect_grpc(f"rerun+http://127.0.0.1:{port}/proxy")
+        if _listening(port):
+            self.stream.connect_grpc(f"rerun+http://127.0.0.1:{port}/relay")
             return f"view: connected to the Rerun viewer on 127.0.0.1:{port}"
         self.stream.spawn(port=port)
         return f"view: started a Rerun viewer on 127.0.0.1:{port}"
@@ -180,7 +190,10 @@ class LiveView:
 
     def _log_snapshots(self) -> None:
         while (snapshot := self._queue.get()) is not None:
-            self._log(snapshot)
+            try:
+                self._log(snapshot)
+            except RuntimeError:  # the SDK lost its sink: views are lost, never the run
+                self.dropped += 1
 
     def _log(self, s: _Snapshot) -> None:
         rr, log = self.rr, self.stream.log
@@ -239,8 +252,11 @@ class LiveView:
             self.tick(*self._skipped)
         self._queue.put(None)
         self._thread.join()
-        self.stream.flush()
-        self.stream.disconnect()
+        try:
+            self.stream.flush()
+            self.stream.disconnect()
+        except RuntimeError as exc:  # the viewer went away: the run's outputs stand
+            self.say(f"view: the viewer went away ({str(exc).splitlines()[0]})")
 
 
 def _on_floor(xy: np.ndarray) -> np.ndarray:
