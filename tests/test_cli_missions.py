@@ -195,7 +195,7 @@ def test_ctrl_c_on_run_exits_130_with_the_outputs_written(tmp_path):
     while "GoToGoal" not in seen and time.monotonic() < deadline:  # moving, camera on
         seen += run.stdout.readline()
     run.send_signal(signal.SIGINT)
-    out, err = run.communicate(timeout=60)
+    out, err = run.communicate(timeout=300)  # a cold numba cache compiles on the way out
     assert run.returncode == 130, seen + out + err
     data = json.loads((tmp_path / "result.json").read_text())
     assert data["outcome"] == "failed" and data["reason"] == "interrupted"

@@ -138,7 +138,7 @@ def _exit_code(parked: bool, reason: str) -> int:
     """0 parked, 130 for Ctrl-C (as the shell reports a SIGINT, so a script can tell it
     from a failed mission; the robot is stopped and the outputs written all the same), 1
     any other end."""
-    from franklin_bt.cli.command_line import EXIT_INTERRUPTED, EXIT_MISSION_FAILED, EXIT_OK
+    from franklin_bt.cli.exit_codes import EXIT_INTERRUPTED, EXIT_MISSION_FAILED, EXIT_OK
 
     if parked:
         return EXIT_OK
