@@ -264,8 +264,9 @@ class BagWriter:
                 continue
             if self.depth_model is None:
                 self.depth_model = fit_pinhole(array)
-            _, png = cv2.imencode(".png", depth_mm(array),
-                                  [cv2.IMWRITE_PNG_COMPRESSION, self.png_level])
+            _, png = cv2.imencode(".png", depth_mm(array), [
+                cv2.IMWRITE_PNG_COMPRESSION, self.png_level,
+                cv2.IMWRITE_PNG_STRATEGY, cv2.IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY])
             data = np.frombuffer(COMPRESSED_DEPTH_HEADER + png.tobytes(), np.uint8)
             self._write(t, "depth", msg("sensor_msgs/msg/CompressedImage",
                                         header=header(stamped, seq, frame_id),

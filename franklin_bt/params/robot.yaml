@@ -752,9 +752,10 @@ bag:
       why: "colour frames as JPEG at this quality: at 90 a frame is about 110 kB; above it the
       size grows fast and perception still differs from the raw frame on a frame in a hundred"}
   png_level: {min: 0, max: 9, value: 1, unit: zlib level,
-      why: "depth PNG compression (zlib's default strategy, with PNG's row filters, which suit
-      depth in disparity steps): level 1 takes about 12 ms a frame on the writer thread;
-      level 9 is 8 % smaller at fifteen times the cost"}
+      why: "depth PNG compression, with PNG's row filters and Huffman coding alone (zlib's
+      huffman-only strategy): depth in disparity steps leaves small residuals and few repeats,
+      so this takes 124 kB and 15 ms a frame where the default strategy takes 140 kB at level
+      1 and 110 kB at level 6 for 48 ms"}
 
 # Limits on the files the tools read (franklin_bt/core/yamlfile.py and the readers on it).
 # Files travel between users: one built to be expensive is refused in one line before it
