@@ -92,7 +92,7 @@ def test_a_band_that_would_swallow_the_floor_is_refused(config, tmp_path):
                            "--labels", str(tmp_path / "labels.yaml"), "-o", str(out)],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    assert "moves refused (floor or walls)" in done.stdout
+    assert "moves refused (onto another colour, the floor or the walls)" in done.stdout
     fitted = load_config(out)  # a plain --config file
     band = np.array(fitted.perception.yellow[0])
     floor_hsv = np.array([20, 150, 140])

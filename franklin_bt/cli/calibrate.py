@@ -29,7 +29,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run_calibrate(args: argparse.Namespace, config: Config) -> int:
     from franklin_bt.cli.detect import load_image
-    from franklin_bt.skills.colour_fit import COLUMNS, agreement, fit, override_text, read_labels
+    from franklin_bt.skills.colour_fit import (
+        COLUMNS,
+        REFUSED,
+        agreement,
+        fit,
+        override_text,
+        read_labels,
+    )
 
     if args.output.suffix.lower() not in (".yaml", ".yml"):
         raise InputError(str(args.output), "-o", "expected a .yaml file name")
@@ -47,7 +54,7 @@ def run_calibrate(args: argparse.Namespace, config: Config) -> int:
             print(f"{column:14s}{a0:>5d} / {n:<3d}{a1:>5d} / {n:<3d}")
     for f in fits:
         change = "kept" if f.fitted == f.today else f"{f.today} -> {f.fitted}"
-        refused = f"; {f.refused} moves refused (floor or walls)" if f.refused else ""
+        refused = f"; {f.refused} moves refused ({REFUSED})" if f.refused else ""
         print(f"{f.colour}: {change}{refused}")
     args.output.write_text(override_text(fitted, fits, len(images)))
     print(f"wrote {args.output}: use it with franklin --config {args.output} ...")

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import cv2
 import numpy as np
@@ -43,6 +42,7 @@ COLOURS = ("yellow", "violet", *OBSTACLE_COLOURS)
 _COLUMN_OF = {"yellow": "garage", "violet": "pillars", **{c: "obstacles" for c in
                                                           OBSTACLE_COLOURS}}
 Band = list[int]  # [h0, s0, v0, h1, s1, v1]
+REFUSED = "onto another colour, the floor or the walls"  # what a refused move would take
 
 
 @dataclass(frozen=True)
@@ -69,7 +69,7 @@ class ColourFit:
     fitted: list[Band]
     agree_before: tuple[int, int]  # (labels agreed with, labels of its column)
     agree_after: tuple[int, int]
-    refused: int  # moves refused for swallowing the floor or the walls
+    refused: int  # moves refused: onto another colour's band, the floor or the walls
 
 
 def read_labels(path: Path, frames: list[Path], config: Config) -> dict[str, Label]:
@@ -136,32 +136,31 @@ def agreement(config: Config, images: dict[str, np.ndarray], labels: dict[str, L
 def fit(config: Config, images: dict[str, np.ndarray], labels: dict[str, Label]
         ) -> tuple[Config, list[ColourFit]]:
     """Every colour's band fitted in turn; the config with them, and what each fit did."""
+    hsv = {name: cv2.cvtColor(image, cv2.COLOR_BGR2HSV) for name, image in images.items()}
     fits = []
     for colour in COLOURS:
-        result = _fit_colour(config, colour, images, labels)
+        result = _fit_colour(config, colour, images, hsv, labels)
         fits.append(result)
         config = config.with_values({f"perception.{colour}": result.fitted})
     return config, fits
 
 
 def _fit_colour(config: Config, colour: str, images: dict[str, np.ndarray],
-                labels: dict[str, Label]) -> ColourFit:
+                hsv: dict[str, np.ndarray], labels: dict[str, Label]) -> ColourFit:
     c = config.calibrate
     today = [list(map(int, band)) for band in getattr(config.perception, colour)]
-    hsv = {name: cv2.cvtColor(image, cv2.COLOR_BGR2HSV) for name, image in images.items()}
     positives = [hsv[n] for n in images if labels[n].has(colour)]
     negatives = [hsv[n] for n in images if labels[n].has(colour) is False]
     others = [list(map(int, band)) for other in COLOURS if other != colour
               for band in getattr(config.perception, other)]
 
-    def score(bands: list[Band]) -> tuple[int, float]:
-        agree, _ = _column_agreement(config, colour, bands, images, labels)
+    def score(bands: list[Band], agree: int) -> tuple[int, float]:
         return agree, _share(bands, positives) - c.background_weight * _share(bands, negatives)
 
-    best, best_score, refused = today, score(today), 0
-    _, total = _column_agreement(config, colour, today, images, labels)
-    if best_score[0] == total:  # today's band agrees with every label: nothing to mend
+    before, total = _column_agreement(config, colour, today, images, labels)
+    if before == total:  # today's band agrees with every label: nothing to mend
         return ColourFit(colour, today, today, (total, total), (total, total), 0)
+    best, best_score, refused = today, score(today, before), 0
     for step in c.steps:
         moved = True
         while moved:
@@ -175,11 +174,11 @@ def _fit_colour(config: Config, colour: str, images: dict[str, np.ndarray],
                             _swallows_background(candidate, negatives, c):
                         refused += 1
                         continue
-                    candidate_score = score(candidate)
+                    agree, _ = _column_agreement(config, colour, candidate, images, labels)
+                    candidate_score = score(candidate, agree)
                     if candidate_score > best_score:
                         best, best_score, moved = candidate, candidate_score, True
-    return ColourFit(colour, today, best, (score(today)[0], total), (best_score[0], total),
-                     refused)
+    return ColourFit(colour, today, best, (before, total), (best_score[0], total), refused)
 
 
 def _bounds(today: list[Band]) -> list[list[tuple[int, int]]]:
@@ -252,13 +251,6 @@ def _column_agreement(config: Config, colour: str, bands: list[Band],
     return agree, total
 
 
-def _distance(bands: list[Band], today: list[Band]) -> float:
-    if len(bands) != len(today):
-        return float("inf")
-    return float(sum(abs(a - b) for x, y in zip(bands, today, strict=True)
-                     for a, b in zip(x, y, strict=True)))
-
-
 def override_text(fitted: Config, fits: list[ColourFit], frames: int) -> str:
     """The fitted bands as a `--config` file, each with what it agreed with."""
     lines = [f"# franklin calibrate: HSV bands fitted to {frames} labelled frames.",
@@ -266,12 +258,6 @@ def override_text(fitted: Config, fits: list[ColourFit], frames: int) -> str:
     for f in fits:
         (a0, n0), (a1, n1) = f.agree_before, f.agree_after
         lines.append(f"  # {f.colour}: {a0}/{n0} labels agreed with today's band, {a1}/{n1} "
-                     f"with this one; {f.refused} moves refused (floor or walls)")
+                     f"with this one; {f.refused} moves refused ({REFUSED})")
         lines.append(f"  {f.colour}: {getattr(fitted.perception, f.colour)}")
     return "\n".join(lines) + "\n"
-
-
-def describe(fits: list[ColourFit]) -> list[dict[str, Any]]:
-    return [{"colour": f.colour, "today": f.today, "fitted": f.fitted,
-             "agreed_before": list(f.agree_before), "agreed_after": list(f.agree_after),
-             "refused": f.refused} for f in fits]
