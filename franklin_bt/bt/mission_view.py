@@ -71,16 +71,7 @@ def folded_rows(root: py_trees.behaviour.Behaviour, height: int
     rows = list(tree_rows(root, files=False))
     if len(rows) <= height:
         return rows
-    tip = root.tip()
-    branch: list[py_trees.behaviour.Behaviour] = []
-    node = tip
-    while node is not None:
-        branch.append(node)
-        node = node.parent
-    branch.reverse()  # root first
-    if not branch:
-        branch = [root]
-    label = {id(node): (depth, line) for depth, line, node in rows}
+    branch = active_branch(root) or [root]
     on_branch = {id(node) for node in branch}
     keep = {id(node) for node in branch[-height:]}
     # Siblings of the branch's nodes, nearest the running leaf first.
@@ -94,8 +85,19 @@ def folded_rows(root: py_trees.behaviour.Behaviour, height: int
         if id(node) not in keep:
             continue
         hidden = 0 if id(node) in on_branch else sum(1 for _ in node.iterate()) - 1
-        out.append((depth, f"{label[id(node)][1]}  (+{hidden})" if hidden else line, node))
+        out.append((depth, f"{line}  (+{hidden})" if hidden else line, node))
     return out
+
+
+def active_branch(root: py_trees.behaviour.Behaviour) -> list[py_trees.behaviour.Behaviour]:
+    """The nodes from the root to the last tick's running leaf, root first; empty before
+    the first tick."""
+    branch = []
+    node = root.tip()
+    while node is not None:
+        branch.append(node)
+        node = node.parent
+    return branch[::-1]
 
 
 def _short(text: str) -> str:

@@ -34,11 +34,13 @@ from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.robot.interface import Turtlebot
+from franklin_bt.viz.run_figures import COLOURS
 
 _MARKS = {Status.SUCCESS: "ok", Status.FAILURE: "FAILED", Status.RUNNING: "running",
           Status.INVALID: ""}
-_RGB = {"red": (214, 40, 40), "green": (42, 157, 63), "blue": (31, 95, 191),
-        "yellow": (233, 194, 39), "violet": (106, 44, 145)}
+# The report pictures' colours (viz.run_figures), one meaning each, as RGB bytes.
+_RGB = {name: tuple(int(hex_code[k:k + 2], 16) for k in (1, 3, 5))
+        for name, hex_code in COLOURS.items()}
 
 
 def require_rerun():
@@ -171,20 +173,19 @@ class LiveView:
         world_map, pose, garage = board.get("map"), board.get("pose"), board.get("garage")
         if world_map is None or pose is None:
             return None
-        version = (world_map.version, world_map.layer.version,
-                   garage.pose if garage is not None else None)
+        garage_pose = garage.pose if garage is not None else None
+        version = (world_map.version, world_map.layer.version, garage_pose)
         if version == self._map_version:
             return None
         self._map_version = version
-        grid = world_map.grid(pose, garage.pose if garage is not None else None)
-        forbidden = grid.points(np.argwhere(~grid.free)) if (~grid.free).any() else \
-            np.empty((0, 2))
+        grid = world_map.grid(pose, garage_pose)
         return {"landmarks": [(lm.colour, lm.x, lm.y) for lm in world_map.obstacles],
                 "radius": world_map.obstacle_radius,
-                "layer": np.array(world_map.layer_points(garage.pose if garage else None)),
-                "forbidden": forbidden, "resolution": grid.resolution,
-                "garage": None if garage is None else
-                [rect.corners() for rect in world_map.garage_shape.parts(garage.pose).values()]}
+                "layer": np.array(world_map.layer_points(garage_pose)),
+                "forbidden": grid.points(np.argwhere(~grid.free)),
+                "resolution": grid.resolution,
+                "garage": None if garage_pose is None else
+                [rect.corners() for rect in world_map.garage_shape.parts(garage_pose).values()]}
 
     # -- the thread's side: Rerun's archetypes ---------------------------------------------
 
@@ -208,7 +209,7 @@ class LiveView:
                 rotation=rr.RotationAxisAngle(axis=[0, 0, 1], radians=s.pose.yaw)))
             self._believed.append([s.pose.x, s.pose.y, 0.0])
             log("world/trajectory/believed", rr.LineStrips3D([self._believed],
-                                                             colors=[(31, 119, 180)]))
+                                                             colors=[_RGB["driven"]]))
         if s.truth is not None:
             self._true.append([s.truth.x, s.truth.y, 0.0])
             log("world/truth", rr.Points3D([self._true[-1]], radii=0.03, colors=[(0, 0, 0)]))
@@ -218,10 +219,10 @@ class LiveView:
                                            tuple(self.p.height_colours))
             log("world/robot/cloud", rr.Points3D(points, colors=colours, radii=0.006))
         log("world/goal", rr.Points3D([] if s.goal is None else [[*s.goal, 0.0]],
-                                      radii=0.04, colors=[(192, 57, 43)]))
+                                      radii=0.04, colors=[_RGB["goal"]]))
         path = [] if s.path is None or len(s.path) < 2 else \
             [np.column_stack((s.path, np.zeros(len(s.path)))).tolist()]
-        log("world/plan", rr.LineStrips3D(path, colors=[(255, 127, 14)]))
+        log("world/plan", rr.LineStrips3D(path, colors=[_RGB["planned"]]))
         log("cmd/linear", rr.Scalars(float(s.command[0])))
         log("cmd/angular", rr.Scalars(float(s.command[1])))
         log("tree", rr.TextDocument(s.tree, media_type=rr.MediaType.MARKDOWN))
@@ -236,7 +237,7 @@ class LiveView:
             colors=[_RGB.get(colour, (0, 0, 0)) for colour, _, _ in marks],
             labels=[colour for colour, _, _ in marks]))
         log("world/map/layer", rr.Points3D(_on_floor(m["layer"]), radii=0.02,
-                                           colors=[(77, 77, 77)]))
+                                           colors=[_RGB["layer"]]))
         log("world/map/forbidden", rr.Points3D(_on_floor(m["forbidden"]),
                                                radii=m["resolution"] / 2,
                                                colors=[(200, 200, 200)]))
@@ -267,13 +268,10 @@ def _on_floor(xy: np.ndarray) -> np.ndarray:
 def tree_text(root: py_trees.behaviour.Behaviour) -> str:
     """The tree as an indented list, each node's status after it and the active branch
     (root to the running leaf) in bold."""
+    from franklin_bt.bt.mission_view import active_branch
     from franklin_bt.bt.tree_render import tree_rows
 
-    tip = root.tip()
-    branch = set()
-    while tip is not None:
-        branch.add(id(tip))
-        tip = tip.parent
+    branch = {id(node) for node in active_branch(root)}
     lines = []
     for depth, label, node in tree_rows(root, files=False):
         mark = _MARKS.get(node.status, "")
