@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from franklin_bt.cli.exit_codes import EXIT_INTERRUPTED, EXIT_MISSION_FAILED, EXIT_OK
 from franklin_bt.cli.plugins import warn_unloaded
 from franklin_bt.core.errors import InputError
 
@@ -138,8 +139,6 @@ def _exit_code(parked: bool, reason: str) -> int:
     """0 parked, 130 for Ctrl-C (as the shell reports a SIGINT, so a script can tell it
     from a failed mission; the robot is stopped and the outputs written all the same), 1
     any other end."""
-    from franklin_bt.cli.exit_codes import EXIT_INTERRUPTED, EXIT_MISSION_FAILED, EXIT_OK
-
     if parked:
         return EXIT_OK
     return EXIT_INTERRUPTED if reason == "interrupted" else EXIT_MISSION_FAILED
