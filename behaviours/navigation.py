@@ -34,9 +34,15 @@ class SetApproachGoal(FranklinBehaviour):
     """The task's goal rule: in front of the entrance when the gate is known, else short
     of the one pillar seen, else short of the nearest garage point. In front of the
     entrance means on the axis, as far out as the map lets the robot reach the point and
-    drive in from it: an obstacle may stand 0.5 m in front of the gate."""
+    drive in from it: an obstacle may stand 0.5 m in front of the gate. Where the newest
+    frame sees the garage without placing any of it (the occlusion shadow of an obstacle
+    in front, a depth hole), the newest frame that placed some does, for `memory` s."""
 
+    PARAMS = (Param("memory", float, "s", "how old a frame that placed the garage may be, "
+                    "where the newest placed none of it",
+                    default="config:behaviours.placement_memory"),)
     READS = ("pose", "detections", "garage", "map")
+    OPTIONAL_READS = ("placement",)
     WRITES = ("goal", "failure_reason")
 
     def update(self) -> Status:
@@ -51,6 +57,10 @@ class SetApproachGoal(FranklinBehaviour):
                 return self.fail("no way into the garage")
         else:
             pillars, points = self.bb.detections.placed_in(pose)
+            recent = read_or(self.bb, "placement")
+            if not pillars and not len(points) and recent is not None \
+                    and self.now() - recent.time <= self.params["memory"]:
+                pillars, points = recent.pillars, recent.garage_points
             goal = approach_goal(pose, self.config, pillars, points)
             if goal is None:
                 return self.fail("no garage in view to approach")

@@ -17,7 +17,7 @@ from franklin_bt.skills.estimation import OdometryFilter
 from franklin_bt.skills.frozen_camera import FRESH, FROZEN, FrozenCamera
 from franklin_bt.skills.garage_estimation import GarageEstimator
 from franklin_bt.skills.mapping import WorldMap
-from franklin_bt.skills.perception import Detections, Perception
+from franklin_bt.skills.perception import Detections, Perception, Placement
 from franklin_bt.skills.pose_history import PoseHistory
 from franklin_bt.skills.unseen_motion import UnseenMotion
 
@@ -65,7 +65,8 @@ class Perceive(FranklinBehaviour):
 
     READS = ("pose", "pose_history")
     OPTIONAL_READS = ("hazards", "looks")  # reports of EmergencyStop and the moving leaves
-    WRITES = ("detections", "detections_time", "map", "garage", "garage_heading", "frames")
+    WRITES = ("detections", "detections_time", "map", "garage", "garage_heading", "frames",
+              "placement")
 
     def setup(self, **kwargs) -> None:
         super().setup(**kwargs)
@@ -78,6 +79,7 @@ class Perceive(FranklinBehaviour):
         self.bb.garage_heading = None
         self.bb.detections = Detections()
         self.bb.detections_time = None
+        self.bb.placement = None
         self.compensate = bool(self.config.perception.latency_compensation)
         self.cloud_timeout = float(self.config.safety.camera_timeout)
         self.unseen = UnseenMotion(self.config, camera)
@@ -116,6 +118,8 @@ class Perceive(FranklinBehaviour):
                           cloud=cloud)
         pillars, points = detections.placed_in(view_pose)
         self.bb.garage = self.garage.add_view(pillars, points, view_pose)
+        if pillars or len(points):
+            self.bb.placement = Placement(pillars, points, captured)
         if detections.yellow_u is not None:  # remembered for when the view has turned away
             cam = self.perception.camera
             self.bb.garage_heading = view_pose.yaw + math.atan2(cam.cx - detections.yellow_u,

@@ -105,3 +105,24 @@ def test_a_room_wall_close_before_the_gate_leaves_a_staging_point_close_in(confi
     gx, _ = h.writer.goal
     assert gx - wall_x >= config.robot.radius + config.mapping.obstacle_margin - 0.01
     assert FRONT - gx < config.goals.staging_distance  # moved in from where it would be
+
+
+def test_a_garage_seen_but_not_placed_takes_the_newest_frame_that_placed_it(config):
+    """An obstacle's occlusion shadow can cover the narrow view of the garage between two
+    obstacles for as long as the robot stands: the frames of the turn before placed it."""
+    from franklin_bt.skills.perception import Placement
+
+    memory = config.behaviours.placement_memory
+    nearest = np.array([[2.0, 0.5], [2.2, 0.6]])  # odometry frame
+    for age, expected in ((memory - 0.5, Status.SUCCESS), (memory + 0.5, Status.FAILURE)):
+        h = Harness(node("SetApproachGoal"), config)
+        h.writer.garage = None
+        h.writer.detections = seen(garage=True)  # yellow in view, nothing placed
+        h.clock.t = 100.0
+        h.writer.placement = Placement([], nearest, 100.0 - age)
+        assert h.tick() == expected
+        if expected == Status.SUCCESS:
+            short = 2.0 - config.goals.short_of_garage * 2.0 / math.hypot(2.0, 0.5)
+            assert np.allclose(h.writer.goal, (short, short * 0.25), atol=1e-6)
+        else:
+            assert h.read("failure_reason") == "no garage in view to approach"

@@ -105,6 +105,26 @@ def test_objects_are_placed_where_the_world_put_them(config, perception):
     assert np.median(gaps) < 0.02
 
 
+def test_garage_points_keep_the_garage_when_many_of_its_pixels_carry_a_nearer_depth(
+        perception):
+    """Beside a near obstacle the yellow's edge pixels carry the obstacle's depth: 40 % of
+    the yellow at 1.0 m, the garage's wall at 2.2 m. The points kept are the wall's whole
+    width, not those about a centre between the two."""
+    yellow = np.zeros((480, 640), np.uint8)
+    yellow[200:260, 100:300] = 255
+    cloud = np.full((480, 640, 3), np.nan, np.float32)
+    columns = np.arange(100, 300)
+    near = columns < 180
+    forward = np.where(near, 1.0, 2.2)
+    lateral = np.where(near, np.interp(columns, (100, 180), (0.2, -0.2)),
+                       np.interp(columns, (180, 300), (0.3, -0.3)))
+    robot = np.stack((forward, lateral, np.full(len(columns), 0.15)), axis=1)
+    cloud[200:260, 100:300] = perception.camera.robot_to_optical(robot)[None, :, :]
+    points = perception._garage_points(yellow, cloud)
+    assert np.allclose(points[:, 0], 2.2, atol=0.01)
+    assert points[:, 1].min() < -0.27 and points[:, 1].max() > 0.27
+
+
 def test_red_is_found_at_both_ends_of_the_hue_circle(perception):
     image = np.full((480, 640, 3), 120, np.uint8)
     hsv = np.zeros((60, 40, 3), np.uint8)

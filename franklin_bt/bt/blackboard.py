@@ -68,6 +68,9 @@ KEYS: dict[str, Key] = {
                  "poses at rest after a turn to look: Perceive marks them in the viewed area"),
     "frames": Key("FrameCounts", "Perceive", "new colour frames so far: fresh, repeated, and "
                   "judged frozen (frozen_camera), for result.json; changed in place"),
+    "placement": Key("Placement | None", "Perceive",
+                     "the pillars and garage points (odometry frame) of the newest frame "
+                     "that placed any, with its capture time"),
     "garage": Key("GarageEstimate | None", "Perceive", "fused garage pose, odometry frame"),
     "garage_heading": Key("float | None", "Perceive",
                           "heading (rad, odometry frame) to the garage's yellow, last seen"),

@@ -107,7 +107,7 @@ perception:
       why: "garage points are reduced to unique cells of this size: as fine as the 1 cm map, far
       fewer points"}
   garage_outlier: {value: 0.5, unit: m,
-      why: "garage points farther than this from their centroid belong to something else: the garage
+      why: "garage points farther than this from their median belong to something else: the garage
       is 0.59 m wide"}
   violet_close: {value: 5, unit: px,
       why: "closing kernel for the violet mask: joins the 1-2 px seam between a pillar's two
@@ -500,6 +500,11 @@ behaviours:
       fills the view"}
   replan_period: {min: 0.1, max: 30.0, value: 1.0, unit: s,
       why: "GoToGoal replans at least this often, and at once when the map changes"}
+  placement_memory: {min: 0.0, max: 30.0, value: 3.0, unit: s,
+      why: "SetApproachGoal takes the garage from a frame this recent where the newest one sees
+      it but places none of it: an obstacle's occlusion shadow can cover a narrow view of the
+      garage for as long as the robot stands, and the 30 frames of a turn's last 3 s saw it
+      from a heading or two away; the garage does not move, odometry drifts millimetres"}
   arrival_tolerance: {min: 0.0, max: 2.0, value: 0.05, unit: m,
       why: "GoToGoal succeeds this close to its goal (or to the free cell nearest it when the goal
       itself is forbidden)"}

@@ -59,6 +59,17 @@ class Rejected:
     rule: str
 
 
+@dataclass(frozen=True)
+class Placement:
+    """What a frame placed of the garage, in the odometry frame, and when it was captured:
+    kept for the frames that see the garage without placing it (an occlusion shadow or a
+    depth hole over its yellow)."""
+
+    pillars: list[tuple[float, float]]
+    garage_points: np.ndarray
+    time: float
+
+
 @dataclass
 class Detections:
     garage_seen: bool = False
@@ -420,8 +431,10 @@ class Perception:
         keys = np.unique((cells[:, 0] + span // 2) * span + (cells[:, 1] + span // 2))
         cells = np.stack((keys // span - span // 2, keys % span - span // 2), axis=1)
         points = cells * self.p.garage_cell
-        centroid = points.mean(axis=0)
-        return points[np.hypot(*(points - centroid).T) <= self.p.garage_outlier]
+        # The median, not the mean: beside a near obstacle the yellow's edge pixels carry
+        # its depth, and the mean of two such clusters lies between them, near neither.
+        centre = np.median(points, axis=0)
+        return points[np.hypot(*(points - centre).T) <= self.p.garage_outlier]
 
 
 def _band_tables(bands_by_colour: dict[str, list]) -> tuple[np.ndarray, dict[str, int]]:
