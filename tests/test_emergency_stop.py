@@ -4,19 +4,14 @@ robot that drives straight at a cylinder, whatever the map says."""
 from __future__ import annotations
 
 import numpy as np
-import py_trees
 import pytest
-from py_trees.common import Status
 
-from franklin_bt.behaviours.base import FranklinBehaviour
-from franklin_bt.behaviours.emergency_stop import EmergencyStop
-from franklin_bt.behaviours.sensing import Localise, Perceive
-from franklin_bt.bt import blackboard
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.garage_model import default_shape
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.skills.danger_zone import DangerZone
 from franklin_bt.testing import FIRST_FRAMES, NOISELESS
+from tests.scene_blind_drive import BlindDrive
 
 
 def scene(make_sim, obstacle_at=None, garage="[3.0, 2.5, 180]"):
@@ -56,38 +51,16 @@ def test_the_known_garage_is_not_danger(make_sim, zone, config):
     assert zone.check(cloud, 0.5, (believed, default_shape())) is None
 
 
-class DriveOn(FranklinBehaviour):
-    """Drives straight at a fixed speed, blind to everything (a broken planner)."""
-
-    WRITES = ("cmd_vel",)
-
-    def update(self) -> Status:
-        self.drive(0.3, 0.0)
-        return Status.RUNNING
-
-
 def drive_at(make_sim, config, faults="", garage="[3.0, 2.5, 180]",
              obstacles="obstacles:\n  - {position: [1.2, 0.0], colour: red}\n"):
     sim = make_sim(f"version: 1\nrobot: {{pose: [0, 0, 0]}}\ngarage: {{pose: {garage}}}\n"
                    + obstacles + NOISELESS + faults)
-    blackboard.reset()
-    guard = EmergencyStop("EmergencyStop", DriveOn("DriveOn"))
-    root = py_trees.composites.Sequence("Franklin", memory=False,
-                                        children=[Localise("Localise"), Perceive("Perceive"),
-                                                  guard])
-    tree = py_trees.trees.BehaviourTree(root)
-    tree.setup(robot=sim, clock=sim.clock, config=config)
-    board = py_trees.blackboard.Client(name="test")
-    for key in ("cmd_vel", "map", "garage"):
-        board.register_key(key=key, access=py_trees.common.Access.WRITE)
+    drive = BlindDrive(sim, config, keys=("cmd_vel", "map", "garage"))
     trail = []
     for _ in range(80):
-        board.cmd_vel = (0.0, 0.0)
-        tree.tick()
-        sim.cmd_velocity(*board.cmd_vel)
-        sim.advance(0.1)
+        drive.step()
         trail.append((sim.time, sim.pose.x))
-    return sim, guard, board, trail
+    return sim, drive.guard, drive.board, trail
 
 
 def test_the_robot_stops_short_of_a_cylinder_and_maps_it(make_sim, config):
@@ -139,23 +112,12 @@ def test_a_ghost_in_one_cloud_does_not_stop_the_robot_a_real_object_does(make_si
               "ghost_radius: [40, 40]}}\n")
     runs = {}
     for confirm in (config.safety.confirm_clouds, 1):
-        blackboard.reset()
         sim = make_sim("version: 1\nrobot: {pose: [0, 0, 0]}\ngarage: {pose: [6.0, 3.0, 180]}\n"
                        + ghosts, seed=3)
-        guard = EmergencyStop("EmergencyStop", DriveOn("DriveOn"))
-        root = py_trees.composites.Sequence("Franklin", memory=False, children=[
-            Localise("Localise"), Perceive("Perceive"), guard])
-        tree = py_trees.trees.BehaviourTree(root)
-        tree.setup(robot=sim, clock=sim.clock,
-                   config=config.with_values({"safety.confirm_clouds": confirm}))
-        board = py_trees.blackboard.Client(name="test")
-        board.register_key(key="cmd_vel", access=py_trees.common.Access.WRITE)
+        drive = BlindDrive(sim, config.with_values({"safety.confirm_clouds": confirm}))
         for _ in range(40):
-            board.cmd_vel = (0.0, 0.0)
-            tree.tick()
-            sim.cmd_velocity(*board.cmd_vel)
-            sim.advance(0.1)
-        runs[confirm] = guard
+            drive.step()
+        runs[confirm] = drive.guard
     confirmed, single = runs[config.safety.confirm_clouds], runs[1]
     assert single.stops >= 3  # the ghosts were in the corridor
     # Only two ghosts in a row stop it now, and rarely: a fifth of the clouds have one.

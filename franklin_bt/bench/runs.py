@@ -25,7 +25,10 @@ import numpy as np
 from franklin_bt.core.config import Config, load_config
 from franklin_bt.robot.sim.scoring import histogram_percentile
 
-OBSTACLE_LIKE = ("obstacle", "side_wall", "pillar", "clutter")
+OBSTACLE_LIKE = ("obstacle", "side_wall", "pillar", "clutter", "person")
+
+
+RANDOM_FAULT = "random"  # --fault random: one fault per world, of a kind drawn per world
 
 
 @dataclass(frozen=True)
@@ -35,14 +38,16 @@ class Case:
     variant: int | None = None
     seed: int | None = None
     index: int | None = None
-    fault: str | None = None  # a fault of this kind is added to the world (fault suite)
+    fault: str | None = None  # a fault of this kind (or RANDOM_FAULT) is added to the world
     clutter: tuple[int, int] | None = None  # distractors round a generated arena, per world
     tight_room: bool = False  # the generated arena's room walls close in
+    people: tuple[int, int] | None = None  # walkers in a generated arena, per world
 
     @property
     def label(self) -> str:
         name = self.world_file or f"variant {self.variant} seed {self.seed} #{self.index}" + (
-            " + clutter" if self.clutter else "") + (" + tight room" if self.tight_room else "")
+            " + clutter" if self.clutter else "") + (" + people" if self.people else "") + (
+            " + tight room" if self.tight_room else "")
         return f"{name} + {self.fault}" if self.fault else name
 
 
@@ -70,13 +75,18 @@ def run_case(case: Case) -> dict[str, Any]:
         world = load_world(case.world_file, config)
     else:
         world = WorldGenerator(case.variant, case.seed, config, clutter=case.clutter,
-                               tight_room=case.tight_room).generate(case.index)
-    if case.fault:
+                               tight_room=case.tight_room, people=case.people
+                               ).generate(case.index)
+    fault = case.fault
+    if fault:
         from franklin_bt.bench.fault_suite import with_fault
         from franklin_bt.robot.sim.faults import KINDS
 
-        rng = np.random.default_rng([case.seed or 0, case.index or 0, KINDS.index(case.fault)])
-        world = with_fault(world, case.fault, rng, config)
+        if fault == RANDOM_FAULT:  # its own stream: the kind does not move the others' draws
+            draw = np.random.default_rng([case.seed or 0, case.index or 0, len(KINDS)])
+            fault = KINDS[int(draw.integers(len(KINDS)))]
+        rng = np.random.default_rng([case.seed or 0, case.index or 0, KINDS.index(fault)])
+        world = with_fault(world, fault, rng, config)
     try:
         result = run_simulated(case.tree, case.label, config, world=world, stream=None)
         data = dict(result.data)
@@ -93,10 +103,11 @@ def run_case(case: Case) -> dict[str, Any]:
                            world.seed)
     g = world.garage_pose
     data["garage_pose"] = [g.x, g.y, math.degrees(g.yaw)]
+    data["walkers"] = len(world.people)
     data["variant"] = case.variant
     data["case"] = case.label
-    if case.fault:
-        data["fault"] = case.fault
+    if fault:
+        data["fault"] = fault
     return data
 
 
@@ -251,6 +262,8 @@ def summarise(runs: list[dict], wall_time_s: float, config: Config) -> dict[str,
         "faults_fired": sum(1 for r in runs if r.get("faults")),
         "frozen_frame_runs": sum(1 for r in runs if r.get("frames", {}).get("frozen", 0)),
         "phantom_obstacle_runs": sum(1 for r in runs if r.get("map", {}).get("phantoms", 0)),
+        "walkers": sum(r.get("walkers", 0) for r in runs),
+        "walker_trail_runs": sum(1 for r in runs if r.get("map", {}).get("trail", 0)),
         **_depth_figures(runs),
         "failures_stopped_with_reason": all(r["reason"] for r in failures),
         "failure_reasons": _count(r["reason"] for r in failures),
@@ -291,7 +304,7 @@ def _count(items) -> dict[str, int]:
 def table(summary: dict[str, Any], title: str = "") -> str:
     rows = [("runs", summary["count"]),
             ("parked", f"{summary['parked']} ({100 * summary['success_rate']:.1f} %)"),
-            ("runs touching an obstacle, side wall, pillar or clutter",
+            ("runs touching an obstacle, side wall, pillar, clutter or person",
              summary["forbidden_contact_runs"]),
             ("contacts (any)", summary["contacts"]),
             ("runs in which a fault fired", summary.get("faults_fired", 0)),
@@ -307,6 +320,9 @@ def table(summary: dict[str, Any], title: str = "") -> str:
             ("90th pct |heading offset|", _fmt(summary["p90_abs_yaw_deg"], " deg")),
             ("parked within 3 cm and 5 deg", f"{100 * summary['well_placed_rate']:.1f} %"),
             ("wall time", f"{summary['wall_time_s']:.0f} s" + stolen_note(summary))]
+    if summary.get("walkers"):
+        rows.insert(7, (f"runs whose map keeps a walker's trail ({summary['walkers']} walkers)",
+                        summary.get("walker_trail_runs", 0)))
     width = max(len(r[0]) for r in rows)
     lines = [title] if title else []
     lines += [f"  {name:<{width}}  {value}" for name, value in rows]

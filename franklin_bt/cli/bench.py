@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from franklin_bt.cli.worlds import clutter_count
+from franklin_bt.cli.worlds import count_range
 from franklin_bt.core.errors import InputError
 
 if TYPE_CHECKING:
@@ -58,14 +58,18 @@ def _suite_options(b: argparse.ArgumentParser) -> None:
                    help="with --variant: how many worlds (required)")
     b.add_argument("--seed", type=int, default=1,
                    help="with --variant: generator seed (default 1)")
-    b.add_argument("--clutter", type=clutter_count, default=None, metavar="N|LO-HI",
+    b.add_argument("--clutter", type=count_range, default=None, metavar="N|LO-HI",
                    help="with --variant: N distractors round each arena, or LO to HI drawn "
                    "per world, and the day's light (franklin worlds generate --clutter)")
     b.add_argument("--tight-room", action="store_true",
                    help="with --variant: the room's walls close in on the arena (franklin "
                    "worlds generate --tight-room)")
+    b.add_argument("--people", type=count_range, default=None, metavar="N|LO-HI",
+                   help="with --variant: N walkers in each arena, or LO to HI drawn per world "
+                   "(franklin worlds generate --people)")
     b.add_argument("--fault", default=None, help="with --variant: add one fault of this kind "
-                   "to every world (docs/world-faults.md), or `all`: each kind in turn")
+                   "to every world (docs/world-faults.md), `all`: each kind in turn, or "
+                   "`random`: one of a kind drawn per world")
     where = b.add_mutually_exclusive_group()
     where.add_argument("--jobs", type=int, default=None,
                        help="local processes (default: all cores)")
@@ -77,15 +81,16 @@ def _suite_options(b: argparse.ArgumentParser) -> None:
 
 
 def _fault_kinds(name: str | None) -> list[str | None]:
+    from franklin_bt.bench.runs import RANDOM_FAULT
     from franklin_bt.robot.sim.faults import KINDS
 
     if name is None:
         return [None]
     if name == "all":
         return list(KINDS)
-    if name not in KINDS:
-        raise InputError("franklin bench", "--fault", f"expected all or one of "
-                         f"{', '.join(KINDS)}, got {name!r}")
+    if name not in (*KINDS, RANDOM_FAULT):
+        raise InputError("franklin bench", "--fault", f"expected all, {RANDOM_FAULT} or one "
+                         f"of {', '.join(KINDS)}, got {name!r}")
     return [name]
 
 
@@ -179,14 +184,16 @@ def _suite(args: argparse.Namespace, config: Config):
                              "1 or more")
         faults = _fault_kinds(args.fault)
         cases = [Case(tree, variant=args.variant, seed=args.seed, index=i, fault=kind,
-                      clutter=args.clutter, tight_room=args.tight_room)
+                      clutter=args.clutter, tight_room=args.tight_room, people=args.people)
                  for kind in faults for i in range(args.count)]
         title = getattr(args, "title", None) or f"variant {args.variant}" + (
             f" + {args.fault}" if args.fault else "") + (
             f" + clutter {args.clutter[0]}-{args.clutter[1]}" if args.clutter else "") + (
+            f" + people {args.people[0]}-{args.people[1]}" if args.people else "") + (
             " + tight room" if args.tight_room else "")
     else:
         for flag, value in (("--fault", args.fault), ("--clutter", args.clutter),
+                            ("--people", args.people),
                             ("--tight-room", args.tight_room or None)):
             if value is not None:
                 raise InputError("franklin bench", flag, "only with --variant: a world file "
@@ -280,7 +287,7 @@ def markdown_table(results: list[dict]) -> str:
     rows = [
         ("runs", lambda s: str(s["count"])),
         ("parked", lambda s: pct(s["success_rate"])),
-        ("runs touching obstacle, side wall, pillar or clutter",
+        ("runs touching obstacle, side wall, pillar, clutter or person",
          lambda s: str(s["forbidden_contact_runs"])),
         ("contacts of any kind", lambda s: str(s["contacts"])),
         ("median time to park (simulated)", lambda s: f"{s['median_sim_time_s']:.1f} s"
@@ -289,6 +296,8 @@ def markdown_table(results: list[dict]) -> str:
          lambda s: str(s["frozen_frame_runs"]) if "frozen_frame_runs" in s else "-"),
         ("runs whose map has a phantom obstacle (bench.phantom_distance)",
          lambda s: str(s["phantom_obstacle_runs"]) if "phantom_obstacle_runs" in s else "-"),
+        ("runs whose map keeps a walker's trail (bench.trail_reach)",
+         lambda s: str(s["walker_trail_runs"]) if s.get("walkers") else "-"),
         ("emergency-stop halts with nothing real in the way (per 10 simulated minutes)",
          lambda s: f"{s['false_halts']} of {s['halts']} ({s['false_halts_per_10_min']:.2f})"
          if "false_halts" in s else "-"),
@@ -306,7 +315,9 @@ def markdown_table(results: list[dict]) -> str:
         rows.insert(1, ("runs in which the fault fired", lambda s: str(s.get("faults_fired", 0))))
     lines = [head, rule]
     for name, cell in rows:
-        lines.append(f"| {name} | " + " | ".join(cell(r["summary"]) for r in results) + " |")
+        cells = [cell(r["summary"]) for r in results]
+        if any(c != "-" for c in cells):  # a row none of the suites measures is left out
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 

@@ -357,6 +357,9 @@ def bench_recording(args: argparse.Namespace, config: Config) -> int:
               f"max {size['max']:.0f})")
         print(f"{form + ' wall time:':28s}{ratio['median']:.2f}x unrecorded (median; max "
               f"{ratio['max']:.2f})")
+    print(f"{'bag colour (JPEG):':28s}detections differ from the exact frame's on "
+          f"{figures['jpeg_frames_differing']} of {figures['jpeg_frames']} frames; placed "
+          f"objects move {figures['jpeg_moved_p95_mm']} mm (95th percentile)")
     return 0
 
 

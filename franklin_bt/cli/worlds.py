@@ -24,13 +24,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="generator seed: the same seed gives the same worlds (default 1)")
     gen.add_argument("--out", type=Path, required=True, metavar="DIR",
                      help="folder to write the world files into")
-    gen.add_argument("--clutter", type=clutter_count, default=None, metavar="N|LO-HI",
+    gen.add_argument("--clutter", type=count_range, default=None, metavar="N|LO-HI",
                      help="add N distractors round each arena (chairs, tables, people, tape, "
                      "boxes, robots), or LO to HI drawn per world, and the day's light")
     gen.add_argument("--tight-room", action="store_true",
                      help="the room's walls close in: each generator.tight_room_margin "
                      "beyond the outermost object, the way to the entrance kept "
                      "generator.tight_room_clearance from everything")
+    gen.add_argument("--people", type=count_range, default=None, metavar="N|LO-HI",
+                     help="add N walkers to each arena (some crossing the robot's way to the "
+                     "garage, some stopping beside the entrance), or LO to HI drawn per world")
     gen.set_defaults(handler=generate)
     show = wsub.add_parser("show", help="the arena from above beside the first camera view")
     show.add_argument("world", help="world file (.yaml), or the name of a packaged world")
@@ -39,8 +42,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     show.set_defaults(handler=show_world)
 
 
-def clutter_count(text: str) -> tuple[int, int]:
-    """`N` or `LO-HI` as (LO, HI), for --clutter."""
+def count_range(text: str) -> tuple[int, int]:
+    """`N` or `LO-HI` as (LO, HI), for --clutter and --people."""
     try:
         low, _, high = text.partition("-")
         bounds = (int(low), int(high or low))
@@ -66,7 +69,7 @@ def generate(args: argparse.Namespace, config: Config) -> int:
     require_folder(args.out, "--out")
     args.out.mkdir(parents=True, exist_ok=True)
     generator = WorldGenerator(args.variant, args.seed, config, clutter=args.clutter,
-                               tight_room=args.tight_room)
+                               tight_room=args.tight_room, people=args.people)
     rejected = 0
     for i in range(args.count):
         world, unsolvable = generator.draw_solvable(i)

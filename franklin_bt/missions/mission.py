@@ -211,12 +211,13 @@ def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
     person's legs taken for one); how many more are that far off at the end only, carried
     off by odometry drift since they were last seen; the emergency stop's hazards (what
     the cloud found in the way, of no colour), its halts and how many of them had nothing
-    real in the way; and the depth layer's cells counted by their distance to the nearest
-    real surface, per centimetre (`DepthTruth`)."""
+    real in the way; the depth layer's cells counted by their distance to the nearest
+    real surface, per centimetre (`DepthTruth`); and the cells and obstacles left where
+    only a walker stood (`trail`)."""
     world_map, pose = outcome.board.get("map"), outcome.board.get("pose")
     if world_map is None or pose is None:
         return {"obstacles": 0, "phantoms": 0, "drifted": 0, "hazards": 0, "halts": 0,
-                "false_halts": 0, "layer_cm": []}
+                "false_halts": 0, "layer_cm": [], "trail": 0}
     coloured = world_map.obstacles
     distance = sim.config.bench.phantom_distance
     phantoms = drifted = 0
@@ -228,12 +229,16 @@ def map_check(sim: SimulatedTurtlebot, outcome: RunOutcome) -> dict[str, int]:
         elif off_every_cylinder(sim.world, sim.pose, pose, (lm.x, lm.y), distance):
             drifted += 1
     truth = DepthTruth(sim.world, sim.config, sim.pose_in_trajectory, world_map.layer_views,
-                       (sim.pose, pose))
+                       (sim.pose, pose), sim.walkers_in_history)
     halts, false_halts = truth.halts(world_map.layer.hazard_views)
-    layer_cm = truth.layer(world_map.layer.occupied_points(), world_map.layer.occupied_views())
+    cells, views = world_map.layer.occupied_points(), world_map.layer.occupied_views()
+    trail = truth.trail(cells, views) + sum(
+        truth.on_trail(*sim.pose_in_trajectory(lm.seen_at).transform(
+            *(lm.seen_from or pose).inverse_transform(lm.x, lm.y)))
+        for lm in coloured if lm.seen_at is not None)
     return {"obstacles": len(coloured), "phantoms": phantoms, "drifted": drifted,
             "hazards": world_map.layer.hazards, "halts": halts, "false_halts": false_halts,
-            "layer_cm": layer_cm}
+            "layer_cm": truth.layer(cells, views), "trail": trail}
 
 
 def result_json(sim: SimulatedTurtlebot, outcome: RunOutcome, tree: str, world: str) -> dict:

@@ -753,9 +753,11 @@ bag:
   colour_format: {value: jpeg, unit: name,
       why: "jpeg: a tenth of the size, perception finds the same objects to a millimetre or
       two; png: every colour exact, for a replay that must decide exactly as the run did"}
-  jpeg_quality: {min: 50, max: 100, value: 90, unit: percent,
-      why: "colour frames as JPEG at this quality: at 90 a frame is about 110 kB; above it the
-      size grows fast and perception still differs from the raw frame on a frame in a hundred"}
+  jpeg_quality: {min: 50, max: 100, value: 80, unit: percent,
+      why: "colour frames as JPEG at this quality: a simulated mission frame takes 72 kB at 80,
+      117 kB at 90 and 164 kB at 95, while detections differ from the exact frame's on 0-2
+      frames in 356 and placed objects move 3 mm (95th percentile) at each of 75-95: a blob
+      at a threshold flips at any quality (franklin perf recording)"}
   png_level: {min: 0, max: 9, value: 1, unit: zlib level,
       why: "depth PNG compression, with PNG's row filters and Huffman coding alone (zlib's
       huffman-only strategy): depth in disparity steps leaves small residuals and few repeats,
@@ -781,6 +783,9 @@ input:
   obstacles: {min: 1, max: 100000, value: 500, unit: count,
       why: "a 10 x 10 m room holds 500 cylinders 0.45 m apart; the overlap check is quadratic in
       this"}
+  people: {min: 1, max: 10000, value: 50, unit: count,
+      why: "a lab full of students is a few dozen people; each is stepped at the physics rate
+      and drawn in every frame"}
   clutter: {min: 1, max: 100000, value: 200, unit: count,
       why: "a lab's furniture and people are a few dozen items; each is drawn in every frame that
       sees it"}

@@ -19,6 +19,12 @@ simulator:
   darkest_floor: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
       why: "a light gradient never darkens the floor below this share of its paint: a lab has lamps
       everywhere"}
+  step_length: {min: 0.2, max: 1.2, value: 0.65, unit: m,
+      why: "a walker's step, heel to heel: adults take about 110 steps a minute at 1.2 m/s; a leg
+      swings from half a step behind the body to half a step ahead"}
+  give_way: {min: 0.0, max: 2.0, value: 0.25, unit: m,
+      why: "a walker stands while the robot's disc is this close to where their next step lands
+      (half a step ahead), as people give way, late: every contact is the robot's doing"}
   contact_min_height: {value: 0.02, unit: m,
       why: "clutter lower than this (a tape, a cable) is driven over, not bumped: the Kobuki's
       bumper sits higher"}
@@ -360,6 +366,42 @@ clutter_generator:
   attempts: {min: 1, max: 10000, value: 200, unit: count,
       why: "draws of one item's place, and of a whole clutter that keeps the arena solvable"}
 
+# Generated walkers (franklin worlds generate --people N, robot/sim/people_generator.py):
+# classmates who cross the arena and who stop beside the garage to watch.
+people_generator:
+  watcher_share: {min: 0.0, max: 1.0, value: 0.4, unit: ratio,
+      why: "this share of the walkers walks up to the garage and stops beside it to watch; the
+      rest cross the arena"}
+  cross_at: {value: [0.25, 0.8], unit: ratio,
+      why: "a crossing walker crosses the line from the robot's start to the entrance at this
+      share of its length: anywhere on the robot's likely way, not on the start itself"}
+  cross_angle: {min: 0.0, max: 90.0, value: 35.0, unit: deg,
+      why: "they cross it square to it, give or take this: people walk across a room, not
+      along a robot's line"}
+  cross_reach: {value: [1.0, 2.5], unit: m,
+      why: "they set off and end this far either side of the crossing point: across a 3 m
+      arena, cut short by the room's walls"}
+  watch_distance: {value: [0.6, 1.1], unit: m,
+      why: "a watcher stops this far from the entrance's centre: close enough to watch, not
+      leaning on the garage"}
+  watch_side: {value: [50.0, 110.0], unit: deg,
+      why: "they stop this far round from the garage's axis, on either side: beside the
+      entrance, where a watcher stands, not in the lane in front of it"}
+  watch_walk: {value: [1.5, 3.0], unit: m,
+      why: "a watcher walks this far to get there, from the room's far side"}
+  speed: {value: [0.6, 1.4], unit: m/s,
+      why: "a walker's speed, from a stroll to a brisk walk: adults walk about 1.3 m/s"}
+  start: {value: [0.0, 25.0], unit: s,
+      why: "they set off this long after the start button: within the first half of a
+      mission, so that they meet the robot searching, approaching or parking"}
+  repeat_share: {min: 0.0, max: 1.0, value: 0.5, unit: ratio,
+      why: "this share of the crossing walkers walks back and forth until the run ends; the
+      rest stay at the far end"}
+  wall_gap: {min: 0.0, max: 1.0, value: 0.25, unit: m,
+      why: "a path keeps this far inside the room's walls: a body's half width and a hand"}
+  attempts: {min: 1, max: 10000, value: 200, unit: count,
+      why: "draws of one walker's path, and of a whole crowd that keeps the arena solvable"}
+
 # The benchmark (franklin bench).
 bench:
   published_subpixel_rms: {min: 0.0, max: 1.0, value: 0.08, unit: px,
@@ -414,5 +456,9 @@ bench:
   phantom_distance: {min: 0.0, max: 1.0, value: 0.1, unit: m,
       why: "a map obstacle farther than this from every real cylinder is a phantom: a real one is
       mapped within a few centimetres"}
+  trail_reach: {min: 0.0, max: 1.0, value: 0.3, unit: m,
+      why: "a map cell or obstacle within this of a walker's path, and farther than
+      phantom_distance from every static thing, is what the walker left behind: legs and body
+      reach 0.14 m from the path's line, the map's cells and the cloud's noise a little more"}
   trajectory_step: {value: 0.2, unit: s,
       why: "failed runs keep their trajectory at this spacing for the failure plot"}

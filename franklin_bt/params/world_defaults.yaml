@@ -62,6 +62,19 @@ clutter:
     colour: {value: robot_dark, unit: colour, why: "a Kobuki base is dark grey"}
     radius: {min: 0.05, max: 0.5, value: 0.177, unit: m, why: "the radius of a Kobuki base"}
     height: {min: 0.1, max: 1.5, value: 0.45, unit: m, why: "a TurtleBot 2's stack of plates"}
+# People who walk (docs/world-format.md `people:`): each walker's defaults; `path` has none.
+people:
+  speed: {min: 0.2, max: 1.6, value: 1.0, unit: m/s,
+      why: "along the path: from a slow stroll to a hurried walk; adults walk about 1.3 m/s"}
+  start: {min: 0.0, max: 3600.0, value: 0.0, unit: s,
+      why: "after the start button: when the walker sets off from the path's first point"}
+  repeat: {value: false, unit: bool,
+      why: "false: stay at the path's end; true: walk it back and forth until the run ends"}
+  legs: {value: denim, unit: colour, why: "blue jeans, as in the real frames"}
+  body: {value: shirt, unit: colour, why: "the body above the legs"}
+  leg_height: {min: 0.3, max: 1.2, value: 0.85, unit: m, why: "from the floor to the hip"}
+  leg_width: {min: 0.05, max: 0.3, value: 0.12, unit: m, why: "one leg in jeans"}
+  height: {min: 1.0, max: 2.2, value: 1.75, unit: m, why: "the height of a standing adult"}
 # Light (docs/world-format.md): the room's illumination on a given day.
 light:
   colour_temperature: {min: 2000.0, max: 15000.0, value: 6500.0, unit: K,

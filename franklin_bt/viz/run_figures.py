@@ -22,6 +22,7 @@ COLOURS = {"red": "#d62828", "green": "#2a9d3f", "blue": "#1f5fbf", "yellow": "#
            "violet": "#6a2c91", "driven": "#1f77b4", "planned": "#ff7f0e",
            "start": "#8c8c8c", "parked": "#2a9d3f", "failed": "#c0392b", "room": "#555555",
            "contact": "#000000", "goal": "#c0392b", "clutter": "#afbec8",
+           "walker": "#e377c2",
            "layer": "#4d4d4d"}
 
 
@@ -147,8 +148,25 @@ def _draw_world(ax, world: World) -> None:
         ys = [r.centre_y + sy * r.size_y / 2 for sy in (-1, -1, 1, 1, -1)]
         ax.plot(xs, ys, color=COLOURS["room"], lw=1, label="room walls")
     _clutter(ax, world)
+    _walkers(ax, world)
     _garage(ax, world.garage, world.garage_pose, "garage")
     _obstacles(ax, [(o.x, o.y, o.radius, o.colour) for o in world.obstacles], "obstacles")
+
+
+def _walkers(ax, world: World) -> None:
+    """Each walker's path, dotted, from a ring where they set off to an arrow where they
+    end (both ways for a walker who walks back and forth)."""
+    for k, walker in enumerate(world.people):
+        xs, ys = zip(*walker.path, strict=True)
+        ax.plot(xs, ys, color=COLOURS["walker"], lw=1.5, ls=":",
+                label="walkers' paths" if k == 0 else None)
+        ax.plot(xs[0], ys[0], "o", color=COLOURS["walker"], ms=6, mfc="none")
+        ends = [(-1, -2), (0, 1)] if walker.repeat else [(-1, -2)]
+        for end, before in ends:
+            (ex, ey), (bx, by) = walker.path[end], walker.path[before]
+            back = min(0.2, math.dist((ex, ey), (bx, by))) / math.dist((ex, ey), (bx, by))
+            ax.annotate("", (ex, ey), (ex + (bx - ex) * back, ey + (by - ey) * back),
+                        arrowprops={"arrowstyle": "->", "color": COLOURS["walker"]})
 
 
 def _clutter(ax, world: World) -> None:

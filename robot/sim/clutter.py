@@ -91,9 +91,15 @@ class ClutterItem:
 
 def bodies(items: tuple[ClutterItem, ...], config: Config) -> list[tuple[Solid, int]]:
     """The solids the robot's body can touch, each with its item's index."""
-    top, low = config.robot.height, config.simulator.contact_min_height
     return [(solid, i) for i, item in enumerate(items)
-            for solid in item.solids() if solid.z0 < top and solid.z1 > low]
+            for solid in reachable(item.solids(), config)]
+
+
+def reachable(solids: list[Solid], config: Config) -> list[Solid]:
+    """Those of `solids` the robot's body can touch: below its top, above what it drives
+    over."""
+    top, low = config.robot.height, config.simulator.contact_min_height
+    return [solid for solid in solids if solid.z0 < top and solid.z1 > low]
 
 
 # -- the kinds ----------------------------------------------------------------------
@@ -137,10 +143,25 @@ def _table(pose: Pose2D, s: dict) -> list[Solid]:
 
 def _person(pose: Pose2D, s: dict) -> list[Solid]:
     """Facing +x, legs side by side along y."""
+    return person_solids(pose, s)
+
+
+def person_solids(pose: Pose2D, s: dict, feet: tuple[float, float] | None = None
+                  ) -> list[Solid]:
+    """A person facing +x of `pose`: legs side by side along y, a body and a head. `feet`:
+    each foot's offset along +x from under the hip (a walker's gait); each leg is then a
+    shin and a thigh leaning between foot and hip, upright solids at three quarters and a
+    quarter of the offset. `s` holds legs, colour, leg_height, leg_width and height."""
     r, hip = s["leg_width"] / 2, s["leg_height"]
     apart = r + _LEG_GAP / 2
     neck = max(s["height"] - _HEAD_HEIGHT, hip + 0.05)
-    legs = [_cylinder(pose, 0.0, side * apart, r, 0.0, hip, s["legs"]) for side in (-1, 1)]
+    if feet is None:
+        legs = [_cylinder(pose, 0.0, side * apart, r, 0.0, hip, s["legs"]) for side in (-1, 1)]
+    else:
+        knee = hip / 2
+        legs = [part for side, foot in zip((-1, 1), feet, strict=True) for part in (
+            _cylinder(pose, 0.75 * foot, side * apart, r, 0.0, knee, s["legs"]),
+            _cylinder(pose, 0.25 * foot, side * apart, r, knee, hip, s["legs"]))]
     return [*legs, _box(pose, 0.0, 0.0, _BODY_DEPTH / 2, apart + r, hip, neck, s["colour"]),
             _cylinder(pose, 0.0, 0.0, _HEAD_RADIUS, neck, max(s["height"], neck + 0.05),
                       "skin")]
@@ -201,7 +222,7 @@ def _parse_item(r: Reader, item: Any, path: KeyPath, defaults: Config,
     for key, default in own.items():
         value = f.get(key, default.value)
         if default.unit == "colour":
-            settings[key] = _colour(r, value, (*path, key), names)
+            settings[key] = colour_setting(r, value, (*path, key), names)
         elif isinstance(default.value, list):
             check(r.doc, (*path, key), value, Field(LIST, default.unit, 0.0,
                                                     exclusive_minimum=True,
@@ -213,7 +234,7 @@ def _parse_item(r: Reader, item: Any, path: KeyPath, defaults: Config,
     return ClutterItem(kind, Pose2D(x, y, math.radians(yaw)), settings)
 
 
-def _colour(r: Reader, value: Any, path: KeyPath, names: tuple[str, ...]) -> Colour:
+def colour_setting(r: Reader, value: Any, path: KeyPath, names: tuple[str, ...]) -> Colour:
     if isinstance(value, str):
         if value not in names:
             raise r.doc.error(path, f"expected a colour name ({', '.join(names)}) or "

@@ -8,12 +8,12 @@ from dataclasses import dataclass
 from franklin_bt.core.config import Config
 from franklin_bt.core.geometry import Rectangle, wrap_angle
 from franklin_bt.robot.interface import BUMPER_CENTRE, BUMPER_LEFT, BUMPER_RIGHT
-from franklin_bt.robot.sim.clutter import bodies
+from franklin_bt.robot.sim.clutter import Solid, bodies
 from franklin_bt.robot.sim.world import World
 
 # Contact kinds as result.json names them.
-OBSTACLE, SIDE_WALL, PILLAR, BACK_WALL, ROOM_WALL, CLUTTER = (
-    "obstacle", "side_wall", "pillar", "back_wall", "room_wall", "clutter")
+OBSTACLE, SIDE_WALL, PILLAR, BACK_WALL, ROOM_WALL, CLUTTER, PERSON = (
+    "obstacle", "side_wall", "pillar", "back_wall", "room_wall", "clutter", "person")
 
 
 @dataclass(frozen=True)
@@ -26,7 +26,7 @@ class Touch:
 
 class ContactGeometry:
     """The static world as circles, rectangles, the clutter's bodies and the room's inner
-    walls."""
+    walls; and the walkers' legs where they are now (`walkers`, set by the simulator)."""
 
     def __init__(self, world: World, robot_radius: float, config: Config) -> None:
         self.radius = robot_radius
@@ -43,6 +43,7 @@ class ContactGeometry:
         self._garage_centre = (footprint.cx, footprint.cy)
         self._garage_reach = math.hypot(footprint.half_x, footprint.half_y)
         self.room = world.room
+        self.walkers: list[tuple[Solid, str]] = []
 
     def touches(self, x: float, y: float, tolerance: float) -> list[Touch]:
         """Everything within `tolerance` of the disc centred at (x, y)."""
@@ -59,10 +60,11 @@ class ContactGeometry:
             gap = rect.distance(x, y) - self.radius
             if gap <= tolerance:
                 out.append(Touch(kind, name, gap, rect.closest_point(x, y)))
-        for solid, name in self.clutter:
-            gap = solid.distance(x, y) - self.radius
-            if gap <= tolerance:
-                out.append(Touch(CLUTTER, name, gap, solid.closest_point(x, y)))
+        for kind, solids in ((CLUTTER, self.clutter), (PERSON, self.walkers)):
+            for solid, name in solids:
+                gap = solid.distance(x, y) - self.radius
+                if gap <= tolerance:
+                    out.append(Touch(kind, name, gap, solid.closest_point(x, y)))
         if self.room is not None:
             room = self.room
             hx, hy = room.size_x / 2, room.size_y / 2

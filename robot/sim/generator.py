@@ -17,6 +17,7 @@ from franklin_bt.core.config import Config, load_config, world_defaults
 from franklin_bt.core.garage_model import GarageShape
 from franklin_bt.core.geometry import Pose2D, half_view_angle, wrap_angle
 from franklin_bt.robot.sim.clutter_generator import ClutterDrawer
+from franklin_bt.robot.sim.people_generator import PeopleDrawer
 from franklin_bt.robot.sim.solvability import is_solvable
 from franklin_bt.robot.sim.world import COLOURS, Obstacle, OdometryNoise, Room, Sensors, World
 
@@ -25,16 +26,19 @@ class WorldGenerator:
     """Draws worlds of one variant from a seed; the same seed gives the same worlds."""
 
     def __init__(self, variant: int, seed: int, config: Config | None = None,
-                 clutter: tuple[int, int] | None = None, tight_room: bool = False) -> None:
+                 clutter: tuple[int, int] | None = None, tight_room: bool = False,
+                 people: tuple[int, int] | None = None) -> None:
         """`clutter`: each world gets this many distractors (at least, at most; drawn per
         world) round the same arena it has without them. `tight_room`: the room's walls
-        close in on the arena (`generator.tight_room_margin`)."""
+        close in on the arena (`generator.tight_room_margin`). `people`: this many
+        walkers (at least, at most), in the same arena and clutter it has without them."""
         if variant not in (1, 2, 3):
             raise ValueError(f"variant must be 1, 2 or 3, got {variant}")
         self.variant = variant
         self.seed = seed
         self.clutter = clutter
         self.tight_room = tight_room
+        self.people = people
         self.config = config or load_config()
         self.camera = CameraModel.from_config(self.config)
         defaults = world_defaults()
@@ -62,7 +66,7 @@ class WorldGenerator:
             if is_solvable(world, self.config):
                 world = self._tightened(world, index) if self.tight_room else world
                 if world is not None:
-                    return self._cluttered(world, index), rejected
+                    return self._walked(self._cluttered(world, index), index), rejected
             rejected += 1
         raise RuntimeError(f"no solvable variant-{self.variant} world after {gen.attempts} draws")
 
@@ -104,6 +108,16 @@ class WorldGenerator:
         cluttered, _ = ClutterDrawer(self.config).add(world, int(rng.integers(low, high + 1)),
                                                       rng)
         return replace(cluttered, name=f"{world.name}-clutter")
+
+    def _walked(self, world: World, index: int) -> World:
+        """The world with its walkers, from a stream of their own: the arena and its
+        clutter are the ones the same seed gives without walkers."""
+        if self.people is None:
+            return world
+        rng = np.random.default_rng([self.seed, self.variant, index, 3])
+        low, high = self.people
+        walked, _ = PeopleDrawer(self.config).add(world, int(rng.integers(low, high + 1)), rng)
+        return replace(walked, name=f"{world.name}-people")
 
     def _draw(self, rng: np.random.Generator, index: int) -> World | None:
         robot = Pose2D(0.0, 0.0, float(rng.uniform(-math.pi, math.pi)))

@@ -262,7 +262,8 @@ class Renderer:
         # from its own random stream, so which are used does not change the others.
         named = [n for n in palette(config) if n not in MATERIALS]
         custom = sorted({c for item in world.clutter for s in item.solids()
-                         for c in (s.side, s.cap) if isinstance(c, tuple)})
+                         for c in (s.side, s.cap) if isinstance(c, tuple)}
+                        | {c for w in world.people for c in w.colours() if isinstance(c, tuple)})
         self.materials: list[Colour] = [*MATERIALS, *named, *custom]
         self.textures = np.zeros((len(self.materials), *shape, 3), dtype=np.uint8)
         self._painted: set[int] = set()
@@ -352,15 +353,22 @@ class Renderer:
         ]
         cylinders = [("cylinder", ob.x, ob.y, ob.radius, 0.0, ob.height, m(ob.colour),
                       m(ob.colour)) for ob in w.obstacles]
-        for item in w.clutter:
-            for s in item.solids():
-                if s.shape == "box":
-                    boxes.append(("box", s.frame, (-s.half_x, s.half_x, -s.half_y, s.half_y),
-                                  s.z0, s.z1, None, m(s.side), m(s.side), m(s.cap)))
-                else:
-                    cylinders.append(("cylinder", s.frame.x, s.frame.y, s.half_x, s.z0, s.z1,
-                                      m(s.side), m(s.cap)))
-        return boxes + cylinders
+        clutter_boxes, clutter_cylinders = self._solid_prisms(
+            [s for item in w.clutter for s in item.solids()])
+        return boxes + clutter_boxes + cylinders + clutter_cylinders
+
+    def _solid_prisms(self, solids) -> tuple[list[tuple], list[tuple]]:
+        """Solids (clutter, walkers) as the boxes and cylinders of `_build_prisms`."""
+        m = self.material
+        boxes, cylinders = [], []
+        for s in solids:
+            if s.shape == "box":
+                boxes.append(("box", s.frame, (-s.half_x, s.half_x, -s.half_y, s.half_y),
+                              s.z0, s.z1, None, m(s.side), m(s.side), m(s.cap)))
+            else:
+                cylinders.append(("cylinder", s.frame.x, s.frame.y, s.half_x, s.z0, s.z1,
+                                  m(s.side), m(s.cap)))
+        return boxes, cylinders
 
     def shade(self, nx, ny):
         """Gain (0-255) of a vertical surface with world normal (nx, ny)."""
@@ -378,10 +386,22 @@ class Renderer:
 
     # -- frame ---------------------------------------------------------------------
 
-    def render(self, pose: Pose2D, index: int = 0, time: float = 0.0) -> Frame:
+    def render(self, pose: Pose2D, index: int = 0, time: float = 0.0,
+               moving: tuple = ()) -> Frame:
+        """The frame seen from `pose`; `moving`: solids where they are at this moment
+        (the walkers), drawn with the world's."""
         cam = self.camera
         ox, oy = pose.transform(cam.mount_x, cam.mount_y)
-        boxes, cylinders = self._scene_rows(ox, oy, cam.mount_z, pose.yaw)
+        prisms, corners, gains = self._prisms, self._corners, self._face_gains
+        if moving:
+            boxes, cylinders = self._solid_prisms(moving)
+            extra = boxes + cylinders
+            prisms = prisms + extra
+            corners = np.concatenate((corners, np.array(
+                [self._prism_corners(p) for p in extra], dtype=np.float64).reshape(-1, 8, 3)))
+            gains = {**gains, **{id(p): self._box_face_gains(p[1]) for p in boxes}}
+        boxes, cylinders = self._scene_rows(ox, oy, cam.mount_z, pose.yaw, prisms, corners,
+                                            gains)
         self._paint(self._materials_in_view(boxes, cylinders))
         shape = (cam.height, cam.width)
         distance = np.empty(shape, dtype=_FLOAT)
@@ -444,12 +464,13 @@ class Renderer:
         used.update(int(m) for m in cylinders[:, 11:13].ravel())
         return used
 
-    def _scene_rows(self, ox, oy, oz, yaw) -> tuple[np.ndarray, np.ndarray]:
+    def _scene_rows(self, ox, oy, oz, yaw, prisms, corners, gains
+                    ) -> tuple[np.ndarray, np.ndarray]:
         """The objects in view as kernel rows: pixel box, then the object in its own frame."""
         boxes, cylinders = [], []
-        pixel_boxes = self._pixel_boxes(self._corners, ox, oy, oz, yaw)
+        pixel_boxes = self._pixel_boxes(corners, ox, oy, oz, yaw)
         caps = self._cap_gains()
-        for prism, box in zip(self._prisms, pixel_boxes, strict=True):
+        for prism, box in zip(prisms, pixel_boxes, strict=True):
             if box is None:
                 continue
             if prism[0] == "box":
@@ -458,7 +479,7 @@ class Renderer:
                 rel = yaw - frame.yaw
                 boxes.append((*box, lx, ly, math.cos(rel), math.sin(rel), x0, x1, y0, y1,
                               z0, z1, math.inf if pillar_from is None else pillar_from - 1e-6,
-                              *self._face_gains[id(prism)], *caps, side, pillar, cap))
+                              *gains[id(prism)], *caps, side, pillar, cap))
             else:
                 _, cx, cy, radius, z0, z1, side, cap = prism
                 cylinders.append((*box, ox - cx, oy - cy, math.cos(yaw), math.sin(yaw),

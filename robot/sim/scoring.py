@@ -11,7 +11,14 @@ import numpy as np
 from franklin_bt.core.config import Config
 from franklin_bt.core.garage_model import GarageShape
 from franklin_bt.core.geometry import Pose2D, wrap_angle
-from franklin_bt.robot.sim.contacts import CLUTTER, OBSTACLE, PILLAR, SIDE_WALL, ContactGeometry
+from franklin_bt.robot.sim.contacts import (
+    CLUTTER,
+    OBSTACLE,
+    PERSON,
+    PILLAR,
+    SIDE_WALL,
+    ContactGeometry,
+)
 from franklin_bt.robot.sim.world import World
 
 
@@ -50,8 +57,8 @@ def footprint_inside(world: World, pose: Pose2D, robot_radius: float,
 def is_parked(world: World, pose: Pose2D, speed: float, contact_kinds: Iterable[str],
               robot_radius: float, stopped_speed: float, back_tolerance: float) -> bool:
     """task.md: inside, stopped, and never touched a side wall, a pillar or an obstacle;
-    nor the lab's clutter, which is something in the way as much as a cylinder."""
-    forbidden = {SIDE_WALL, PILLAR, OBSTACLE, CLUTTER}
+    nor the lab's clutter or a person, each something in the way as much as a cylinder."""
+    forbidden = {SIDE_WALL, PILLAR, OBSTACLE, CLUTTER, PERSON}
     return (footprint_inside(world, pose, robot_radius, back_tolerance)
             and abs(speed) <= stopped_speed
             and not forbidden.intersection(contact_kinds))
@@ -76,26 +83,64 @@ class DepthTruth:
     the nearest thing the robot could touch."""
 
     def __init__(self, world: World, config: Config, true_pose_at, views,
-                 final: tuple[Pose2D, Pose2D]) -> None:
+                 final: tuple[Pose2D, Pose2D], walkers_at=None) -> None:
         """`true_pose_at(t)`: the true pose at a past time; `views`: the map's layer views,
         (time, believed pose) by view number less one; `final`: the true and believed pose
-        at the end, for a view of unknown time."""
+        at the end, for a view of unknown time; `walkers_at(t)`: the walkers' solids at a
+        past time, for a halt that a person stepping in made real."""
         self.geometry = ContactGeometry(world, 0.0, config)
+        self.people = world.people
         self._true_pose_at, self._views, self._final = true_pose_at, views, final
-        self._carry: dict[int, tuple[Pose2D, Pose2D]] = {}
+        self._walkers_at = walkers_at
+        self._walkers_at_end = walkers_at(math.inf) if walkers_at else []
+        self._carry: dict[int, tuple[Pose2D, Pose2D, float | None]] = {}
         b = config.bench
         self.surface_bins = int(b.layer_distance_bins)
         self.halt_distance = float(b.false_halt_distance)
         self.halt_gap = int(b.halt_views)
+        self.static_gap = float(b.phantom_distance)
+        self.trail_reach = float(b.trail_reach)
 
-    def distance(self, x: float, y: float, view: int) -> float:
+    def in_world(self, x: float, y: float, view: int) -> tuple[float, float]:
+        """An odometry-frame point of a view, carried into the world."""
+        return self._carried(x, y, view)[0]
+
+    def _carried(self, x: float, y: float, view: int) -> tuple[tuple[float, float], float | None]:
         if view not in self._carry:
             seen_at, believed = self._views[view - 1] if 0 < view <= len(self._views) \
                 else (None, None)
-            self._carry[view] = self._final if seen_at is None else \
-                (self._true_pose_at(seen_at), believed)
-        true, believed = self._carry[view]
-        return self.geometry.surface_distance(*true.transform(*believed.inverse_transform(x, y)))
+            self._carry[view] = (*self._final, None) if seen_at is None else \
+                (self._true_pose_at(seen_at), believed, seen_at)
+        true, believed, seen_at = self._carry[view]
+        return true.transform(*believed.inverse_transform(x, y)), seen_at
+
+    def distance(self, x: float, y: float, view: int) -> float:
+        """To the nearest static thing the robot could touch."""
+        return self.geometry.surface_distance(*self.in_world(x, y, view))
+
+    def _distance_then(self, x: float, y: float, view: int) -> float:
+        """To the nearest thing the robot could touch at the view's time, walkers included."""
+        (wx, wy), seen_at = self._carried(x, y, view)
+        static = self.geometry.surface_distance(wx, wy)
+        if self._walkers_at is None or seen_at is None:
+            return static
+        return min([static, *(solid.distance(wx, wy) for solid in self._walkers_at(seen_at))])
+
+    def on_trail(self, x: float, y: float) -> bool:
+        """Whether a world point is where only a walker stood: within `trail_reach` of a
+        walker's path, and farther than `phantom_distance` from every static thing and
+        from every walker where they stand at the end."""
+        if not self.people or self.geometry.surface_distance(x, y) <= self.static_gap or min(
+                w.distance_to_path(x, y) for w in self.people) > self.trail_reach:
+            return False
+        return all(solid.distance(x, y) > self.static_gap for solid in self._walkers_at_end)
+
+    def trail(self, points: np.ndarray, views: np.ndarray) -> int:
+        """The layer's cells where only a walker stood."""
+        if not self.people:
+            return 0
+        return sum(int(self.on_trail(*self.in_world(float(x), float(y), int(view))))
+                   for (x, y), view in zip(points, views, strict=True))
 
     def layer(self, points: np.ndarray, views: np.ndarray) -> list[int]:
         """The cells by their distance to a real surface in whole centimetres, a count per
@@ -116,7 +161,8 @@ class DepthTruth:
             else:
                 groups.append([report])
         false = sum(1 for g in groups
-                    if all(self.distance(x, y, view) > self.halt_distance for x, y, view in g))
+                    if all(self._distance_then(x, y, view) > self.halt_distance
+                           for x, y, view in g))
         return len(groups), false
 
 

@@ -30,10 +30,12 @@ from franklin_bt.robot.interface import (
     Stamp,
     Turtlebot,
 )
+from franklin_bt.robot.sim.clutter import Solid, reachable
 from franklin_bt.robot.sim.contacts import ContactGeometry, bumper_for
 from franklin_bt.robot.sim.dynamics import BaseDynamics, BaseLimits
 from franklin_bt.robot.sim.faults import FaultSchedule
 from franklin_bt.robot.sim.odometry_model import OdometryModel
+from franklin_bt.robot.sim.people import Crowd, Stance
 from franklin_bt.robot.sim.rendering import Frame, Renderer
 from franklin_bt.robot.sim.scoring import garage_offset, is_parked
 from franklin_bt.robot.sim.sensor_stream import SensorStream
@@ -119,6 +121,11 @@ class SimulatedTurtlebot(Turtlebot):
                                               sim.cloud_latency_jitter, 2))
         oldest = max(t.stream.reach for t in (self.colour_topic, self.cloud_topic))
         self._poses: deque[Pose2D] = deque([self.pose], maxlen=math.ceil(oldest / self.dt) + 2)
+        self.crowd = Crowd(world.people, self.config)
+        self.started_at: float | None = None  # the first press of the start button
+        self._stances: deque[tuple[Stance, ...]] = deque([self.crowd.stances()],
+                                                         maxlen=self._poses.maxlen)
+        self.walks: list[tuple[float, tuple[Stance, ...]]] = []  # as the trajectory's rows
         self._captures: dict[int, Frame] = {}  # rendered captures, by capture number
         self._captures_kept = math.ceil(oldest * cam.frame_rate) + 1  # all a topic may need
         self._bumper_cbs: list[Callable[[BumperEvent], None]] = []
@@ -152,6 +159,8 @@ class SimulatedTurtlebot(Turtlebot):
         linear, angular = self.dynamics.step(now, self.dt)
         self._move(linear, angular)
         self.step_index += 1
+        if self.crowd.motions:
+            self._walk(now)
         self._update_contacts()
         self._release_buttons()
         self._inject_faults()
@@ -161,6 +170,31 @@ class SimulatedTurtlebot(Turtlebot):
             topic.stream.advance(self.time)
         if self.step_index % 5 == 0:
             self.trajectory.append(self._trajectory_row())
+            if self.crowd.motions:
+                self.walks.append((self.time, self._stances[-1]))
+
+    def _walk(self, now: float) -> None:
+        """The walkers' step from `now`, on the start button's clock; their legs where the
+        robot can touch them now."""
+        if self.started_at is not None:
+            self.crowd.step(now - self.started_at, self.dt, self.pose, self.radius)
+        stances = self.crowd.stances()
+        self._stances.append(stances)
+        self.geometry.walkers = [(solid, f"walker {i}") for solid, i in
+                                 self.crowd.solids(stances)
+                                 if reachable([solid], self.config)]
+
+    def stances_at(self, t: float) -> tuple[Stance, ...]:
+        """The walkers at time `t` of the last moments, as `pose_at`."""
+        back = self.step_index - round(t / self.dt)
+        return self._stances[-1 - min(max(back, 0), len(self._stances) - 1)]
+
+    def walkers_in_history(self, t: float) -> list[Solid]:
+        """The walkers' solids at any past time `t`, to the trajectory's spacing (scoring)."""
+        if not self.walks:
+            return []
+        k = min(bisect.bisect_left([row[0] for row in self.walks], t), len(self.walks) - 1)
+        return [solid for solid, _ in self.crowd.solids(self.walks[k][1])]
 
     def _publish_odometry(self) -> None:
         if self.step_index % self._steps_per_odometry == 0:
@@ -224,7 +258,7 @@ class SimulatedTurtlebot(Turtlebot):
     def _update_contacts(self) -> None:
         """Touches begun and ended since the last step; none where the disc has not moved
         and the world not changed since (standing still, turning in place)."""
-        checked = (self.pose.x, self.pose.y, self.geometry)
+        checked = (self.pose.x, self.pose.y, self.geometry, self._stances[-1])
         if checked == self._contacts_checked:
             return
         self._contacts_checked = checked
@@ -305,7 +339,10 @@ class SimulatedTurtlebot(Turtlebot):
         number = self._capture_number(t)
         frame = self._captures.get(number)
         if frame is None:
-            frame = self._degraded(self.renderer.render(self.pose_at(t), number, t), now)
+            moving = tuple(solid for solid, _ in self.crowd.solids(self.stances_at(t))) \
+                if self.crowd.motions else ()
+            frame = self._degraded(self.renderer.render(self.pose_at(t), number, t, moving),
+                                   now)
             self._captures[number] = frame
             for old in sorted(self._captures)[:-self._captures_kept]:
                 del self._captures[old]
@@ -363,7 +400,9 @@ class SimulatedTurtlebot(Turtlebot):
                 self.world.garage.footprint(self.world.garage_pose).distance(x, y) < radius:
             return  # it would stand inside the robot or the garage: it does not appear
         self.world = replace(self.world, obstacles=(*self.world.obstacles, obstacle))
+        walkers = self.geometry.walkers
         self.geometry = ContactGeometry(self.world, self.radius, self.config)
+        self.geometry.walkers = walkers
         self.renderer.set_world(self.world)
         self._captures.clear()
 
@@ -412,7 +451,10 @@ class SimulatedTurtlebot(Turtlebot):
     # -- what only a simulator offers ----------------------------------------------
 
     def press_button(self, button: int = 0, hold: float = 0.1) -> None:
-        """Press a button now; it is released `hold` seconds later."""
+        """Press a button now; it is released `hold` seconds later. The first press of
+        button 0 starts the walkers' clock."""
+        if button == 0 and self.started_at is None:
+            self.started_at = self.time
         for cb in list(self._button_cbs):
             cb(ButtonEvent(button, PRESSED))
         self._button_release_at[button] = self.step_index + max(1, round(hold / self.dt))

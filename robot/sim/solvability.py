@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from franklin_bt.core.config import Config, load_config
-from franklin_bt.robot.sim.clutter import bodies
+from franklin_bt.robot.sim.clutter import Solid, bodies
+from franklin_bt.robot.sim.people import Stance
 from franklin_bt.robot.sim.scoring import inside_garage
 from franklin_bt.robot.sim.world import World
 from franklin_bt.skills.mapping import connected
@@ -64,7 +65,8 @@ def _extent(world: World, reach: float) -> tuple[float, float, float, float]:
 def free_space(world: World, disc_radius: float, resolution: float,
                config: Config | None = None) -> FreeSpace:
     """Where a disc of `disc_radius` may stand: clear of obstacles, garage walls, the
-    clutter's bodies and room walls."""
+    clutter's bodies, the walkers who end their walk standing, and room walls. A walker
+    who walks on (repeat) stands nowhere for good: the way they cross is free."""
     x0, y0, w, h = _extent(world, disc_radius)
     gx, gy = _centres(x0, y0, (math.ceil(h / resolution), math.ceil(w / resolution)),
                       resolution)
@@ -73,7 +75,8 @@ def free_space(world: World, disc_radius: float, resolution: float,
         blocked |= np.hypot(gx - ob.x, gy - ob.y) < ob.radius + disc_radius
     for rect in world.garage_parts().values():
         blocked |= rect.distances(gx, gy) < disc_radius
-    for solid, _ in bodies(world.clutter, config or load_config()):
+    config = config or load_config()
+    for solid in [s for s, _ in bodies(world.clutter, config)] + _standing_walkers(world, config):
         if solid.shape == "cylinder":
             reach = np.hypot(gx - solid.frame.x, gy - solid.frame.y) - solid.half_x
         else:
@@ -83,6 +86,18 @@ def free_space(world: World, disc_radius: float, resolution: float,
         blocked |= (gx - x0 < disc_radius) | (x0 + w - gx < disc_radius)
         blocked |= (gy - y0 < disc_radius) | (y0 + h - gy < disc_radius)
     return FreeSpace(~blocked, x0, y0, resolution)
+
+
+def _standing_walkers(world: World, config: Config) -> list[Solid]:
+    """The solids of every walker who stays at their path's end, standing there."""
+    step = float(config.simulator.step_length)
+    solids: list[Solid] = []
+    for walker in world.people:
+        if not walker.repeat:
+            (ax, ay), (bx, by) = walker.path[-2:]
+            stance = Stance(bx, by, math.atan2(by - ay, bx - ax), 0.0, False)
+            solids += stance.solids(walker, step)
+    return solids
 
 
 def parked_cells(world: World, space: FreeSpace, disc_radius: float) -> np.ndarray:

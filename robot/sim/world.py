@@ -25,6 +25,7 @@ from franklin_bt.core.yamlfile import (
 )
 from franklin_bt.robot.sim.clutter import ClutterItem, bodies, clutter_to_dict, parse_clutter
 from franklin_bt.robot.sim.faults import Fault, fault_to_dict, parse_faults
+from franklin_bt.robot.sim.people import Walker, check_paths, parse_people, walker_to_dict
 from franklin_bt.robot.sim.world_reader import COLOURS, Reader
 
 FORMAT_VERSION = 1
@@ -93,6 +94,7 @@ class World:
     faults: tuple[Fault, ...] = ()
     clutter: tuple[ClutterItem, ...] = ()
     light: Light = Light()
+    people: tuple[Walker, ...] = ()
 
     def garage_parts(self) -> dict[str, Rectangle]:
         return self.garage.parts(self.garage_pose)
@@ -167,7 +169,7 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
     r = Reader(doc)
     top = r.mapping(doc.data, (), {"version", "name", "robot", "garage", "obstacles", "room",
                                    "sensors", "odometry", "seed", "faults", "clutter",
-                                   "light"},
+                                   "light", "people"},
                     required=("version", "robot", "garage"))
     if top["version"] != FORMAT_VERSION or isinstance(top["version"], bool):
         raise doc.error(("version",), f"expected {FORMAT_VERSION}, got {top['version']!r}")
@@ -198,7 +200,7 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
 
     limits = config.input
     for key, limit in (("obstacles", limits.obstacles), ("faults", limits.faults),
-                       ("clutter", limits.clutter)):
+                       ("clutter", limits.clutter), ("people", limits.people)):
         items = top.get(key, [])
         if isinstance(items, list) and len(items) > limit:
             raise doc.error((key,), f"{len(items)} {key}, more than the limit of {int(limit)} "
@@ -223,10 +225,13 @@ def parse_world(doc: YamlDocument, config: Config | None = None) -> World:
                   odometry=odometry, seed=seed, name=name, source=doc.source,
                   faults=parse_faults(r, top.get("faults", []), defaults.faults),
                   clutter=parse_clutter(r, top.get("clutter", []), defaults.clutter, config),
-                  light=_parse_light(r, top.get("light", {}), defaults.light))
+                  light=_parse_light(r, top.get("light", {}), defaults.light),
+                  people=parse_people(r, top.get("people", []), defaults.people, config))
     _check_extent(world, doc, limits.world_extent)
     _check_physical(world, doc, robot_radius)
     _check_clutter(world, doc, config)
+    check_paths(world.people, doc, world.garage.footprint(world.garage_pose),
+                world.robot_pose, robot_radius)
     return world
 
 
@@ -252,6 +257,9 @@ def _check_extent(world: World, doc: YamlDocument, extent: float) -> None:
         check(("faults", i), *(fault.near or ()), *fault.settings.get("position", ()))
     for i, item in enumerate(world.clutter):
         check(("clutter", i, "pose"), item.pose.x, item.pose.y)
+    for i, walker in enumerate(world.people):
+        for k, point in enumerate(walker.path):
+            check(("people", i, "path", k), *point)
 
 
 def _parse_obstacles(r: Reader, items: Any, defaults: Config) -> list[Obstacle]:
@@ -396,6 +404,8 @@ def world_to_dict(world: World) -> dict[str, Any]:
         data["faults"] = [fault_to_dict(f) for f in world.faults]
     if world.clutter:
         data["clutter"] = [clutter_to_dict(item) for item in world.clutter]
+    if world.people:
+        data["people"] = [walker_to_dict(w) for w in world.people]
     if world.light != Light():
         data["light"] = {"colour_temperature": world.light.colour_temperature,
                          "gradient": world.light.gradient,
