@@ -113,3 +113,17 @@ def test_a_halt_for_a_walker_in_the_way_is_not_a_false_halt(config):
                         walkers_at=lambda t: in_the_way)
     assert blind.halts(hazard) == (1, 1)
     assert seeing.halts(hazard) == (1, 0)
+
+
+def test_a_tight_room_gets_its_walkers_with_paths_cut_short_at_its_walls(config):
+    """A 2.1 x 2.5 m room, where a crossing of 1-2.5 m each side of the robot's way
+    reaches past the walls: the paths are cut at them, and every walker keeps inside."""
+    world = WorldGenerator(3, 3, config, clutter=(3, 8), tight_room=True,
+                           people=(2, 2)).generate(27)
+    r, gap = world.room, config.people_generator.wall_gap
+    assert len(world.people) == 2
+    for walker in world.people:
+        for x, y in walker.path:
+            assert abs(x - r.centre_x) <= r.size_x / 2 - gap + 1e-3
+            assert abs(y - r.centre_y) <= r.size_y / 2 - gap + 1e-3
+        assert math.dist(*walker.path) >= config.people_generator.min_path - 1e-3

@@ -755,9 +755,9 @@ bag:
       two; png: every colour exact, for a replay that must decide exactly as the run did"}
   jpeg_quality: {min: 50, max: 100, value: 80, unit: percent,
       why: "colour frames as JPEG at this quality: a simulated mission frame takes 72 kB at 80,
-      117 kB at 90 and 164 kB at 95, while detections differ from the exact frame's on 0-2
-      frames in 356 and placed objects move 3 mm (95th percentile) at each of 75-95: a blob
-      at a threshold flips at any quality (franklin perf recording)"}
+      117 kB at 90 and 164 kB at 95, while perception differs from the exact frame's on about
+      3 frames in 100 at 80 and at 90 alike, and placed objects move 3 mm (95th percentile):
+      a blob at a threshold flips at any quality (franklin perf recording)"}
   png_level: {min: 0, max: 9, value: 1, unit: zlib level,
       why: "depth PNG compression, with PNG's row filters and Huffman coding alone (zlib's
       huffman-only strategy): depth in disparity steps leaves small residuals and few repeats,

@@ -399,6 +399,9 @@ people_generator:
       rest stay at the far end"}
   wall_gap: {min: 0.0, max: 1.0, value: 0.25, unit: m,
       why: "a path keeps this far inside the room's walls: a body's half width and a hand"}
+  min_path: {min: 0.1, max: 5.0, value: 0.5, unit: m,
+      why: "a path cut short at a tight room's walls is kept only this long or longer: a
+      walker of a step or two is not crossing the room"}
   attempts: {min: 1, max: 10000, value: 200, unit: count,
       why: "draws of one walker's path, and of a whole crowd that keeps the arena solvable"}
 

@@ -42,10 +42,13 @@ class PeopleDrawer:
                            f"{self.p.attempts} draws")
 
     def _walker(self, world: World, rng: np.random.Generator) -> Walker | None:
+        """A walker whose whole path lies inside the room; where `attempts` draws all
+        reach past its walls (a tight room), up to as many more cut short at them."""
         watcher = float(rng.uniform()) < self.p.watcher_share
         settings = self._settings(rng, watcher)
-        for _ in range(int(self.p.attempts)):
-            path = self._watch_path(world, rng) if watcher else self._cross_path(world, rng)
+        for cut in [False] * int(self.p.attempts) + [True] * int(self.p.attempts):
+            ends = self._watch_path(world, rng) if watcher else self._cross_path(world, rng)
+            path = self._inside(world, *ends, cut)
             if path is None:
                 continue
             walker = Walker(path=path, waits=(0.0,) * len(path), **settings)
@@ -77,8 +80,8 @@ class PeopleDrawer:
         if float(rng.uniform()) < 0.5:
             across += math.pi  # from either side
         back, ahead = (float(r) for r in rng.uniform(*p.cross_reach, size=2))
-        return self._inside(world, (cx - back * math.cos(across), cy - back * math.sin(across)),
-                            (cx + ahead * math.cos(across), cy + ahead * math.sin(across)))
+        return ((cx - back * math.cos(across), cy - back * math.sin(across)),
+                (cx + ahead * math.cos(across), cy + ahead * math.sin(across)))
 
     def _watch_path(self, world: World, rng: np.random.Generator):
         p, g = self.p, world.garage_pose
@@ -90,17 +93,34 @@ class PeopleDrawer:
         away = float(rng.uniform(-math.pi, math.pi))
         walk = float(rng.uniform(*p.watch_walk))
         begin = (stop[0] + walk * math.cos(away), stop[1] + walk * math.sin(away))
-        return self._inside(world, begin, stop)
+        return begin, stop
 
-    def _inside(self, world: World, a, b):
-        """The path from a to b, rounded as a file writes it; None where an end lies
-        outside the room's walls less `wall_gap`."""
+    def _inside(self, world: World, a, b, cut: bool):
+        """The path from a to b, rounded as a file writes it, inside the room's walls less
+        `wall_gap`: None where an end lies beyond them, or with `cut`, the part inside
+        (None where less than `min_path` is)."""
         r, gap = world.room, self.p.wall_gap
-        for x, y in (a, b):
-            if abs(x - r.centre_x) > r.size_x / 2 - gap or abs(y - r.centre_y) > \
-                    r.size_y / 2 - gap:
-                return None
-        return tuple((round(x, 3), round(y, 3)) for x, y in (a, b))
+        low = (r.centre_x - r.size_x / 2 + gap, r.centre_y - r.size_y / 2 + gap)
+        high = (r.centre_x + r.size_x / 2 - gap, r.centre_y + r.size_y / 2 - gap)
+        start, end = 0.0, 1.0  # the share of a -> b inside, clipped axis by axis
+        for k in (0, 1):
+            step = b[k] - a[k]
+            for bound, outward in ((low[k], -1.0), (high[k], 1.0)):
+                if abs(step) < 1e-12:
+                    if outward * (a[k] - bound) > 0:
+                        return None
+                    continue
+                t = (bound - a[k]) / step
+                if outward * step > 0:
+                    end = min(end, t)
+                else:
+                    start = max(start, t)
+        if (start > 0.0 or end < 1.0) and not cut:
+            return None
+        if (end - start) * math.dist(a, b) < self.p.min_path:
+            return None
+        return tuple((round(a[0] + (b[0] - a[0]) * t, 3), round(a[1] + (b[1] - a[1]) * t, 3))
+                     for t in (start, end))
 
     def _legal(self, world: World, walker: Walker) -> bool:
         return path_fault(walker, world.garage.footprint(world.garage_pose), world.robot_pose,
