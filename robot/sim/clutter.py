@@ -141,11 +141,6 @@ def _table(pose: Pose2D, s: dict) -> list[Solid]:
     return [*legs, _box(pose, 0.0, 0.0, hx, hy, under, s["height"], s["edge"], s["colour"])]
 
 
-def _person(pose: Pose2D, s: dict) -> list[Solid]:
-    """Facing +x, legs side by side along y."""
-    return person_solids(pose, s)
-
-
 def person_solids(pose: Pose2D, s: dict, feet: tuple[float, float] | None = None
                   ) -> list[Solid]:
     """A person facing +x of `pose`: legs side by side along y, a body and a head. `feet`:
@@ -185,7 +180,7 @@ def _robot(pose: Pose2D, s: dict) -> list[Solid]:
                       max(s["height"], base + 0.01), s["colour"])]
 
 
-_BUILDERS = {"chair": _chair, "table": _table, "person": _person, "tape": _tape,
+_BUILDERS = {"chair": _chair, "table": _table, "person": person_solids, "tape": _tape,
              "box": _plain_box, "robot": _robot}
 
 
