@@ -69,14 +69,21 @@ class SetApproachGoal(FranklinBehaviour):
         return Status.SUCCESS
 
 
+WAITING = "waiting for something moving to pass"
+
+
 class _Navigating(FranklinBehaviour):
-    """A leaf that drives with the navigator: it shows the path it follows, and hands the
-    poses of finished looks to the map's owner (`looks`)."""
+    """A leaf that drives with the navigator: it shows the path it follows, says when it
+    waits for a mover, and hands the poses of finished looks to the map's owner (`looks`)."""
 
     nav: Navigator
 
     def report(self, status: NavStatus) -> None:
         self.bb.path = self.nav.path
+        if status.waiting:
+            self.feedback_message = WAITING
+        elif self.feedback_message == WAITING:
+            self.feedback_message = ""
         if status.looked_from is not None:
             self.bb.looks = (*read_or(self.bb, "looks", ()), status.looked_from)
 

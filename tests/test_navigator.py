@@ -127,3 +127,59 @@ def test_a_goal_in_a_pocket_moves_to_the_nearest_cell_the_robot_reaches(config):
     assert status.arrived
     assert poses[-1].x < 1.6 and math.hypot(poses[-1].x - 1.9, poses[-1].y) <= \
         config.mapping.goal_search
+
+
+def _mover_on(world_map, x, y, t):
+    """A mover's cell in the map's depth layer at (x, y), last hit at t (as rule 5 of the
+    obstacle layer tags a person who walked in)."""
+    layer = world_map.layer
+    i, j, _ = layer._cells(np.array([[x, y]]))
+    layer.evidence[i, j], layer.mover[i, j], layer.hits[i, j] = 1, 1, 1
+    layer.hit_x[i, j], layer.hit_y[i, j], layer.hit_time[i, j] = x, y, t
+    layer._movers = np.union1d(layer._movers, i * layer.evidence.shape[0] + j)
+    layer.version += 1
+    return i, j
+
+
+def _driving_straight(config):
+    """Rule 5 on, a navigator driving from the origin to (2, 0) over an empty map."""
+    config = config.with_values({"obstacle_layer.forget_movers": True})
+    world_map, nav = WorldMap(config), navigator(config)
+    nav.set_goal((2.0, 0.0))
+    start = Pose2D(0.0, 0.0, 0.0)
+    assert nav.step(start, 0.0, world_map, None).command.linear > 0.0
+    return config, world_map, nav, start
+
+
+def test_a_path_blocked_by_a_mover_only_is_waited_for_then_planned_round(config):
+    config, world_map, nav, start = _driving_straight(config)
+    wait = config.behaviours.mover_wait
+    _mover_on(world_map, 1.0, 0.0, 0.0)
+    for t in (0.1, 0.1 + wait - 0.05):
+        status = nav.step(start, t, world_map, None)
+        assert status.waiting and (status.command.linear, status.command.angular) == (0.0, 0.0)
+    status = nav.step(start, 0.1 + wait + 0.05, world_map, None)
+    assert not status.waiting
+    gaps = np.hypot(nav.path[:, 0] - 1.0, nav.path[:, 1])
+    m = config.mapping
+    assert gaps.min() >= config.robot.radius + m.obstacle_margin + m.mover_margin - 0.02
+
+
+def test_a_mover_that_clears_within_the_wait_leaves_the_path_as_it_was(config):
+    _, world_map, nav, start = _driving_straight(config)
+    planned = nav.path
+    i, j = _mover_on(world_map, 1.0, 0.0, 0.0)
+    assert nav.step(start, 0.1, world_map, None).waiting
+    world_map.layer.evidence[i, j] = 0  # seen through: they walked on
+    world_map.layer.version += 1
+    status = nav.step(start, 0.2, world_map, None)
+    assert not status.waiting and status.command.linear > 0.0 and nav.path is planned
+
+
+def test_a_thing_that_stands_across_the_path_is_planned_round_at_once(config):
+    config, world_map, nav, start = _driving_straight(config)
+    world_map.add_hazard(1.0, 0.0)  # of no mover
+    status = nav.step(start, 0.1, world_map, None)
+    assert not status.waiting
+    reach = config.robot.radius + config.mapping.obstacle_margin
+    assert np.hypot(nav.path[:, 0] - 1.0, nav.path[:, 1]).min() >= reach - 0.02

@@ -164,3 +164,130 @@ def _marked(layer: ObstacleLayer, x: float, y: float) -> bool:
     cells = layer.occupied_points()
     return bool(len(cells)) and bool(np.min(np.hypot(cells[:, 0] - x, cells[:, 1] - y))
                                      <= layer.res)
+
+
+# Rule 5 (obstacle_layer.forget_movers): what moved in, and what was only glimpsed, is
+# forgotten by time; the rest as above.
+
+PERSON = "clutter:\n  - {kind: person, pose: [1.0, 0.0, 0]}\n"
+AWAY = Pose2D(0.0, 0.0, math.pi)  # the robot turned round: the person is out of view
+
+
+def _movers_layer(config, on: bool = True) -> ObstacleLayer:
+    config = config.with_values({"obstacle_layer.forget_movers": on})
+    return ObstacleLayer(config, CameraModel.from_config(config))
+
+
+def _person_cells(layer: ObstacleLayer) -> np.ndarray:
+    """Which occupied cells are on the person's legs, 1 m ahead."""
+    cells = layer.occupied_points()
+    return np.hypot(cells[:, 0] - 1.0, cells[:, 1]) <= 0.25 if len(cells) else \
+        np.zeros(0, dtype=bool)
+
+
+def _walk_in(make_sim, layer, config) -> tuple[float, np.ndarray]:
+    """Floor seen empty, then a person standing on it once it has been floor for longer
+    than motion_window; when they were last hit, and the empty view."""
+    empty = room_ahead(make_sim, 2.4).get_point_cloud()
+    walked_in = room_ahead(make_sim, 2.4, PERSON).get_point_cloud()
+    t = 0.0
+    for _ in range(3):
+        layer.add_view(empty, ORIGIN, 0.0, t)
+        t += 0.1
+    t += config.obstacle_layer.motion_window
+    layer.add_view(walked_in, ORIGIN, 0.0, t)
+    return t, empty
+
+
+def test_a_person_who_walked_in_is_a_mover_forgotten_out_of_view_after_mover_memory(
+        make_sim, config):
+    layer = _movers_layer(config)
+    last_hit, empty = _walk_in(make_sim, layer, config)
+    legs = _person_cells(layer)
+    assert np.count_nonzero(legs) >= 4
+    assert np.all(layer.occupied_moving()[legs])
+    assert layer.moving_near(1.0, 0.0, 0.25) and not layer.moving_near(-1.0, 0.0, 0.25)
+    memory = config.obstacle_layer.mover_memory
+    layer.add_view(empty, AWAY, 0.0, last_hit + memory - 0.05)
+    assert np.count_nonzero(_person_cells(layer)) == np.count_nonzero(legs)
+    layer.add_view(empty, AWAY, 0.0, last_hit + memory + 0.05)
+    assert not np.any(_person_cells(layer))
+
+
+def test_a_person_first_seen_standing_is_kept_out_of_view(make_sim, config):
+    """No floor was seen where they stand, so nothing says they moved in: kept as a wall
+    is, by rules 1-4."""
+    walked_in = room_ahead(make_sim, 2.4, PERSON).get_point_cloud()
+    empty = room_ahead(make_sim, 2.4).get_point_cloud()
+    layer = _movers_layer(config)
+    layer.add_view(walked_in, ORIGIN, 0.0, 0.0)
+    legs = np.count_nonzero(_person_cells(layer))
+    assert legs >= 4 and not np.any(layer.occupied_moving())
+    layer.add_view(empty, AWAY, 0.0, config.obstacle_layer.mover_memory + 1.0)
+    assert np.count_nonzero(_person_cells(layer)) == legs
+
+
+def test_a_leg_that_swept_by_leaves_the_floor_its_time_as_floor(make_sim, config):
+    """A cell occupied for fewer than settle_views views and seen through again keeps the
+    time it was first seen as floor: the foot that lands there is a mover's at once."""
+    layer = _movers_layer(config)
+    empty = room_ahead(make_sim, 2.4).get_point_cloud()
+    walked_in = room_ahead(make_sim, 2.4, PERSON).get_point_cloud()
+    t = 0.0
+    layer.add_view(empty, ORIGIN, 0.0, t)
+    t += config.obstacle_layer.motion_window + 0.1
+    layer.add_view(walked_in, ORIGIN, 0.0, t)  # the swinging leg, a view
+    for _ in range(config.obstacle_layer.clear_views):
+        t += 0.1
+        layer.add_view(empty, ORIGIN, 0.0, t)
+    assert not np.any(_person_cells(layer))
+    t += 0.1
+    layer.add_view(walked_in, ORIGIN, 0.0, t)  # and the foot landing, 0.1 s after
+    legs = _person_cells(layer)
+    assert np.any(legs) and np.all(layer.occupied_moving()[legs])
+
+
+def test_with_rule_5_off_nothing_is_forgotten_by_time(make_sim, config):
+    layer = _movers_layer(config, on=False)
+    last_hit, empty = _walk_in(make_sim, layer, config)
+    legs = np.count_nonzero(_person_cells(layer))
+    assert legs >= 4 and not np.any(layer.occupied_moving())
+    layer.add_view(empty, AWAY, 0.0, last_hit + 100.0)
+    assert np.count_nonzero(_person_cells(layer)) == legs
+
+
+def test_a_coloured_leg_that_walked_in_is_no_landmark(make_sim, config):
+    """Denim legs pass for a blue cylinder; where the layer saw them walk in, the map
+    keeps no landmark of them. With rule 5 off, it does."""
+    from franklin_bt.skills.perception import Blob, Detections, Placed
+
+    leg = Detections(obstacles=[Placed(Blob(320, 240, 500, (300, 200, 340, 280)), 1.0, 0.06,
+                                       "blue")])
+    empty = room_ahead(make_sim, 2.4).get_point_cloud()
+    walked_in = room_ahead(make_sim, 2.4, PERSON).get_point_cloud()
+    for on, landmarks in ((True, 0), (False, 1)):
+        on_config = config.with_values({"obstacle_layer.forget_movers": on})
+        world_map = WorldMap(on_config, camera=CameraModel.from_config(on_config))
+        t = 0.0
+        for _ in range(3):
+            world_map.add_view(Detections(), ORIGIN, seen_at=t, cloud=empty)
+            t += 0.1
+        t += on_config.obstacle_layer.motion_window
+        world_map.add_view(leg, ORIGIN, seen_at=t, cloud=walked_in)
+        assert len(world_map.obstacles) == landmarks
+
+
+def test_a_standing_thing_seen_shifted_by_a_turns_pose_error_is_no_mover(make_sim, config):
+    """While the robot turns, a view's pose may be a degree and a half off: the box and
+    the walls land a cell or two beside where they were, on floor seen long before."""
+    box = "clutter:\n  - {kind: box, pose: [1.6, 0.3, 0], size: [0.3, 0.3, 0.25]}\n"
+    for gap, movers in ((config.obstacle_layer.settled_gap, False), (0.0, True)):
+        layer = _movers_layer(config.with_values({"obstacle_layer.settled_gap": gap}))
+        cloud = room_ahead(make_sim, 2.4, box).get_point_cloud()
+        t = 0.0
+        for _ in range(3):
+            layer.add_view(cloud, ORIGIN, 0.0, t)
+            t += 0.1
+        layer.add_view(cloud, Pose2D(0.0, 0.0, math.radians(1.5)), 0.0,
+                       t + config.obstacle_layer.motion_window)
+        assert bool(np.any(layer.occupied_moving())) == movers

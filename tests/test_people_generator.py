@@ -127,3 +127,11 @@ def test_a_tight_room_gets_its_walkers_with_paths_cut_short_at_its_walls(config)
             assert abs(x - r.centre_x) <= r.size_x / 2 - gap + 1e-3
             assert abs(y - r.centre_y) <= r.size_y / 2 - gap + 1e-3
         assert math.dist(*walker.path) >= config.people_generator.min_path - 1e-3
+
+
+def test_a_path_cut_short_at_a_wall_is_written_and_read_back(config, tmp_path):
+    """#56 of the people suite: a walker's path cut at the room's walls, whose numbers
+    come out of numpy."""
+    world = WorldGenerator(3, 3, config, people=(1, 2)).generate(56)
+    write_world(world, tmp_path / "cut.yaml")
+    assert load_world(tmp_path / "cut.yaml", config).people == world.people

@@ -5,8 +5,9 @@ result on either. They need franklin installed, not this machine's files: the tr
 its subtrees), the world files and the config overrides travel with the tasks as text,
 and each worker writes them to a folder of its own once. A worker that dies has its
 missions re-run on the others by the scheduler (`distributed.scheduler.allowed-failures`
-times); a mission that kills every worker it runs on is a failed run saying so. Each
-case is one task with its own key, so no result comes twice.
+times); one the scheduler gives up on is tried once more under a key of its own (it may
+only have been queued beside the one that kills), and a mission that kills every worker
+it runs on then is a failed run saying so. Each case gives one result.
 """
 
 from __future__ import annotations
@@ -122,12 +123,23 @@ def run_on_cluster(cases: list[Case], address: str, config_path: str | None,
         run = uuid.uuid4().hex[:12]  # a bench's own keys: one task, one result, per case
         futures = {client.submit(task, case, shipment, pure=False, key=f"franklin-{run}-{i}"): i
                    for i, case in enumerate(cases)}
+        tried_again: set[int] = set()
         try:
-            for future in as_completed(futures):
+            pending = as_completed(futures)
+            for future in pending:
                 i = futures[future]
                 try:
                     result = future.result()
                 except KilledWorker:
+                    # A mission queued on the same worker as one that kills it dies with
+                    # it: each is tried once more on its own key before it counts as one.
+                    if i not in tried_again:
+                        tried_again.add(i)
+                        again = client.submit(task, cases[i], shipment, pure=False,
+                                              key=f"franklin-{run}-{i}-again")
+                        futures[again] = i
+                        pending.add(again)
+                        continue
                     result = died_run(cases[i])
                 finished(i, result)
         except KeyboardInterrupt:

@@ -299,6 +299,9 @@ mapping:
   obstacle_margin: {value: 0.05, unit: m,
       why: "clearance kept from obstacles beyond the robot radius: odometry drift plus tracking
       error; more makes 0.5 m gaps impassable"}
+  mover_margin: {min: 0.0, max: 2.0, value: 0.25, unit: m,
+      why: "kept from a mover's depth-layer cells beyond obstacle_margin (obstacle_layer rule 5): a
+      walker's next step lands up to 0.65 m on, and the one who gives way stops 0.25 m short"}
   garage_margin: {value: 0.06, unit: m,
       why: "clearance kept from the garage's outside while driving to or around it"}
   garage_sigma_margin: {min: 0.0, max: 5.0, value: 1.0, unit: sigmas,
@@ -358,6 +361,31 @@ obstacle_layer:
   forget_distance: {min: 0.1, max: 100.0, value: 6.0, unit: m,
       why: "a cell not hit again for this much driving is forgotten: odometry drifts about 1 cm a
       metre, and a lap round the garage is 5 m, so walls behind the robot are kept a lap"}
+  forget_movers: {value: false, unit: flag,
+      why: "rule 5 of obstacle_layer.py: movers' cells forgotten by time, kept farther from
+      (mapping.mover_margin) and waited for (behaviours.mover_wait); off, every cell is kept until
+      seen through or driven away from. Off until every suite is measured with it on"}
+  motion_window: {min: 0.1, max: 10.0, value: 1.0, unit: s,
+      why: "a cell hit now that a ray saw as floor this recently, floor for this long before, is
+      something that moved in: a walker's foot lands 0.65 m on every 0.7 s, so a crossing walker
+      is caught, and a thin leg that flickers between views is not"}
+  settled_gap: {min: 0.0, max: 0.5, value: 0.09, unit: m,
+      why: "a new hit this near a cell occupied before is that thing again, not one that walked in:
+      a 1.5 deg pose error while turning shifts a wall 2 m away by 5 cm, and a person's feet
+      land on open floor"}
+  side_margin: {min: 0.0, max: 20.0, value: 3.0, unit: deg,
+      why: "rays this near the view's sides do not count a cell as seen floor for rule 5: a thing
+      turning into view is cut by the image's side there, and the ray passes the part unseen"}
+  mover_reach: {min: 0.0, max: 1.0, value: 0.2, unit: m,
+      why: "new hits this near a cell that moved in are the same mover's: a leg is 0.12 m across,
+      and both legs stand within a hip's width of each other"}
+  settle_views: {min: 1, max: 100, value: 5, unit: views,
+      why: "an occupancy hit in fewer views than this is a leg that swept by, and the cell keeps
+      its time as floor for rule 5: a thing that stands is hit view after view while in sight
+      (half a second at the 10 Hz tick), a swinging leg in two or three"}
+  mover_memory: {min: 0.2, max: 60.0, value: 3.0, unit: s,
+      why: "a mover's cell not hit again for this long is free, in view or not: a walker at 0.9 m/s
+      is 2.7 m on by then, and the robot waits less for one (behaviours.mover_wait)"}
   garage_exclusion: {min: 0.0, max: 1.0, value: 0.15, unit: m,
       why: "cells this near the believed garage are its walls, drawn from the garage model: a
       walls-only estimate is up to 10 cm off, and the task keeps cylinders 0.5 m from the garage"}
@@ -513,6 +541,11 @@ behaviours:
   replan_garage_moved: {min: 0.0, max: 1.0, value: 0.03, unit: m,
       why: "a garage estimate that moved farther than this since the last plan moves its keep-out
       walls by more than the 1 cm grid and a safety margin: plan again"}
+  mover_wait: {min: 0.0, max: 30.0, value: 2.0, unit: s,
+      why: "a path blocked by a mover's cells only (obstacle_layer rule 5) is waited for this long
+      before planning round them: a walker crossing at 0.9 m/s clears the robot's 0.45 m corridor
+      and their own 0.3 m in under a second, and one who stands aside for the robot is waited
+      for twice that"}
   look_before_driving: {value: true, unit: flag,
       why: "GoToGoal and DriveAroundGarage turn to look at ground beside their path that the camera
       has not seen before driving over it: the 55 deg view misses obstacles beside the robot"}

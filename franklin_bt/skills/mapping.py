@@ -39,6 +39,7 @@ class Landmark:
     seen_at: float | None = None  # s, the capture time of the view that last placed it
     seen_from: Pose2D | None = None  # the robot's pose (odometry frame) at that view
     disagreeing: list[tuple[float, float]] = field(default_factory=list)  # views in a row
+    placed_at: float | None = None  # s, the capture time of the view that first placed it
 
 
 @dataclass(frozen=True)
@@ -121,7 +122,10 @@ class WorldMap:
         self.viewed = ViewedArea(config)
         self.layer = ObstacleLayer(config, camera)
         self.garage_exclusion = float(config.obstacle_layer.garage_exclusion)
-        self._layer_cache: tuple | None = None  # (layer version, garage pose, points)
+        # A detection this near a mover's cell is on the mover: the cells are on the
+        # leg's surface, a cylinder's radius from where its centre is placed.
+        self.mover_gap = self.obstacle_radius + float(config.obstacle_layer.mover_reach)
+        self._layer_cache: tuple | None = None  # (layer version, garage pose, points, moving)
         self._hazards_taken = self._looks_taken = 0  # of the reports seen so far
         # The time and pose of each of the layer's views, by its number less one: where a
         # cell was last hit from, to judge it against the world's truth.
@@ -142,10 +146,19 @@ class WorldMap:
         Each landmark is a Kalman filter of a point that stands still in the world but
         drifts in the odometry frame: its variance grows by `landmark_drift`^2 per metre
         driven (odometry error is a random walk in distance), so after a wheel slip a few
-        views move it to where it now is, while at rest views average the noise away."""
+        views move it to where it now is, while at rest views average the noise away.
+
+        A colour on something the layer saw move (a walker's denim leg) is no landmark: it
+        neither starts one nor moves one, and a landmark placed within the layer's
+        `motion_window` that a mover's cells now surround is dropped (the leg was first
+        seen standing)."""
         if self._last_pose is not None:
             self.odometer += math.hypot(pose.x - self._last_pose.x, pose.y - self._last_pose.y)
         self._last_pose = pose
+        if cloud is not None:
+            self.layer.add_view(cloud, pose, self.odometer, seen_at)
+            self.layer_views.append((seen_at, pose))
+            self._drop_movers(seen_at)
         measured = self.m.landmark_sigma ** 2
         matched: set[int] = set()
         placed: list[tuple[float, float]] = []
@@ -160,11 +173,15 @@ class WorldMap:
                     best, best_d = k, d
             if best is None and not ob.whole:
                 continue  # a blob cut by the image's side may be a sliver of anything
+            if self.layer.moving_near(x, y, self.mover_gap):
+                if best is not None:
+                    matched.add(best)  # seen, but its place is not measured by a walker
+                continue
             placed.append((x, y))
             if best is None:
                 self.obstacles.append(Landmark(ob.colour, x, y, variance=measured,
                                                odometer=self.odometer, seen_at=seen_at,
-                                               seen_from=pose))
+                                               seen_from=pose, placed_at=seen_at))
                 matched.add(len(self.obstacles) - 1)
                 self.version += 1
                 continue
@@ -175,9 +192,18 @@ class WorldMap:
                 self.version += 1
         self._clear_missed(pose, matched, garage)
         self.viewed.add_view(pose, placed)
-        if cloud is not None:
-            self.layer.add_view(cloud, pose, self.odometer)
-            self.layer_views.append((seen_at, pose))
+
+    def _drop_movers(self, now: float | None) -> None:
+        """Landmarks placed within the last `motion_window` with a mover's cells round them."""
+        if now is None:
+            return
+        window = self.layer.motion_window
+        keep = [lm for lm in self.obstacles if lm.placed_at is None or
+                now - lm.placed_at > window or
+                not self.layer.moving_near(lm.x, lm.y, self.mover_gap)]
+        if len(keep) != len(self.obstacles):
+            self.obstacles = keep
+            self.version += 1
 
     def _update(self, lm: Landmark, x: float, y: float, measured: float) -> None:
         """The Kalman update of one landmark by one view at (x, y), unless the views show
@@ -236,33 +262,59 @@ class WorldMap:
     def path_blocked(self, path: np.ndarray, garage_pose: Pose2D | None) -> bool:
         """The obstacle layer has a cell nearer the path than the planner keeps (the
         robot's radius and the margin): a wall or a leg seen since it was planned."""
+        return bool(np.any(self._near_path(path, garage_pose)))
+
+    def path_blocked_by_movers_only(self, path: np.ndarray,
+                                    garage_pose: Pose2D | None) -> bool:
+        """The layer's cells nearer the path than the planner keeps are all a mover's (a
+        person crossing): worth waiting for rather than going round."""
+        near = self._near_path(path, garage_pose)
+        return bool(np.any(near)) and bool(np.all(self._layer_moving(garage_pose)[near]))
+
+    def _near_path(self, path: np.ndarray, garage_pose: Pose2D | None) -> np.ndarray:
+        """Which of `layer_points` are nearer the path than the robot's radius and the
+        margin, and a mover's cells nearer than that and `mover_margin`."""
         cells = self.layer_points(garage_pose)
+        near = np.zeros(len(cells), dtype=bool)
         if not len(cells) or path is None or not len(path):
-            return False
+            return near
         reach = self.robot_radius + self.m.obstacle_margin
-        lo, hi = path.min(axis=0) - reach, path.max(axis=0) + reach
-        cells = cells[np.all((cells >= lo) & (cells <= hi), axis=1)]
-        if not len(cells):
-            return False
+        farthest = reach + self.m.mover_margin
+        lo, hi = path.min(axis=0) - farthest, path.max(axis=0) + farthest
+        boxed = np.flatnonzero(np.all((cells >= lo) & (cells <= hi), axis=1))
+        if not len(boxed):
+            return near
         points = path[::max(1, int(self.layer.res / self.m.resolution))]
-        gaps = np.hypot(points[:, None, 0] - cells[None, :, 0],
-                        points[:, None, 1] - cells[None, :, 1])
-        return bool(gaps.min() < reach)
+        gaps = np.hypot(points[:, None, 0] - cells[None, boxed, 0],
+                        points[:, None, 1] - cells[None, boxed, 1])
+        kept = reach + self.m.mover_margin * self._layer_moving(garage_pose)[boxed]
+        near[boxed] = gaps.min(axis=0) < kept
+        return near
 
     def layer_points(self, garage_pose: Pose2D | None) -> np.ndarray:
         """Where the obstacle layer's occupied cells were hit (N, 2), less those within
         `garage_exclusion` of the garage believed at `garage_pose`: its walls, which the
         garage model draws."""
+        return self._layer(garage_pose)[0]
+
+    def _layer_moving(self, garage_pose: Pose2D | None) -> np.ndarray:
+        """Whether each of `layer_points` is a mover's cell."""
+        return self._layer(garage_pose)[1]
+
+    def _layer(self, garage_pose: Pose2D | None) -> tuple[np.ndarray, np.ndarray]:
         key = (self.layer.version, garage_pose)
         if self._layer_cache is not None and self._layer_cache[:2] == key:
-            return self._layer_cache[2]
+            return self._layer_cache[2:]
         points = self.layer.occupied_points()
+        moving = self.layer.occupied_moving() if self.layer.track_movers else \
+            np.zeros(len(points), dtype=bool)
         if garage_pose is not None and len(points):
             outside = self.garage_shape.footprint(garage_pose).distances(points[:, 0],
                                                                          points[:, 1])
-            points = points[outside > self.garage_exclusion]
-        self._layer_cache = (*key, points)
-        return points
+            keep = outside > self.garage_exclusion
+            points, moving = points[keep], moving[keep]
+        self._layer_cache = (*key, points, moving)
+        return points, moving
 
     def obstacle_on(self, path: np.ndarray, clearance: float) -> Landmark | None:
         """A coloured obstacle that the path, from the robot at its first point, passes
@@ -377,17 +429,22 @@ class WorldMap:
 
     def _draw_layer(self, blocked, garage_pose, x0, y0, res) -> None:
         """The layer's cells, each grown by the robot's radius and the obstacle margin (a
-        distance transform: walls are thousands of cells)."""
+        distance transform: walls are thousands of cells), a mover's by `mover_margin`
+        more."""
         h, w = blocked.shape
         cells = np.round((self.layer_points(garage_pose) - [x0, y0]) / res).astype(np.int64)
-        cells = cells[(cells[:, 0] >= 0) & (cells[:, 0] < w) & (cells[:, 1] >= 0) &
-                      (cells[:, 1] < h)]
-        if not len(cells):
-            return
-        empty = np.ones((h, w), dtype=np.uint8)
-        empty[cells[:, 1], cells[:, 0]] = 0
-        gap = cv2.distanceTransform(empty, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * res
-        blocked[gap <= self.robot_radius + self.m.obstacle_margin] = 1
+        inside = (cells[:, 0] >= 0) & (cells[:, 0] < w) & (cells[:, 1] >= 0) & \
+            (cells[:, 1] < h)
+        moving = self._layer_moving(garage_pose)[inside]
+        cells = cells[inside]
+        reach = self.robot_radius + self.m.obstacle_margin
+        for some, grown in ((cells, reach), (cells[moving], reach + self.m.mover_margin)):
+            if not len(some):
+                continue
+            empty = np.ones((h, w), dtype=np.uint8)
+            empty[some[:, 1], some[:, 0]] = 0
+            gap = cv2.distanceTransform(empty, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * res
+            blocked[gap <= grown] = 1
 
     def _draw_garage(self, blocked, garage_pose, x0, y0, res, inflate) -> None:
         """Each wall piece grown by `inflate` (rounded corners), so the interior stays open

@@ -27,12 +27,16 @@ def garage_clearance(config: Config, garage: GarageEstimate | None,
     return base + (m.garage_sigma_margin * garage.sigma_xy if garage is not None else 0.0)
 
 
+REPLAN, WAIT = "replan", "wait"  # what `Navigator._replan_due` finds due
+
+
 @dataclass
 class NavStatus:
     command: Command
     arrived: bool = False
     failure: str = ""
     looked_from: Pose2D | None = None  # a look ended here, at rest: for the viewed area
+    waiting: bool = False  # held still for a mover that blocks the path
 
 
 @dataclass
@@ -47,7 +51,8 @@ class Look:
 class Navigator:
     """Plans with A* on the mission map and follows with the PI controller; replans when
     the map or the garage estimate changes, periodically, or when the obstacle layer
-    blocks the path.
+    blocks the path. When only a mover's cells block it (a person crossing), it holds
+    still for up to `behaviours.mover_wait` first, and drives on if they clear.
     Before driving over ground the camera has not looked at (beside the robot at a start,
     round a sharp bend) it turns to look, so the map knows what stands there. A robot found
     deep inside a keep-out disc drives straight out of it before following the path."""
@@ -71,12 +76,18 @@ class Navigator:
         self.look: Look | None = None
         self.looks = 0
         self.escape: StraightTo | None = None
+        # When the path ahead was first found blocked by a mover's cells only (it is waited
+        # for up to `behaviours.mover_wait`), or -inf once waited for in vain: then the
+        # next block is planned round, until the path is found clear again.
+        self._waiting_since: float | None = None
+        self.waits = 0
 
     def set_goal(self, goal: tuple[float, float]) -> None:
         self.goal = (float(goal[0]), float(goal[1]))
         self.reachable = self.goal
         self.path = None
         self._fruitless = 0
+        self._waiting_since = None
 
     def step(self, pose: Pose2D, now: float, world_map: WorldMap,
              garage: GarageEstimate | None) -> NavStatus:
@@ -84,7 +95,10 @@ class Navigator:
             return NavStatus(Command(0.0, 0.0, False), failure="no goal")
         if self._distance(pose, self.reachable) <= self.tolerance:
             return NavStatus(Command(0.0, 0.0, True), arrived=True)
-        if self._replan_due(pose, now, world_map, garage):
+        due = self._replan_due(pose, now, world_map, garage)
+        if due == WAIT:
+            return NavStatus(Command(0.0, 0.0, False), waiting=True)
+        if due == REPLAN:
             failure = self._replan(pose, now, world_map, garage)
             if failure:
                 return NavStatus(Command(0.0, 0.0, False), failure=failure)
@@ -152,20 +166,37 @@ class Navigator:
         return math.hypot(point[0] - pose.x, point[1] - pose.y)
 
     def _replan_due(self, pose: Pose2D, now: float, world_map: WorldMap,
-                    garage: GarageEstimate | None) -> bool:
-        if self.path is None or now - self._planned_at >= self.replan_period:
-            return True
-        if world_map.version != self._map_version:
-            return True
+                    garage: GarageEstimate | None) -> str:
+        """REPLAN, WAIT (hold still: only a mover blocks the path) or "" (drive on)."""
+        if self.path is None:
+            return REPLAN
+        waiting = self._waiting_since is not None and self._waiting_since > -math.inf
+        if waiting and now - self._waiting_since >= self.config.behaviours.mover_wait:
+            self._waiting_since = -math.inf  # waited in vain: plan round it
+            return REPLAN
         if world_map.layer.version != self._layer_version:
             self._layer_version = world_map.layer.version
-            if world_map.path_blocked(self._ahead(pose), self._garage_pose):
-                return True
+            ahead = self._ahead(pose)
+            if world_map.path_blocked(ahead, self._garage_pose):
+                if self._waiting_since is None and \
+                        world_map.path_blocked_by_movers_only(ahead, self._garage_pose):
+                    self._waiting_since, waiting = now, True
+                    self.waits += 1
+                elif not waiting:
+                    return REPLAN
+            else:
+                self._waiting_since, waiting = None, False
+        if waiting:
+            return WAIT
+        if now - self._planned_at >= self.replan_period or \
+                world_map.version != self._map_version:
+            return REPLAN
         if garage is None:
-            return False
-        return self._garage_pose is None or math.hypot(
+            return ""
+        moved = self._garage_pose is None or math.hypot(
             garage.pose.x - self._garage_pose.x, garage.pose.y - self._garage_pose.y) > \
             self.config.behaviours.replan_garage_moved
+        return REPLAN if moved else ""
 
     def _replan(self, pose: Pose2D, now: float, world_map: WorldMap,
                 garage: GarageEstimate | None) -> str:

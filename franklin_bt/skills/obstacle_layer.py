@@ -28,6 +28,18 @@ grid in the odometry frame centred where the mission started:
    seen through and cleared within `clear_views` views; old cells out of view stay until
    forgotten, and where one falls in the robot's way the navigator's goal and start
    corrections move it out (`mapping.goal_search`).
+5. Things that move, when `forget_movers` is on (it is off by default). A cell hit now
+   that rays have seen as floor since it was last occupied for `settle_views` views or
+   more, first longer than `motion_window` ago, is something that walked in, unless a
+   cell within `settled_gap` of it was occupied before this view (a wall's face, grown
+   by noise or shifted by the pose's error while turning). A briefer occupancy (a
+   swinging leg) does not restart its time as floor. Rays count as seeing floor only
+   short of a depth edge (a flying pixel's near side), of the range's end, and of the
+   view's sides (`side_margin`), where a thing coming into view is cut off. Such a cell
+   is a mover's, and so are this view's hits within `mover_reach` of it (the other leg).
+   A mover's cell is forgotten `mover_memory` after its last hit, in view or not: a
+   person who walked on out of view leaves no trail. A thing first seen standing, or
+   walking over floor never seen empty, is kept by rules 1-4.
 
 The garage's own walls are in the layer too; the map leaves out the cells near the
 believed garage (`garage_exclusion`), whose walls it draws from the garage model.
@@ -67,6 +79,10 @@ class ObstacleLayer:
         self.flying_gap = float(o.flying_gap)
         self.hold = int(o.clear_views)
         self.forget_distance = float(o.forget_distance)
+        self.motion_window = float(o.motion_window)
+        self.mover_reach = int(round(float(o.mover_reach) / self.res))  # in cells
+        self.settled_reach = int(round(float(o.settled_gap) / self.res))  # in cells
+        self.mover_memory = float(o.mover_memory)
         self.own_radius = float(config.robot.radius) - self.res
         self.camera = camera or CameraModel.from_config(config)
         self.half_fov = half_view_angle(config.camera)
@@ -83,15 +99,34 @@ class ObstacleLayer:
         self._count = np.zeros((n, n), dtype=np.int64)
         self._sum_x = np.zeros((n, n), dtype=np.float64)
         self._sum_y = np.zeros((n, n), dtype=np.float64)
+        # Times (s, the views' capture clock; -inf: never) a ray first saw each cell as
+        # floor since it was last occupied, it turned free after a settled occupancy, it
+        # turned occupied, it was last hit; whether it is a mover's, and the flat indices
+        # of the cells tagged a mover's (some maybe freed since).
+        self.free_at = np.full((n, n), -np.inf)
+        self.vacated_at = np.full((n, n), -np.inf)
+        self.since = np.full((n, n), -np.inf)
+        self.hit_time = np.full((n, n), -np.inf)
+        self.mover = np.zeros((n, n), dtype=np.int8)
+        self.hits = np.zeros((n, n), dtype=np.int16)  # views that hit it since it turned occupied
+        self.settle_views = int(o.settle_views)
+        self.track_movers = bool(o.forget_movers)  # rule 5 on or off
+        self.side_margin = math.radians(float(o.side_margin))
+        self._movers = np.zeros(0, dtype=np.int64)
+        self._now = math.nan  # the newest view's time
         self.version = 0  # bumped whenever a cell turns occupied or free
         self._checked_at = 0.0  # odometer at the last look for cells to forget
         self.hazards = 0  # cells the emergency stop marked
         self.hazard_views: list[tuple[float, float, int]] = []  # each (x, y, views then)
 
-    def add_view(self, cloud: np.ndarray, pose: Pose2D, odometer: float) -> None:
+    def add_view(self, cloud: np.ndarray, pose: Pose2D, odometer: float,
+                 seen_at: float | None = None) -> None:
         """One organised cloud (H, W, 3, optical frame, NaN: no depth) seen from `pose`
-        after `odometer` metres driven: clear what it sees through, then mark its hits."""
-        changed = self._forget(odometer) | self._clear_disc(pose)
+        after `odometer` metres driven, captured at `seen_at` (None: no clock, so nothing
+        is taken for a mover): clear what it sees through, then mark its hits."""
+        now = math.nan if seen_at is None else float(seen_at)
+        self._now = now
+        changed = self._forget(odometer) | self._clear_disc(pose) | self._forget_movers(now)
         k = self.stride
         sample = cloud[::k, ::k]
         # Each sampled point's neighbours in its row, a pixel to either side: the left one
@@ -102,7 +137,9 @@ class ObstacleLayer:
         tilt = np.array([math.sin(cam.pitch), math.cos(cam.pitch)], dtype=sample.dtype)
         mount = np.array([cam.mount_x, cam.mount_y, cam.mount_z], dtype=sample.dtype)
         self._views += 1
-        changed |= _add_view(
+        tagged = np.empty(sample.shape[0] * sample.shape[1] if self.track_movers else 0,
+                          dtype=np.int64)
+        viewed, n_tagged = _add_view(
             sample, left, right, real(self.flying_gap), tilt, mount, real(self.half_fov),
             real(self.bearing_step), real(self.step), real(self.max_range), real(self.floor),
             real(self.top),
@@ -110,21 +147,48 @@ class ObstacleLayer:
             pose.x, pose.y, math.cos(pose.yaw), math.sin(pose.yaw), self.half, self.res,
             self.min_points, self.hold, odometer, self._views, self.evidence,
             self.hit_odometer, self.hit_view, self.hit_x, self.hit_y, self._cleared_in,
-            self._count, self._sum_x, self._sum_y)
-        if changed:
+            self._count, self._sum_x, self._sum_y, now, self.motion_window, self.mover_reach,
+            self.free_at, self.vacated_at, self.since, self.hit_time, self.mover, self.hits,
+            tagged, self.track_movers, real(self.side_margin), self.settle_views,
+            self.settled_reach)
+        if n_tagged:
+            self._movers = np.union1d(self._movers, tagged[:n_tagged])
+        if changed or viewed:
             self.version += 1
 
     def add_hazard(self, x: float, y: float, odometer: float) -> None:
-        """Something the emergency stop found in the robot's way."""
+        """Something the emergency stop found in the robot's way; a mover's, as of the
+        newest view, where a mover's cell is within `mover_reach` of it (a person who
+        stepped in front)."""
         self.hazards += 1
         self.hazard_views.append((x, y, self._views))
         self._mark(np.array([[x, y]]), odometer, 1)
+        if self.moving_near(x, y, (self.mover_reach + 1) * self.res):
+            i, j, _ = self._cells(np.array([[x, y]]))
+            if len(i):
+                self.mover[i[0], j[0]] = 1
+                self.hit_time[i[0], j[0]] = self._now
+                self._movers = np.union1d(self._movers,
+                                             [i[0] * self.evidence.shape[0] + j[0]])
         self.version += 1
+
+    def moving_near(self, x: float, y: float, radius: float) -> bool:
+        """Whether a mover's occupied cell was hit within `radius` of (x, y)."""
+        cells = self._movers
+        if not len(cells):
+            return False
+        live = cells[(self.evidence.flat[cells] > 0) & (self.mover.flat[cells] == 1)]
+        gaps = np.hypot(self.hit_x.flat[live] - x, self.hit_y.flat[live] - y)
+        return bool(np.any(gaps <= radius))
 
     def occupied_points(self) -> np.ndarray:
         """Where the occupied cells were hit (N, 2), odometry frame."""
         cells = np.flatnonzero(self.evidence)  # one pass, in the same row-major order
         return np.column_stack((self.hit_x.flat[cells], self.hit_y.flat[cells])).astype(float)
+
+    def occupied_moving(self) -> np.ndarray:
+        """Whether each occupied cell is a mover's, in `occupied_points`' order."""
+        return self.mover.flat[np.flatnonzero(self.evidence)].astype(bool)
 
     def occupied_views(self) -> np.ndarray:
         """The view (1, 2, ..; for a hazard the view before it) that last hit each
@@ -184,6 +248,20 @@ class ObstacleLayer:
         self.evidence.flat[stale] = 0
         return bool(len(stale))
 
+    def _forget_movers(self, now: float) -> bool:
+        """A mover's cells not hit for `mover_memory` are free; whether there were. Cells
+        that are no mover's leave the list."""
+        cells = self._movers
+        if not len(cells):
+            return False
+        live = (self.evidence.flat[cells] > 0) & (self.mover.flat[cells] == 1)
+        stale = live & (now - self.hit_time.flat[cells] > self.mover_memory)
+        gone = cells[stale]
+        self.evidence.flat[gone] = 0
+        self.mover.flat[gone] = 0
+        self._movers = cells[live & ~stale]
+        return bool(len(gone))
+
 
 @compiled(cache=True, nogil=True, error_model="numpy", warm=[(
     array("float32", 3, "A", readonly=True), *[array("float32", 2, "A", readonly=True)] * 2,
@@ -191,23 +269,29 @@ class ObstacleLayer:
     *["float32"] * 6, "int64", *[array("float64", 1)] * 3, *["float64"] * 8,
     "int64", "int64", "float64", "int64", array("int8", 2), array("float32", 2),
     array("int64", 2), *[array("float32", 2)] * 2, *[array("int64", 2)] * 2,
-    *[array("float64", 2)] * 2)])
+    *[array("float64", 2)] * 2, "float64", "float64", "int64", *[array("float64", 2)] * 4,
+    array("int8", 2), array("int16", 2), array("int64", 1), "bool", "float32", "int64",
+    "int64")])
 def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_step,
               ray_step, max_range, floor, top, bins, steps, ray_cos, ray_sin, ray_x0, ray_y0,
               pose_x, pose_y, cos_yaw, sin_yaw, half, res, min_points, hold, odometer,
               view, evidence, hit_odometer, hit_view, hit_x, hit_y, cleared_in, count, sum_x,
-              sum_y):  # pragma: no cover - compiled
+              sum_y, now, motion_window, mover_reach, free_at, vacated_at, since, hit_time,
+              mover, hits, tagged, track, side_margin, settle_views,
+              settled_reach):  # pragma: no cover - compiled
     """The view's update, point by point in the cloud's precision: the optical frame to
     the robot's, each point's bearing bin and ray step; then per bin the ray from the
     nearest point to the farthest floor point, short of the nearest hit by two steps,
     takes one step of evidence from each cell it crosses once; then cells with
-    `min_points` hits are marked at their hits' mean. Whether a cell turned free or
-    occupied."""
+    `min_points` hits are marked at their hits' mean, and those of a thing that moved in
+    are a mover's (the module's rule 5), their flat indices in `tagged`. Whether a cell
+    turned free or occupied, and how many were tagged."""
     n = evidence.shape[0]
     last = len(steps) - 1
     near = np.full(bins, last + 1)
     far = np.full(bins, -1)
     first_hit = np.full(bins, last + 1)
+    edge = np.full(bins, last + 1)  # the nearest depth edge's step, per bin
     hits_x = np.empty(sample.shape[0] * sample.shape[1])
     hits_y = np.empty(sample.shape[0] * sample.shape[1])
     n_hits = 0
@@ -222,9 +306,8 @@ def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_st
             gap = flying_gap * zo * zo
             z_left = left[r, q - 1] if q >= 1 else np.nan
             z_right = right[r, q] if q < right.shape[1] else np.nan
-            if (np.isfinite(z_left) or np.isfinite(z_right)) \
-                    and not abs(z_left - zo) <= gap and not abs(z_right - zo) <= gap:
-                continue
+            flying = (np.isfinite(z_left) or np.isfinite(z_right)) \
+                and not abs(z_left - zo) <= gap and not abs(z_right - zo) <= gap
             x = (c * zo - s * yo) + mount[0]
             y = -xo + mount[1]
             fx, lx = x - mount[0], y - mount[1]
@@ -234,6 +317,13 @@ def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_st
             b = int(np.floor((np.arctan2(lx, fx) + half_fov) / bearing_step))
             b = min(max(b, 0), bins - 1)
             k = min(int(np.round(reach / ray_step)), last)
+            if flying:
+                # A depth edge: its near side, at the nearer neighbour's range, may be a
+                # thin thing the ray passes through; beyond it the floor is not seen clean.
+                z_near = min(zo, z_left) if np.isfinite(z_left) else zo
+                z_near = min(z_near, z_right) if np.isfinite(z_right) else z_near
+                edge[b] = min(edge[b], int(k * z_near / zo) if zo > 0.0 else 0)
+                continue
             near[b] = min(near[b], k)
             if up <= floor:
                 far[b] = max(far[b], k)
@@ -244,6 +334,7 @@ def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_st
                 hits_y[n_hits] = pose_y + sin_yaw * px + cos_yaw * py
                 n_hits += 1
     changed = False
+    side = int(np.ceil(side_margin / bearing_step))  # bins at each side of the view
     for b in range(bins):
         end = min(far[b], first_hit[b] - 2)
         if end <= near[b]:
@@ -259,6 +350,16 @@ def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_st
             if evidence[i, j] > 0:
                 changed |= evidence[i, j] == 1
                 evidence[i, j] -= 1
+                if evidence[i, j] == 0:
+                    if hits[i, j] >= settle_views:  # a leg that swept by leaves it floor
+                        vacated_at[i, j] = now
+                    mover[i, j] = 0
+            elif k < edge[b] - 2 and k < last - 2 and side <= b < bins - side and \
+                    free_at[i, j] <= vacated_at[i, j]:
+                # Seen as floor, the first time since it was last occupied: clear of any
+                # depth edge, of the range's end and of the image's sides, where a thing
+                # coming into view is cut off.
+                free_at[i, j] = now
     cells = np.empty(n_hits, dtype=np.int64)
     n_cells = 0
     for h in range(n_hits):
@@ -272,16 +373,58 @@ def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_st
         count[i, j] += 1
         sum_x[i, j] += hits_x[h]
         sum_y[i, j] += hits_y[h]
+    n_tagged = 0
     for m in range(n_cells):
         i, j = cells[m] // n, cells[m] % n
         if count[i, j] >= min_points:
-            changed |= evidence[i, j] == 0
+            if evidence[i, j] == 0:
+                changed = True
+                since[i, j] = now
+                mover[i, j] = track and free_at[i, j] > vacated_at[i, j] and \
+                    now - free_at[i, j] > motion_window and \
+                    not _settled_beside(evidence, mover, since, i, j, now, settled_reach)
+                hits[i, j] = 0
+                if track:
+                    tagged[n_tagged] = cells[m]
+                    n_tagged += 1
+            hits[i, j] = min(hits[i, j] + 1, 32767)
             # Seen once, one free view clears it: false depth (a ghost cluster, a
             # flying pixel's cell) is rarely where the next view looks again.
             evidence[i, j] = hold if evidence[i, j] > 0 else 1
             hit_odometer[i, j] = odometer
             hit_view[i, j] = view
+            hit_time[i, j] = now
             hit_x[i, j] = sum_x[i, j] / count[i, j]
             hit_y[i, j] = sum_y[i, j] / count[i, j]
         count[i, j], sum_x[i, j], sum_y[i, j] = 0, 0.0, 0.0
-    return changed
+    # The rest of a mover: this view's hits near the cells that moved in (the other leg,
+    # which may have stood there long). Only from those cells, so the tag never spreads
+    # along a wall.
+    seeds = n_tagged
+    for m in range(seeds):
+        i, j = tagged[m] // n, tagged[m] % n
+        if mover[i, j] == 0:
+            continue
+        for a in range(max(i - mover_reach, 0), min(i + mover_reach + 1, n)):
+            for b in range(max(j - mover_reach, 0), min(j + mover_reach + 1, n)):
+                if hit_view[a, b] == view and mover[a, b] == 0 and evidence[a, b] > 0:
+                    mover[a, b] = 1
+                    if since[a, b] < now:  # not among this view's new cells already
+                        tagged[n_tagged] = a * n + b
+                        n_tagged += 1
+    return changed, n_tagged
+
+
+@compiled(cache=True, nogil=True, error_model="numpy", warm=[(
+    array("int8", 2), array("int8", 2), array("float64", 2), "int64", "int64", "float64",
+    "int64")])
+def _settled_beside(evidence, mover, since, i, j, now, reach):  # pragma: no cover - compiled
+    """Whether a cell within `reach` cells of (i, j) was occupied before this view, and
+    not a mover's."""
+    n = evidence.shape[0]
+    for a in range(max(i - reach, 0), min(i + reach + 1, n)):
+        for b in range(max(j - reach, 0), min(j + reach + 1, n)):
+            if (a != i or b != j) and evidence[a, b] > 0 and mover[a, b] == 0 \
+                    and since[a, b] < now:
+                return True
+    return False
