@@ -80,7 +80,6 @@ class Navigator:
         # for up to `behaviours.mover_wait`), or -inf once waited for in vain: then the
         # next block is planned round, until the path is found clear again.
         self._waiting_since: float | None = None
-        self.waits = 0
 
     def set_goal(self, goal: tuple[float, float]) -> None:
         self.goal = (float(goal[0]), float(goal[1]))
@@ -181,7 +180,6 @@ class Navigator:
                 if self._waiting_since is None and \
                         world_map.path_blocked_by_movers_only(ahead, self._garage_pose):
                     self._waiting_since, waiting = now, True
-                    self.waits += 1
                 elif not waiting:
                     return REPLAN
             else:
