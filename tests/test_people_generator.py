@@ -131,7 +131,7 @@ def test_a_tight_room_gets_its_walkers_with_paths_cut_short_at_its_walls(config)
 
 def test_a_path_cut_short_at_a_wall_is_written_and_read_back(config, tmp_path):
     """#56 of the people suite: a walker's path cut at the room's walls, whose numbers
-    come out of numpy."""
+    come from the room's (the generator keeps them plain floats, which YAML writes)."""
     world = WorldGenerator(3, 3, config, people=(1, 2)).generate(56)
     write_world(world, tmp_path / "cut.yaml")
     assert load_world(tmp_path / "cut.yaml", config).people == world.people

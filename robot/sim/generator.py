@@ -142,8 +142,9 @@ class WorldGenerator:
                      for o in obstacles]
         margin = self.config.generator.room_margin
         corners = self.shape.footprint(garage).corners()
-        xs = [robot.x, *corners[:, 0]] + [ob.x for ob in obstacles]
-        ys = [robot.y, *corners[:, 1]] + [ob.y for ob in obstacles]
+        # floats, not numpy's: the room's numbers go into walkers' paths and files
+        xs = [robot.x, *corners[:, 0].tolist()] + [ob.x for ob in obstacles]
+        ys = [robot.y, *corners[:, 1].tolist()] + [ob.y for ob in obstacles]
         room = Room(round(max(xs) - min(xs) + 2 * margin, 6),
                     round(max(ys) - min(ys) + 2 * margin, 6),
                     round((max(xs) + min(xs)) / 2, 6), round((max(ys) + min(ys)) / 2, 6))

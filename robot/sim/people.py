@@ -249,12 +249,10 @@ def _segment_meets_rectangle(a: tuple[float, float], b: tuple[float, float],
 
 def walker_to_dict(walker: Walker) -> dict[str, Any]:
     def plain(value: Any) -> Any:
-        return [float(v) for v in value] if isinstance(value, tuple) else value
+        return list(value) if isinstance(value, tuple) else value
 
-    # float(): a path cut short at a wall carries numpy scalars, which YAML cannot write
-    return {"path": [[round(float(x), 6), round(float(y), 6)] for x, y in walker.path],
-            "speed": float(walker.speed), "start": float(walker.start),
-            "waits": [float(w) for w in walker.waits], "repeat": bool(walker.repeat),
-            "legs": plain(walker.legs), "body": plain(walker.body),
-            "leg_height": float(walker.leg_height), "leg_width": float(walker.leg_width),
-            "height": float(walker.height)}
+    return {"path": [[round(x, 6), round(y, 6)] for x, y in walker.path],
+            "speed": walker.speed, "start": walker.start, "waits": list(walker.waits),
+            "repeat": walker.repeat, "legs": plain(walker.legs), "body": plain(walker.body),
+            "leg_height": walker.leg_height, "leg_width": walker.leg_width,
+            "height": walker.height}
