@@ -262,34 +262,26 @@ class WorldMap:
     def path_blocked(self, path: np.ndarray, garage_pose: Pose2D | None) -> bool:
         """The obstacle layer has a cell nearer the path than the planner keeps (the
         robot's radius and the margin): a wall or a leg seen since it was planned."""
-        return bool(np.any(self._near_path(path, garage_pose)))
+        return bool(len(self.path_blockers(path, garage_pose)))
 
-    def path_blocked_by_movers_only(self, path: np.ndarray,
-                                    garage_pose: Pose2D | None) -> bool:
-        """The layer's cells nearer the path than the planner keeps are all a mover's (a
-        person crossing): worth waiting for rather than going round."""
-        near = self._near_path(path, garage_pose)
-        return bool(np.any(near)) and bool(np.all(self._layer_moving(garage_pose)[near]))
-
-    def _near_path(self, path: np.ndarray, garage_pose: Pose2D | None) -> np.ndarray:
-        """Which of `layer_points` are nearer the path than the robot's radius and the
-        margin, and a mover's cells nearer than that and `mover_margin`."""
-        cells = self.layer_points(garage_pose)
-        near = np.zeros(len(cells), dtype=bool)
+    def path_blockers(self, path: np.ndarray, garage_pose: Pose2D | None) -> np.ndarray:
+        """Whether each of the layer's cells nearer the path than the planner keeps is a
+        mover's (rule 5; kept `mover_margin` farther from): none, nothing blocks it; all,
+        only movers do (a person crossing), which is worth waiting for."""
+        cells, moving = self._layer(garage_pose)
         if not len(cells) or path is None or not len(path):
-            return near
+            return moving[:0]
         reach = self.robot_radius + self.m.obstacle_margin
-        farthest = reach + self.m.mover_margin
+        farthest = reach + (self.m.mover_margin if moving.any() else 0.0)
         lo, hi = path.min(axis=0) - farthest, path.max(axis=0) + farthest
         boxed = np.flatnonzero(np.all((cells >= lo) & (cells <= hi), axis=1))
         if not len(boxed):
-            return near
+            return moving[:0]
         points = path[::max(1, int(self.layer.res / self.m.resolution))]
         gaps = np.hypot(points[:, None, 0] - cells[None, boxed, 0],
                         points[:, None, 1] - cells[None, boxed, 1])
-        kept = reach + self.m.mover_margin * self._layer_moving(garage_pose)[boxed]
-        near[boxed] = gaps.min(axis=0) < kept
-        return near
+        kept = reach + self.m.mover_margin * moving[boxed]
+        return moving[boxed[gaps.min(axis=0) < kept]]
 
     def layer_points(self, garage_pose: Pose2D | None) -> np.ndarray:
         """Where the obstacle layer's occupied cells were hit (N, 2), less those within
@@ -297,11 +289,8 @@ class WorldMap:
         garage model draws."""
         return self._layer(garage_pose)[0]
 
-    def _layer_moving(self, garage_pose: Pose2D | None) -> np.ndarray:
-        """Whether each of `layer_points` is a mover's cell."""
-        return self._layer(garage_pose)[1]
-
     def _layer(self, garage_pose: Pose2D | None) -> tuple[np.ndarray, np.ndarray]:
+        """`layer_points`, and whether each is a mover's cell."""
         key = (self.layer.version, garage_pose)
         if self._layer_cache is not None and self._layer_cache[:2] == key:
             return self._layer_cache[2:]
@@ -432,11 +421,11 @@ class WorldMap:
         distance transform: walls are thousands of cells), a mover's by `mover_margin`
         more."""
         h, w = blocked.shape
-        cells = np.round((self.layer_points(garage_pose) - [x0, y0]) / res).astype(np.int64)
+        points, moving = self._layer(garage_pose)
+        cells = np.round((points - [x0, y0]) / res).astype(np.int64)
         inside = (cells[:, 0] >= 0) & (cells[:, 0] < w) & (cells[:, 1] >= 0) & \
             (cells[:, 1] < h)
-        moving = self._layer_moving(garage_pose)[inside]
-        cells = cells[inside]
+        cells, moving = cells[inside], moving[inside]
         reach = self.robot_radius + self.m.obstacle_margin
         for some, grown in ((cells, reach), (cells[moving], reach + self.m.mover_margin)):
             if not len(some):

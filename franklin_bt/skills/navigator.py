@@ -175,10 +175,9 @@ class Navigator:
             return REPLAN
         if world_map.layer.version != self._layer_version:
             self._layer_version = world_map.layer.version
-            ahead = self._ahead(pose)
-            if world_map.path_blocked(ahead, self._garage_pose):
-                if self._waiting_since is None and \
-                        world_map.path_blocked_by_movers_only(ahead, self._garage_pose):
+            blockers = world_map.path_blockers(self._ahead(pose), self._garage_pose)
+            if len(blockers):
+                if self._waiting_since is None and blockers.all():
                     self._waiting_since, waiting = now, True
                 elif not waiting:
                     return REPLAN

@@ -36,7 +36,8 @@ grid in the odometry frame centred where the mission started:
    swinging leg) does not restart its time as floor. Rays count as seeing floor only
    short of a depth edge (a flying pixel's near side), of the range's end, and of the
    view's sides (`side_margin`), where a thing coming into view is cut off. Such a cell
-   is a mover's, and so are this view's hits within `mover_reach` of it (the other leg).
+   is a mover's, and so are this view's hits within `mover_reach` of it (the other leg),
+   and of those among them that are new in this view, in turn.
    A mover's cell is forgotten `mover_memory` after its last hit, in view or not: a
    person who walked on out of view leaves no trail. A thing first seen standing, or
    walking over floor never seen empty, is kept by rules 1-4.
@@ -174,10 +175,9 @@ class ObstacleLayer:
 
     def moving_near(self, x: float, y: float, radius: float) -> bool:
         """Whether a mover's occupied cell was hit within `radius` of (x, y)."""
-        cells = self._movers
-        if not len(cells):
+        if not len(self._movers):
             return False
-        live = cells[(self.evidence.flat[cells] > 0) & (self.mover.flat[cells] == 1)]
+        live = self._movers[self._live_movers()]
         gaps = np.hypot(self.hit_x.flat[live] - x, self.hit_y.flat[live] - y)
         return bool(np.any(gaps <= radius))
 
@@ -248,13 +248,18 @@ class ObstacleLayer:
         self.evidence.flat[stale] = 0
         return bool(len(stale))
 
+    def _live_movers(self) -> np.ndarray:
+        """Which of the tagged cells are still occupied and a mover's."""
+        cells = self._movers
+        return (self.evidence.flat[cells] > 0) & (self.mover.flat[cells] == 1)
+
     def _forget_movers(self, now: float) -> bool:
         """A mover's cells not hit for `mover_memory` are free; whether there were. Cells
-        that are no mover's leave the list."""
+        no longer a mover's (seen through, forgotten) leave the list."""
         cells = self._movers
         if not len(cells):
             return False
-        live = (self.evidence.flat[cells] > 0) & (self.mover.flat[cells] == 1)
+        live = self._live_movers()
         stale = live & (now - self.hit_time.flat[cells] > self.mover_memory)
         gone = cells[stale]
         self.evidence.flat[gone] = 0
@@ -284,8 +289,9 @@ def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_st
     nearest point to the farthest floor point, short of the nearest hit by two steps,
     takes one step of evidence from each cell it crosses once; then cells with
     `min_points` hits are marked at their hits' mean, and those of a thing that moved in
-    are a mover's (the module's rule 5), their flat indices in `tagged`. Whether a cell
-    turned free or occupied, and how many were tagged."""
+    are a mover's (the module's rule 5); the flat indices of this view's new cells and
+    of the cells newly tagged a mover's go in `tagged`. Whether a cell turned free or
+    occupied, and how many went in `tagged`."""
     n = evidence.shape[0]
     last = len(steps) - 1
     near = np.full(bins, last + 1)
@@ -398,8 +404,9 @@ def _add_view(sample, left, right, flying_gap, tilt, mount, half_fov, bearing_st
             hit_y[i, j] = sum_y[i, j] / count[i, j]
         count[i, j], sum_x[i, j], sum_y[i, j] = 0, 0.0, 0.0
     # The rest of a mover: this view's hits near the cells that moved in (the other leg,
-    # which may have stood there long). Only from those cells, so the tag never spreads
-    # along a wall.
+    # which may have stood there long). A new cell tagged so spreads the tag in turn, if
+    # the loop has not passed it yet; an older cell does not, so the tag does not run
+    # along a wall seen before.
     seeds = n_tagged
     for m in range(seeds):
         i, j = tagged[m] // n, tagged[m] % n
