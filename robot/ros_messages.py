@@ -131,9 +131,11 @@ def yaw_of(q) -> float:
 
 
 def cloud_array(msg, shapes: tuple[tuple[int, int], ...] = CLOUD_SHAPES) -> np.ndarray:
-    """An organised (h, w, 3) float32 view of the cloud's x, y, z, NaN kept, read by the
-    message's own layout; an unorganised cloud (height 1) of a known camera size is laid
-    out in that size. ValueError names what does not fit."""
+    """An organised (h, w, 3) float32 array of the cloud's x, y, z, NaN kept, read by the
+    message's own layout: a view of the message's buffer where x, y, z are neighbouring
+    float32 words in the machine's byte order (the realsense driver's layout), a copy
+    otherwise. An unorganised cloud (height 1) of a known camera size is laid out in that
+    size. ValueError names what does not fit."""
     fields = {f.name: f for f in msg.fields}
     missing = [name for name in "xyz" if name not in fields]
     if missing:
@@ -151,15 +153,39 @@ def cloud_array(msg, shapes: tuple[tuple[int, int], ...] = CLOUD_SHAPES) -> np.n
     if row_step < width * msg.point_step or len(msg.data) < height * row_step:
         raise ValueError(f"PointCloud2 data of {len(msg.data)} bytes does not hold {height} "
                          f"rows of {row_step} bytes with {width} points of {msg.point_step}")
+    shape = camera_shape(width, shapes) if height == 1 else None
+    words = _float32_words(msg, [fields[name].offset for name in "xyz"], types, order)
+    if words is not None:  # x, y, z side by side in the machine's float32: no copy
+        words = words if shape is None else words.reshape(*shape, words.shape[-1])
+        first = fields["x"].offset // 4
+        cloud = words[..., first:first + 3]
+        cloud.flags.writeable = False
+        return cloud
     rows = np.frombuffer(msg.data, np.uint8, count=height * row_step).reshape(height, row_step)
     points = rows[:, :width * msg.point_step].view(layout).reshape(height, width)
-    if height == 1 and (shape := camera_shape(width, shapes)) is not None:
+    if shape is not None:
         points = points.reshape(shape)
     cloud = np.empty((*points.shape, 3), dtype=np.float32)
     for k, name in enumerate("xyz"):
         cloud[..., k] = points[name]
     cloud.flags.writeable = False
     return cloud
+
+
+def _float32_words(msg, offsets: list[int], types: list[int], order: str
+                   ) -> np.ndarray | None:
+    """The message's buffer as (height, width, point_step / 4) float32 words, where x, y
+    and z are three neighbouring float32 words in the machine's byte order (as the
+    realsense driver lays them out): the cloud is then a view of it. None otherwise."""
+    native = np.dtype(order + "f4").isnative
+    step, row_step = int(msg.point_step), int(msg.row_step)
+    if not native or any(t != FLOAT32 for t in types) or offsets[0] % 4 or \
+            offsets != [offsets[0], offsets[0] + 4, offsets[0] + 8] or step % 4 or row_step % 4:
+        return None
+    height, width = int(msg.height), int(msg.width)
+    words = np.frombuffer(msg.data, np.float32, count=height * row_step // 4)
+    return words.reshape(height, row_step // 4)[:, :width * step // 4].reshape(
+        height, width, step // 4)
 
 
 def camera_shape(points: int, shapes: tuple[tuple[int, int], ...] = CLOUD_SHAPES

@@ -31,6 +31,25 @@ def test_numpy_reading_equals_the_librarys_point_by_point_reading(shape):
     np.testing.assert_array_equal(read, one_by_one(msg, shape))
     np.testing.assert_array_equal(read, cloud)
     assert not read.flags.writeable
+    assert np.shares_memory(read, np.frombuffer(msg.data, np.uint8))  # read in place
+
+
+def test_float32_points_with_other_fields_first_and_padded_rows_are_read_in_place():
+    h, w = ros.CLOUD_SHAPES[1]
+    cloud = random_cloud((h, w), seed=3)
+    # an intensity, then x, y, z, then an rgb: 20 bytes a point, 12 bytes of padding a row
+    words = np.zeros((h, w * 5 + 3), np.float32)
+    words[:, :w * 5].reshape(h, w, 5)[..., 1:4] = cloud
+    fields = [ros.PointField("intensity", 0, ros.FLOAT32),
+              *(ros.PointField(name, 4 + 4 * k, ros.FLOAT32) for k, name in enumerate("xyz")),
+              ros.PointField("rgb", 16, ros.FLOAT32)]
+    msg = ros.PointCloud2(ros.header(1.0, 1, "cam"), h, w, fields, False, 20, w * 20 + 12,
+                          words.tobytes())
+    read = ros.cloud_array(msg)
+    np.testing.assert_array_equal(read, cloud)
+    np.testing.assert_array_equal(read, one_by_one(msg, (h, w)))
+    assert np.shares_memory(read, np.frombuffer(msg.data, np.uint8))
+    assert not read.flags.writeable
 
 
 def test_padded_rows_big_endian_float64_and_unorganised_clouds_are_read_by_their_layout():

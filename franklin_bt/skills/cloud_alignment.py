@@ -15,6 +15,10 @@ points. Elsewhere it stays NaN.
 
 from __future__ import annotations
 
+import os
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
@@ -26,19 +30,53 @@ def carried_to(cloud: np.ndarray, camera: CameraModel, motion: Pose2D,
                fill_gap: float) -> np.ndarray:
     """`cloud` (h, w, 3, optical frame) as seen after the robot moved by `motion` (the
     pose the cloud was taken from, in the robot frame at the colour capture). Returned
-    channel-planar and viewed as (h, w, 3), read-only, like the simulator's clouds."""
+    channel-planar and viewed as (h, w, 3), read-only, like the simulator's clouds.
+
+    The top half of the rows is carried on the tick's thread and the bottom half on a
+    helper thread at the same time (the kernel holds no GIL), each into a z-buffer of its
+    own; the nearer point of the two wins a pixel, the top half's where they are equally
+    near, which is what one pass over all rows in order keeps."""
     if motion == Pose2D(0.0, 0.0, 0.0) or cloud.shape[:2] != (camera.height, camera.width):
         return cloud
     rotation, translation = _optical_motion(camera, motion)
     source = np.asarray(cloud, dtype=np.float32)
-    planes = np.empty((3, *cloud.shape[:2]), dtype=np.float32)
-    holes = np.empty(cloud.shape[0] * cloud.shape[1], dtype=np.int64)
-    count = _carry(source[..., 0], source[..., 1], source[..., 2], rotation, translation,
-                   camera.fx, camera.fy, camera.cx, camera.cy, planes, holes)
-    _fill_pinholes(planes, np.float32(fill_gap), holes[:count])
-    out = np.moveaxis(planes, 0, -1)
+    xs, ys, zs = source[..., 0], source[..., 1], source[..., 2]
+    h, w = cloud.shape[:2]
+    top = np.empty((3, h, w), dtype=np.float32)
+    bottom, holes = _scratch(h, w)
+    lens = (rotation, translation, camera.fx, camera.fy, camera.cx, camera.cy)
+    helper = _helper().submit(_carry_rows, xs, ys, zs, *lens, h // 2, h, bottom)
+    _carry_rows(xs, ys, zs, *lens, 0, h // 2, top)
+    helper.result()
+    count = _nearer_of(top, bottom, holes)
+    _fill_pinholes(top, np.float32(fill_gap), holes[:count])
+    out = np.moveaxis(top, 0, -1)
     out.flags.writeable = False
     return out
+
+
+_pool: tuple[int, ThreadPoolExecutor] | None = None
+_local = threading.local()  # each calling thread's scratch arrays
+
+
+def _scratch(h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
+    """The bottom half's z-buffer and the hole list, kept from the calling thread's last
+    call of this size: fresh arrays of a few MB cost a page fault a page on first write."""
+    kept = getattr(_local, "arrays", None)
+    if kept is None or kept[0].shape != (3, h, w):
+        kept = _local.arrays = (np.empty((3, h, w), dtype=np.float32),
+                                np.empty(h * w, dtype=np.int64))
+    return kept
+
+
+def _helper() -> ThreadPoolExecutor:
+    """This process's helper thread (a process forked from one with a pool gets its own:
+    the parent's thread does not exist in it)."""
+    global _pool
+    if _pool is None or _pool[0] != os.getpid():
+        _pool = (os.getpid(), ThreadPoolExecutor(max_workers=1,
+                                                 thread_name_prefix="cloud-carry"))
+    return _pool[1]
 
 
 def _optical_motion(camera: CameraModel, motion: Pose2D) -> tuple[np.ndarray, np.ndarray]:
@@ -57,13 +95,13 @@ def _optical_motion(camera: CameraModel, motion: Pose2D) -> tuple[np.ndarray, np
 # them (strided); both read-only.
 @compiled(cache=True, nogil=True, error_model="numpy", boundscheck=False, warm=[
     (*[array("float32", 2, layout, readonly=True)] * 3, array("float32", 2, "F"),
-     array("float32", 1), *["float64"] * 4, array("float32", 3), array("int64", 1))
+     array("float32", 1), *["float64"] * 4, "int64", "int64", array("float32", 3))
     for layout in ("C", "A")])
-def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out, holes):  # pragma: no cover - compiled
-    """Row by row: first every point's new position and target pixel (a loop without
-    stores to unknown places, which the compiler vectorises), then the z-buffered stores.
-    `out` (3, h, w) holds the z-buffer in its z plane until the end. The pixels nothing
-    landed on go to `holes`, in order; returns their number."""
+def _carry_rows(xs, ys, zs, r, t, fx, fy, cx, cy, first, end, out):  # pragma: no cover
+    """Rows `first` to `end` (exclusive), row by row: first every point's new position and
+    target pixel (a loop without stores to unknown places, which the compiler vectorises),
+    then the z-buffered stores. `out` (3, h, w) holds the z-buffer in its z plane, +inf
+    where no point landed."""
     h, w = zs.shape
     flat = out.reshape(3, h * w)  # a pixel by one index: no division per point
     ox, oy, oz = flat[0], flat[1], flat[2]
@@ -72,7 +110,7 @@ def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out, holes):  # pragma: no cover - 
     new_x = np.empty(w, dtype=np.float32)
     new_y = np.empty(w, dtype=np.float32)
     new_z = np.empty(w, dtype=np.float32)
-    for v in range(h):
+    for v in range(first, end):
         x_row, y_row, z_row = xs[v], ys[v], zs[v]
         for u in range(w):
             x, y, z = x_row[u], y_row[u], z_row[u]
@@ -91,10 +129,22 @@ def _carry(xs, ys, zs, r, t, fx, fy, cx, cy, out, holes):  # pragma: no cover - 
                 oz[k] = new_z[u]
                 ox[k] = new_x[u]
                 oy[k] = new_y[u]
+
+
+@compiled(cache=True, nogil=True, boundscheck=False,
+          warm=[(array("float32", 3), array("float32", 3), array("int64", 1))])
+def _nearer_of(first, second, holes):  # pragma: no cover - compiled
+    """Into `first`, pixel by pixel, the nearer point of two z-buffers (`first`'s when
+    equally near); NaN where neither has one. Those pixels go to `holes`, in order;
+    returns their number."""
+    h, w = first.shape[1:]
+    a, b = first.reshape(3, h * w), second.reshape(3, h * w)
     count = 0
     for k in range(h * w):
-        if oz[k] == np.inf:
-            ox[k] = oy[k] = oz[k] = np.nan
+        if b[2, k] < a[2, k]:
+            a[0, k], a[1, k], a[2, k] = b[0, k], b[1, k], b[2, k]
+        elif a[2, k] == np.inf:
+            a[0, k] = a[1, k] = a[2, k] = np.nan
             holes[count] = k
             count += 1
     return count
