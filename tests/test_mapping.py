@@ -240,3 +240,29 @@ def test_penalty_leaves_paths_in_open_space_alone(config):
     kept = plan(grid, (0.0, 0.0), (2.0, 0.0), comfort=p.comfort_distance,
                 proximity_cost=p.proximity_cost).path
     assert np.array_equal(kept, plan(grid, (0.0, 0.0), (2.0, 0.0)).path)
+
+
+def test_a_depth_layer_cell_blocks_every_grid_cell_within_reach_and_none_beyond(config):
+    """The grid's layer cells, grown over their bounding box only, against growing each
+    cell by hand over the whole grid: walls near the grid's border and in its middle."""
+    m = WorldMap(config)
+    rng = np.random.default_rng(4)
+    points = np.vstack([rng.uniform(-0.5, 2.5, (40, 2)),
+                        np.column_stack([np.linspace(0.0, 2.0, 60), np.full(60, 1.2)])])
+    m._layer = lambda garage_pose: (points, np.zeros(len(points), dtype=bool))
+    grid = m.grid(Pose2D(1.0, 1.0, 0.0), None)
+    res = grid.resolution
+    reach = m.robot_radius + m.m.obstacle_margin
+    rows, cols = np.indices(grid.free.shape)
+    centres = np.column_stack([grid.x0 + cols.ravel() * res, grid.y0 + rows.ravel() * res])
+    cells = np.round((points - [grid.x0, grid.y0]) / res)
+    h, w = grid.free.shape
+    cells = cells[(cells >= 0).all(axis=1) & (cells < [w, h]).all(axis=1)]  # on the grid
+    cells = cells * res + [grid.x0, grid.y0]
+    nearest = np.full(len(centres), np.inf)
+    for cell in cells:
+        nearest = np.minimum(nearest, np.hypot(*(centres - cell).T))
+    expected_free = (nearest > reach + 1e-9).reshape(grid.free.shape)
+    assert (grid.free == expected_free).mean() > 0.9995  # rounding at exactly `reach`
+    assert not grid.free[~expected_free & (nearest < reach - res).reshape(grid.free.shape)].any()
+    assert grid.free[(nearest > reach + res).reshape(grid.free.shape)].all()

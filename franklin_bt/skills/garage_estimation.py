@@ -67,7 +67,8 @@ def fit_line_ransac(points: np.ndarray, iterations: int, band: float, min_inlier
         return None
     inliers = points[distances[:, best] <= band / 2]
     centre = inliers.mean(axis=0)
-    _, _, vt = np.linalg.svd(inliers - centre)
+    # only the 2 x 2 rotation is wanted: the full U would be one row a point, squared
+    _, _, vt = np.linalg.svd(inliers - centre, full_matrices=False)
     return Line(centre, vt[0], inliers)
 
 

@@ -419,7 +419,8 @@ class WorldMap:
     def _draw_layer(self, blocked, garage_pose, x0, y0, res) -> None:
         """The layer's cells, each grown by the robot's radius and the obstacle margin (a
         distance transform: walls are thousands of cells), a mover's by `mover_margin`
-        more."""
+        more. The transform is exact (Euclidean) and runs over the cells' bounding box grown
+        by the reach only: no cell beyond it is within reach."""
         h, w = blocked.shape
         points, moving = self._layer(garage_pose)
         cells = np.round((points - [x0, y0]) / res).astype(np.int64)
@@ -430,10 +431,13 @@ class WorldMap:
         for some, grown in ((cells, reach), (cells[moving], reach + self.m.mover_margin)):
             if not len(some):
                 continue
-            empty = np.ones((h, w), dtype=np.uint8)
-            empty[some[:, 1], some[:, 0]] = 0
+            pad = int(math.ceil(grown / res)) + 1
+            u0, v0 = np.maximum(some.min(axis=0) - pad, 0)
+            u1, v1 = np.minimum(some.max(axis=0) + pad + 1, (w, h))
+            empty = np.ones((v1 - v0, u1 - u0), dtype=np.uint8)
+            empty[some[:, 1] - v0, some[:, 0] - u0] = 0
             gap = cv2.distanceTransform(empty, cv2.DIST_L2, cv2.DIST_MASK_PRECISE) * res
-            blocked[gap <= grown] = 1
+            blocked[v0:v1, u0:u1][gap <= grown] = 1
 
     def _draw_garage(self, blocked, garage_pose, x0, y0, res, inflate) -> None:
         """Each wall piece grown by `inflate` (rounded corners), so the interior stays open
