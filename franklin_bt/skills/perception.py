@@ -20,6 +20,7 @@ from franklin_bt.core.config import Config
 from franklin_bt.core.errors import InputError
 from franklin_bt.core.geometry import Pose2D
 from franklin_bt.core.lazy_jit import array, compiled
+from franklin_bt.core.order_statistics import column_medians, median
 from franklin_bt.skills.standing_check import GARAGE, StandingCheck, across_line_of_sight
 
 OBSTACLE_COLOURS = ("red", "green", "blue")
@@ -193,7 +194,7 @@ class Perception:
             points = self._blob_points(blob, contour, core, cloud)
             beside = [] if cloud is None or colour == GARAGE else self._beside(contour, cloud)
             own = points is not None and (
-                not beside or self._stands_out(float(np.median(self._ranges(points))), beside))
+                not beside or self._stands_out(median(self._ranges(points)), beside))
             rule = self.standing.rule_broken(blob.box, blob.area, points, own, colour)
             if rule is not None:
                 rejected.append(Rejected(blob, colour, rule))
@@ -267,7 +268,7 @@ class Perception:
             groups = wide or [max(groups, key=len)]
         return [self._placed_at(blob, points[g], colour, self.p.obstacle_radius)
                 if self._one_cylinder(points[g]) and
-                self._stands_out(float(np.median(ranges[g])), beside)
+                self._stands_out(median(ranges[g]), beside)
                 else Placed(blob, colour=colour)
                 for g in groups]
 
@@ -308,7 +309,7 @@ class Perception:
             pts = pts[np.isfinite(pts[:, 2])]
             if len(pts) >= self.p.beside_rows:
                 robot = self.camera.optical_to_robot(pts.astype(np.float64))
-                sides.append(float(np.median(self._ranges(robot))))
+                sides.append(median(self._ranges(robot)))
         return sides
 
     def _stands_out(self, distance: float, beside: list[float]) -> bool:
@@ -396,7 +397,7 @@ class Perception:
 
     def _placed_at(self, blob: Blob, robot: np.ndarray, colour: str,
                    behind_surface: float) -> Placed:
-        x, y = float(np.median(robot[:, 0])), float(np.median(robot[:, 1]))
+        x, y = median(robot[:, 0]), median(robot[:, 1])
         # The surface faces the camera: the object's centre lies further along the ray.
         cam_x, cam_y = self.camera.mount_x, self.camera.mount_y
         rng = math.hypot(x - cam_x, y - cam_y)
@@ -433,7 +434,7 @@ class Perception:
         points = cells * self.p.garage_cell
         # The median, not the mean: beside a near obstacle the yellow's edge pixels carry
         # its depth, and the mean of two such clusters lies between them, near neither.
-        centre = np.median(points, axis=0)
+        centre = column_medians(points)
         return points[np.hypot(*(points - centre).T) <= self.p.garage_outlier]
 
 

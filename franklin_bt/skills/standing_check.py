@@ -55,6 +55,7 @@ import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
+from franklin_bt.core.order_statistics import column_medians, median, percentiles
 
 ABOVE_THE_HORIZON = "above the horizon: not standing on the floor"
 TOO_TALL = "taller than an object at its range"
@@ -72,13 +73,13 @@ def across_line_of_sight(points: np.ndarray, camera: CameraModel) -> tuple[float
     """How far the middle 90 % of robot-frame points span across the line of sight to their
     median (m), and the median's distance from the camera (m; 0: no direction)."""
     rel = points[:, :2] - np.array([camera.mount_x, camera.mount_y])
-    centre = np.median(rel, axis=0)
+    centre = column_medians(rel)
     distance = float(np.hypot(*centre))
     if distance == 0.0:
         return 0.0, 0.0
     across = (rel[:, 0] * centre[1] - rel[:, 1] * centre[0]) / distance
-    low, high = np.percentile(across, (5.0, 95.0))
-    return float(high - low), distance
+    low, high = percentiles(across, (5.0, 95.0))
+    return high - low, distance
 
 
 def _ranked(values: np.ndarray, percentiles: tuple[float, float]) -> np.ndarray:
@@ -153,7 +154,7 @@ class StandingCheck:
         blob's top row rises this high, however few of its points the cloud kept there (the
         top of a leg thins to a sliver at the image's side, and the core erodes it away)."""
         cam = self.camera
-        rng = float(np.median(np.hypot(points[:, 0] - cam.mount_x, points[:, 1] - cam.mount_y)))
+        rng = median(np.hypot(points[:, 0] - cam.mount_x, points[:, 1] - cam.mount_y))
         return cam.mount_z + rng * math.tan(math.atan((cam.cy - row) / cam.fy) - cam.pitch)
 
     def rule_broken_in_picture(self, box: tuple[int, int, int, int], area: float,
