@@ -50,14 +50,17 @@ class Config:
         object.__setattr__(self, "_name", name)
 
     def __getattr__(self, key: str) -> Any:
+        """The first lookup of a name; its answer is kept on the instance, so the next is
+        an ordinary attribute read (perception reads a few hundred a frame)."""
         params = object.__getattribute__(self, "_params")
         if key not in params:
             name = object.__getattribute__(self, "_name")
             raise AttributeError(f"config has no parameter {name + '.' if name else ''}{key}")
         item = params[key]
-        if isinstance(item, Parameter):
-            return item.value
-        return Config(item, f"{self._name}.{key}" if self._name else key)
+        found = item.value if isinstance(item, Parameter) else \
+            Config(item, f"{self._name}.{key}" if self._name else key)
+        object.__setattr__(self, key, found)
+        return found
 
     def __setattr__(self, key: str, value: Any) -> None:
         raise AttributeError("config is read-only")

@@ -183,17 +183,22 @@ class ObstacleLayer:
 
     def occupied_points(self) -> np.ndarray:
         """Where the occupied cells were hit (N, 2), odometry frame."""
-        cells = np.flatnonzero(self.evidence)  # one pass, in the same row-major order
+        cells = self._occupied()
         return np.column_stack((self.hit_x.flat[cells], self.hit_y.flat[cells])).astype(float)
 
     def occupied_moving(self) -> np.ndarray:
         """Whether each occupied cell is a mover's, in `occupied_points`' order."""
-        return self.mover.flat[np.flatnonzero(self.evidence)].astype(bool)
+        return self.mover.flat[self._occupied()].astype(bool)
 
     def occupied_views(self) -> np.ndarray:
         """The view (1, 2, ..; for a hazard the view before it) that last hit each
         occupied cell, in `occupied_points`' order."""
-        return self.hit_view.flat[np.flatnonzero(self.evidence)]
+        return self.hit_view.flat[self._occupied()]
+
+    def _occupied(self) -> np.ndarray:
+        """The occupied cells' flat indices, in row-major order (numpy finds the nonzero
+        entries of a bool array several times faster than of an int8 one)."""
+        return np.flatnonzero(self.evidence != 0)
 
     def _cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Row and column of each point (rows are x, columns y) and which fall inside."""
@@ -243,7 +248,7 @@ class ObstacleLayer:
         if odometer - self._checked_at < self.res:
             return False
         self._checked_at = odometer
-        marked = np.flatnonzero(self.evidence)
+        marked = self._occupied()
         stale = marked[odometer - self.hit_odometer.flat[marked] > self.forget_distance]
         self.evidence.flat[stale] = 0
         return bool(len(stale))
