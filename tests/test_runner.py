@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import json
 
 import pytest
@@ -54,6 +55,20 @@ def test_an_exception_stops_the_robot_then_propagates(config):
     with pytest.raises(RuntimeError, match="boom"):
         runner.run()
     assert sim.commands[-1][1:] == (0.0, 0.0)
+
+
+def test_ticks_run_with_the_heap_frozen_and_every_ending_unfreezes_it(config):
+    """A full pass of the collector never scans what existed before the first tick (the
+    lab's missions saw one of 84 ms inside a tick); a run, ended any way, gives it back."""
+    frozen = []
+    runner, _ = run(config, Drive(), time_limit=0.5,
+                    after_tick=lambda *_: frozen.append(gc.get_freeze_count()))
+    runner.run()
+    assert frozen and min(frozen) > 1000 and gc.get_freeze_count() == 0
+    runner, _ = run(config, Drive(raise_after=2))
+    with pytest.raises(RuntimeError, match="boom"):
+        runner.run()
+    assert gc.get_freeze_count() == 0
 
 
 def test_ctrl_c_stops_the_robot(config):

@@ -3,6 +3,7 @@ velocity the tree asked for after each tick, and always leaves the robot stopped
 
 from __future__ import annotations
 
+import gc
 import math
 import sys
 import time
@@ -109,6 +110,10 @@ class MissionRunner:
             bt.setup(robot=self.robot, clock=self.clock, config=self.config)
             if self.warm_up_first:
                 self._wait_for_the_warm_up()
+            # What exists now (modules, the tree, numba's compiler) lives as long as the run:
+            # out of the collector's full passes, which otherwise scan it all inside a
+            # tick (up to 84 ms on the lab's missions). Collectable again at the end.
+            gc.freeze()
             while True:
                 now = self.clock.now()
                 if self.before_tick:
@@ -153,6 +158,7 @@ class MissionRunner:
             reason = f"internal error: {exc.__class__.__name__}: {exc}"
             raise
         finally:
+            gc.unfreeze()
             if self._view is not None:
                 self._view.finish(bt.root)
             self._stop(bt)
