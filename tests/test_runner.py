@@ -59,7 +59,8 @@ def test_an_exception_stops_the_robot_then_propagates(config):
 
 def test_ticks_run_with_the_heap_frozen_and_every_ending_unfreezes_it(config):
     """A full pass of the collector never scans what existed before the first tick (the
-    lab's missions saw one of 84 ms inside a tick); a run, ended any way, gives it back."""
+    lab's missions saw them take up to 90 ms inside a tick); a run, ended any way, gives
+    it back."""
     frozen = []
     runner, _ = run(config, Drive(), time_limit=0.5,
                     after_tick=lambda *_: frozen.append(gc.get_freeze_count()))

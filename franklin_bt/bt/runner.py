@@ -112,7 +112,7 @@ class MissionRunner:
                 self._wait_for_the_warm_up()
             # What exists now (modules, the tree, numba's compiler) lives as long as the run:
             # out of the collector's full passes, which otherwise scan it all inside a
-            # tick (up to 84 ms on the lab's missions). Collectable again at the end.
+            # tick (up to 90 ms on the lab's missions). Collectable again at the end.
             gc.freeze()
             while True:
                 now = self.clock.now()
