@@ -145,10 +145,6 @@ def cloud_array(msg, shapes: tuple[tuple[int, int], ...] = CLOUD_SHAPES) -> np.n
         raise ValueError(f"PointCloud2 x, y, z datatypes {types}: expected FLOAT32 (7) or "
                          "FLOAT64 (8)")
     order = ">" if msg.is_bigendian else "<"
-    layout = np.dtype({"names": list("xyz"),
-                       "formats": [order + _FIELD_TYPES[t] for t in types],
-                       "offsets": [fields[name].offset for name in "xyz"],
-                       "itemsize": msg.point_step})
     height, width, row_step = int(msg.height), int(msg.width), int(msg.row_step)
     if row_step < width * msg.point_step or len(msg.data) < height * row_step:
         raise ValueError(f"PointCloud2 data of {len(msg.data)} bytes does not hold {height} "
@@ -161,6 +157,10 @@ def cloud_array(msg, shapes: tuple[tuple[int, int], ...] = CLOUD_SHAPES) -> np.n
         cloud = words[..., first:first + 3]
         cloud.flags.writeable = False
         return cloud
+    layout = np.dtype({"names": list("xyz"),
+                       "formats": [order + _FIELD_TYPES[t] for t in types],
+                       "offsets": [fields[name].offset for name in "xyz"],
+                       "itemsize": msg.point_step})
     rows = np.frombuffer(msg.data, np.uint8, count=height * row_step).reshape(height, row_step)
     points = rows[:, :width * msg.point_step].view(layout).reshape(height, width)
     if shape is not None:

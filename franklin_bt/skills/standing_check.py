@@ -55,7 +55,7 @@ import numpy as np
 
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
-from franklin_bt.core.order_statistics import column_medians, median, percentiles
+from franklin_bt.core.order_statistics import column_medians, median, percentiles, ranked
 
 ABOVE_THE_HORIZON = "above the horizon: not standing on the floor"
 TOO_TALL = "taller than an object at its range"
@@ -66,7 +66,6 @@ FLAT_ON_FLOOR = "its points lie flat on the floor"
 TALLER = "its points rise higher than an object"
 WIDER = "its points are wider than an object"
 GARAGE = "yellow"  # the garage's colour: its walls are judged apart
-
 
 
 def across_line_of_sight(points: np.ndarray, camera: CameraModel) -> tuple[float, float]:
@@ -80,13 +79,6 @@ def across_line_of_sight(points: np.ndarray, camera: CameraModel) -> tuple[float
     across = (rel[:, 0] * centre[1] - rel[:, 1] * centre[0]) / distance
     low, high = percentiles(across, (5.0, 95.0))
     return high - low, distance
-
-
-def _ranked(values: np.ndarray, percentiles: tuple[float, float]) -> np.ndarray:
-    """The values at these percentiles, by rank (nearest, no interpolation): a partial
-    sort, far cheaper than `np.percentile` on a blob's thousand points."""
-    ranks = np.rint(np.asarray(percentiles) / 100.0 * (len(values) - 1)).astype(np.intp)
-    return np.partition(values, ranks)[ranks]
 
 
 class StandingCheck:
@@ -130,7 +122,7 @@ class StandingCheck:
         `own`: the points stand in front of what is beside the blob, as an object's do."""
         if points is None:
             return self.rule_broken_in_picture(box, area, colour)
-        low, high = _ranked(points[:, 2], self.percentiles)
+        low, high = ranked(points[:, 2], self.percentiles)
         if high < self.min_top:
             # Flat points under a blob wholly below the horizon are a flat thing's, standing
             # out or not; nothing flat is seen above the horizon, so a blob that reaches it
