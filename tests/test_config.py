@@ -59,3 +59,15 @@ def test_the_lab_robot_runs_on_the_robot_software_parameters_only(tmp_path):
     for section in ("simulator", "colours", "generator", "bench"):
         with pytest.raises(AttributeError, match=section):
             getattr(lab, section)
+
+
+def test_the_results_configs_turn_on_the_rules_their_suites_measure():
+    """The config files that results/README.md's commands name load, and set what their
+    columns say they set."""
+    results = Path(__file__).parent.parent / "results"
+    movers = load_config(results / "forget-movers.yaml").obstacle_layer
+    memory = load_config(results / "cell-memory.yaml").obstacle_layer
+    default = load_config().obstacle_layer
+    assert movers.forget_movers and not default.forget_movers
+    assert memory.cell_memory == 10.0 and default.cell_memory == 0.0
+    assert not memory.forget_movers

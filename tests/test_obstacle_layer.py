@@ -291,3 +291,62 @@ def test_a_standing_thing_seen_shifted_by_a_turns_pose_error_is_no_mover(make_si
         layer.add_view(cloud, Pose2D(0.0, 0.0, math.radians(1.5)), 0.0,
                        t + config.obstacle_layer.motion_window)
         assert bool(np.any(layer.occupied_moving())) == movers
+
+
+
+# Rule 6 (obstacle_layer.cell_memory): cells not hit for a while are forgotten, but not
+# beside the robot.
+
+def _aged_layer(config, memory: float) -> ObstacleLayer:
+    config = config.with_values({"obstacle_layer.cell_memory": memory})
+    return ObstacleLayer(config, CameraModel.from_config(config))
+
+
+def _standing_at(make_sim, x: float):
+    return room_ahead(make_sim, 2.4, f"clutter:\n  - {{kind: person, pose: [{x}, 0.0, 0]}}\n"
+                      ).get_point_cloud()
+
+
+def _cells_near(layer: ObstacleLayer, x: float) -> int:
+    cells = layer.occupied_points()
+    return int(np.count_nonzero(np.hypot(cells[:, 0] - x, cells[:, 1]) <= 0.12)) \
+        if len(cells) else 0
+
+
+def test_a_cell_not_hit_for_cell_memory_is_forgotten_out_of_view(make_sim, config):
+    """A person seen standing 1.6 m ahead, then the robot turned away: their cells stay
+    for cell_memory after their last hit, and go after it."""
+    memory = 10.0
+    layer = _aged_layer(config, memory)
+    layer.add_view(_standing_at(make_sim, 1.6), ORIGIN, 0.0, 0.0)
+    legs = _cells_near(layer, 1.6)
+    assert legs >= 4
+    away = room_ahead(make_sim, 2.4).get_point_cloud()
+    layer.add_view(away, AWAY, 0.0, memory - 0.05)
+    assert _cells_near(layer, 1.6) == legs
+    layer.add_view(away, AWAY, 0.0, memory + 0.05)
+    assert _cells_near(layer, 1.6) == 0
+
+
+def test_cells_beside_the_robot_and_with_cell_memory_off_are_kept(make_sim, config):
+    away = room_ahead(make_sim, 2.4).get_point_cloud()
+    near = config.obstacle_layer.memory_keep_near - 0.15  # the legs' far side within it
+    for memory, x in ((10.0, near), (0.0, 1.6)):  # beside the robot; rule 6 off
+        layer = _aged_layer(config, memory)
+        layer.add_view(_standing_at(make_sim, x), ORIGIN, 0.0, 0.0)
+        legs = _cells_near(layer, x)
+        assert legs >= 4
+        layer.add_view(away, AWAY, 0.0, 100.0)
+        assert _cells_near(layer, x) == legs
+
+
+def test_a_hazard_cell_is_aged_from_when_the_stop_found_it(config):
+    """The emergency stop's cell takes the newest view's time, as a hit would."""
+    layer = _aged_layer(config, 10.0)
+    empty = np.full((config.camera.height, config.camera.width, 3), np.nan, np.float32)
+    layer.add_view(empty, ORIGIN, 0.0, 20.0)
+    layer.add_hazard(2.0, 0.0, 0.0)
+    layer.add_view(empty, ORIGIN, 0.0, 25.0)
+    assert _cells_near(layer, 2.0) == 1
+    layer.add_view(empty, ORIGIN, 0.0, 30.5)
+    assert _cells_near(layer, 2.0) == 0

@@ -386,6 +386,14 @@ obstacle_layer:
   mover_memory: {min: 0.2, max: 60.0, value: 3.0, unit: s,
       why: "a mover's cell not hit again for this long is free, in view or not: a walker at 0.9 m/s
       is 2.7 m on by then, and the robot waits less for one (behaviours.mover_wait)"}
+  cell_memory: {min: 0.0, max: 600.0, value: 0.0, unit: s,
+      why: "rule 6 of obstacle_layer.py: a cell not hit for this long, farther than
+      memory_keep_near from the robot, is free; what stood out of view may have walked off. 0, off:
+      kept by rules 1-4. Off until every suite is measured with it on"}
+  memory_keep_near: {min: 0.0, max: 10.0, value: 0.6, unit: m,
+      why: "cells this near the robot's centre are kept whatever their age: the camera sees no wall
+      nearer than 0.28 m, 0.33 m ahead of the centre, and a 0.18 m radius and a margin on that
+      make the ground the robot may turn or drive into before it sees it"}
   garage_exclusion: {min: 0.0, max: 1.0, value: 0.15, unit: m,
       why: "cells this near the believed garage are its walls, drawn from the garage model: a
       walls-only estimate is up to 10 cm off, and the task keeps cylinders 0.5 m from the garage"}

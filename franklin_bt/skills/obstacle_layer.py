@@ -41,6 +41,13 @@ grid in the odometry frame centred where the mission started:
    A mover's cell is forgotten `mover_memory` after its last hit, in view or not: a
    person who walked on out of view leaves no trail. A thing first seen standing, or
    walking over floor never seen empty, is kept by rules 1-4.
+6. Age, when `cell_memory` is set (it is 0, off, by default). A cell not hit for
+   `cell_memory` seconds is forgotten, unless it lies within `memory_keep_near` of the
+   robot, as Nav2's spatio-temporal voxel layer lets its voxels decay: a person seen
+   standing who walked off while the robot looked elsewhere leaves cells that nothing
+   else clears, and nothing in a view tells them from a box's. What the robot needs again
+   it sees again as it turns to drive there; beside it, out of view or nearer than the
+   camera's minimum range, it keeps what it saw.
 
 The garage's own walls are in the layer too; the map leaves out the cells near the
 believed garage (`garage_exclusion`), whose walls it draws from the garage model.
@@ -84,6 +91,8 @@ class ObstacleLayer:
         self.mover_reach = int(round(float(o.mover_reach) / self.res))  # in cells
         self.settled_reach = int(round(float(o.settled_gap) / self.res))  # in cells
         self.mover_memory = float(o.mover_memory)
+        self.cell_memory = float(o.cell_memory)
+        self.keep_near = float(o.memory_keep_near)
         self.own_radius = float(config.robot.radius) - self.res
         self.camera = camera or CameraModel.from_config(config)
         self.half_fov = half_view_angle(config.camera)
@@ -127,7 +136,8 @@ class ObstacleLayer:
         is taken for a mover): clear what it sees through, then mark its hits."""
         now = math.nan if seen_at is None else float(seen_at)
         self._now = now
-        changed = self._forget(odometer) | self._clear_disc(pose) | self._forget_movers(now)
+        changed = self._forget(odometer) | self._clear_disc(pose) | \
+            self._forget_movers(now) | self._forget_old(now, pose)
         k = self.stride
         sample = cloud[::k, ::k]
         # Each sampled point's neighbours in its row, a pixel to either side: the left one
@@ -168,7 +178,6 @@ class ObstacleLayer:
             i, j, _ = self._cells(np.array([[x, y]]))
             if len(i):
                 self.mover[i[0], j[0]] = 1
-                self.hit_time[i[0], j[0]] = self._now
                 self._movers = np.union1d(self._movers,
                                              [i[0] * self.evidence.shape[0] + j[0]])
         self.version += 1
@@ -223,6 +232,7 @@ class ObstacleLayer:
         self.evidence[ci, cj] = self.hold
         self.hit_odometer[ci, cj] = odometer
         self.hit_view[ci, cj] = self._views
+        self.hit_time[ci, cj] = self._now
         self.hit_x[ci, cj], self.hit_y[ci, cj] = mean_x, mean_y
         return was_free
 
@@ -252,6 +262,18 @@ class ObstacleLayer:
         stale = marked[odometer - self.hit_odometer.flat[marked] > self.forget_distance]
         self.evidence.flat[stale] = 0
         return bool(len(stale))
+
+    def _forget_old(self, now: float, pose: Pose2D) -> bool:
+        """Cells not hit for `cell_memory` (0: never) farther than `memory_keep_near` from
+        the robot are free; whether there were."""
+        if self.cell_memory <= 0.0 or math.isnan(now):
+            return False
+        marked = self._occupied()
+        old = marked[now - self.hit_time.flat[marked] > self.cell_memory]
+        far = np.hypot(self.hit_x.flat[old] - pose.x, self.hit_y.flat[old] - pose.y) > \
+            self.keep_near
+        self.evidence.flat[old[far]] = 0
+        return bool(np.any(far))
 
     def _live_movers(self) -> np.ndarray:
         """Which of the tagged cells are still occupied and a mover's."""
