@@ -293,7 +293,6 @@ def test_a_standing_thing_seen_shifted_by_a_turns_pose_error_is_no_mover(make_si
         assert bool(np.any(layer.occupied_moving())) == movers
 
 
-
 # Rule 6 (obstacle_layer.cell_memory): cells not hit for a while are forgotten, but not
 # beside the robot.
 

@@ -264,8 +264,8 @@ class ObstacleLayer:
         return bool(len(stale))
 
     def _forget_old(self, now: float, pose: Pose2D) -> bool:
-        """Cells not hit for `cell_memory` (0: never) farther than `memory_keep_near` from
-        the robot are free; whether there were."""
+        """Cells farther than `memory_keep_near` from the robot and not hit for
+        `cell_memory` seconds (0: never) are free; whether there were."""
         if self.cell_memory <= 0.0 or math.isnan(now):
             return False
         marked = self._occupied()
