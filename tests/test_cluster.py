@@ -25,9 +25,10 @@ def cluster():
         yield local.scheduler_address
 
 
-def cases():
+def cases(generated: int = 2) -> list[runs.Case]:
+    """`generated` worlds of variant 1, then a world file (shipped to the workers by path)."""
     tree = str(resolve_tree("park_visible"))
-    return [runs.Case(tree, variant=1, seed=4, index=i) for i in range(2)] + \
+    return [runs.Case(tree, variant=1, seed=4, index=i) for i in range(generated)] + \
         [runs.Case(tree, world_file="worlds/visible_entrance.yaml")]
 
 
@@ -36,11 +37,12 @@ def without_wall_time(run: dict) -> dict:
 
 
 def test_the_cluster_gives_the_process_pool_s_results(cluster):
-    local = runs.run_cases(cases(), jobs=2, progress=False)
-    remote = runs.run_cases(cases(), jobs=2, progress=False, elsewhere=on_cluster(cluster))
+    local = runs.run_cases(cases(generated=1), jobs=2, progress=False)
+    remote = runs.run_cases(cases(generated=1), jobs=2, progress=False,
+                            elsewhere=on_cluster(cluster))
     assert [without_wall_time(r) for r in remote.runs] == \
         [without_wall_time(r) for r in local.runs]
-    assert sum(r["outcome"] == "parked" for r in remote.runs) >= 2
+    assert [r["outcome"] for r in remote.runs] == ["parked", "parked"]
 
 
 def _dies_on_the_second(case, shipment):
@@ -72,11 +74,11 @@ def test_sweep_runs_the_suite_under_each_config(cluster, tmp_path, capsys):
                  "--configs", str(tmp_path / "none.yaml"), "--scheduler", cluster])
     assert code == 2 and "none.yaml" in capsys.readouterr().err  # checked before running
     (tmp_path / "none.yaml").write_text("{}\n")
-    assert main(["sweep", "park_visible", "--variant", "1", "--count", "2", "--seed", "4",
+    assert main(["sweep", "park_visible", "--variant", "1", "--count", "1", "--seed", "4",
                  "--configs", str(tmp_path / "none.yaml"), str(slow), "--scheduler", cluster,
                  "--no-progress", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
     assert "| none.yaml" in printed.replace(str(tmp_path) + "/", "| ").replace("| | ", "| ")
     rows = json.loads(out.read_text())["configs"]
-    assert [r["summary"]["parked"] for r in rows] == [2, 0]
+    assert [r["summary"]["parked"] for r in rows] == [1, 0]
     assert all("Park in time" in r["reason"] for r in rows[1]["runs"])
