@@ -63,10 +63,30 @@ def test_legs_swing_apart_while_walking_and_stand_together(config):
 
     standing = feet(Stance(2.0, 2.0, 0.0, 0.1, walking=False))
     assert standing[0] == standing[1] == 2.0
-    mid_stride = feet(Stance(2.0, 2.0, 0.0, 0.0, walking=True))
+    setting_off = feet(Stance(2.0, 2.0, 0.0, 0.0, walking=True))
+    assert setting_off[1] - setting_off[0] == pytest.approx(0.0, abs=1e-9)
+    mid_stride = feet(Stance(2.0, 2.0, 0.0, step / 2, walking=True))
     assert mid_stride[1] - mid_stride[0] == pytest.approx(0.75 * step)  # shins at 3/4
-    together = feet(Stance(2.0, 2.0, 0.0, step / 2, walking=True))
-    assert together[1] - together[0] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_walker_sets_off_and_turns_with_no_foot_behind_where_they_stood(make_sim):
+    """Stood with their back to the robot, 0.42 m off: setting off they put no foot down
+    behind them, so they walk away without touching it; after the turn at the corner no
+    foot lies back across the corner either."""
+    sim = make_sim(walking("  - {path: [[-0.42, 0.0], [-2.0, 0.0], [-2.0, 2.0]], start: 0.5, "
+                           "speed: 1.1}\n"))
+    sim.press_button(0)
+    first_leg, second_leg = [], []
+    for _ in range(60):
+        sim.advance(0.05)
+        stance = sim.crowd.stances()[0]
+        shins = [s.frame for s, _ in sim.crowd.solids((stance,))
+                 if s.shape == "cylinder" and s.z0 == 0.0]
+        (first_leg if stance.y == 0.0 else second_leg).append(shins)
+    assert len(second_leg) > 10  # round the corner
+    assert max(f.x for shins in first_leg for f in shins) <= -0.42 + 1e-9
+    assert min(f.y for shins in second_leg for f in shins) >= -1e-9
+    assert sim.contacts == []
 
 
 def test_a_walker_stands_while_the_robot_is_where_their_next_step_lands(make_sim, config):

@@ -3,11 +3,12 @@
 A walker follows their path's waypoints at their speed, from `start` seconds after the
 start button, stands `waits[k]` seconds at waypoint k, and at the end stays there or,
 with `repeat`, walks the path back and forth. Their legs swing apart while they walk
-and stand together while they stand. They give way as people do, late: a walker stands
-while the robot's disc is within `simulator.give_way` of where their next step lands,
-and walks on when it is not. So a walker never walks into the robot: every contact with
-one is the robot's doing. The motion is stepped with the simulator's physics, so the same
-world and seed give the same walk.
+and stand together while they stand; a walker sets off, and turns at a waypoint, from
+feet together, so a foot is never put down behind where they stood. They give way as
+people do, late: a walker stands while the robot's disc is within `simulator.give_way`
+of where their next step lands, and walks on when it is not. So a walker never walks
+into the robot: every contact with one is the robot's doing. The motion is stepped with
+the simulator's physics, so the same world and seed give the same walk.
 """
 
 from __future__ import annotations
@@ -53,23 +54,26 @@ class Walker:
 @dataclass(frozen=True)
 class Stance:
     """Where a walker is at one moment: the body's centre, the way it faces, how far it
-    has walked (the gait's phase) and whether it is walking."""
+    has walked since it last set off or turned (the gait's phase) and whether it is
+    walking."""
 
     x: float
     y: float
     heading: float
-    walked: float
+    stepped: float
     walking: bool
 
     def solids(self, walker: Walker, step_length: float) -> list[Solid]:
         """Legs, body and head. A step moves the planted foot from half a step ahead of the
         hip to half a step behind while the other swings through: the feet lie at
-        +-(1/2 - phase) steps, together at mid-step and while standing."""
+        +-(1/2 - phase) steps, together at mid-step and while standing. A walk starts at
+        mid-step, the feet together where the walker stood: the first foot stays planted
+        there while the hip moves on, as a person sets off."""
         settings = {"legs": walker.legs, "colour": walker.body, "leg_height": walker.leg_height,
                     "leg_width": walker.leg_width, "height": walker.height}
         if not self.walking:
             return person_solids(Pose2D(self.x, self.y, self.heading), settings, (0.0, 0.0))
-        phase = (self.walked / step_length) % 1.0
+        phase = (self.stepped / step_length + 0.5) % 1.0
         reach = step_length * (0.5 - phase)
         return person_solids(Pose2D(self.x, self.y, self.heading), settings, (reach, -reach))
 
@@ -85,13 +89,13 @@ class WalkerMotion:
         self.target = 1  # the waypoint walked toward
         self.direction = 1  # along the path (-1: back, with repeat)
         self.wait_left = walker.waits[0]
-        self.walked = 0.0
+        self.stepped = 0.0  # m walked since the walker last set off or turned
         self.walking = False
         self.finished = False
         self.heading = self._heading_to(self.target)
 
     def stance(self) -> Stance:
-        return Stance(self.x, self.y, self.heading, self.walked, self.walking)
+        return Stance(self.x, self.y, self.heading, self.stepped, self.walking)
 
     def step(self, t: float, dt: float, robot: Pose2D, robot_radius: float) -> None:
         """Advance from `t` to `t + dt`: stand before the start, at waypoints and while
@@ -106,8 +110,10 @@ class WalkerMotion:
                 used = min(left, self.wait_left)
                 self.wait_left -= used
                 left -= used
+                self.stepped = 0.0
                 continue
             if self._gives_way(robot, robot_radius):
+                self.stepped = 0.0
                 return
             tx, ty = w.path[self.target]
             to_go = math.hypot(tx - self.x, ty - self.y)
@@ -116,16 +122,16 @@ class WalkerMotion:
             if stride < to_go:
                 self.x += (tx - self.x) * stride / to_go
                 self.y += (ty - self.y) * stride / to_go
-                self.walked += stride
+                self.stepped += stride
                 return
             self.x, self.y = tx, ty
-            self.walked += to_go
             left -= to_go / w.speed
             self._arrive()
 
     def _arrive(self) -> None:
         w = self.walker
         self.wait_left = w.waits[self.target]
+        self.stepped = 0.0  # the turn, or the stop, brings the feet together
         following = self.target + self.direction
         if not 0 <= following < len(w.path):
             if not w.repeat:
