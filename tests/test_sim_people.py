@@ -76,16 +76,16 @@ def test_a_walker_sets_off_and_turns_with_no_foot_behind_where_they_stood(make_s
     sim = make_sim(walking("  - {path: [[-0.42, 0.0], [-2.0, 0.0], [-2.0, 2.0]], start: 0.5, "
                            "speed: 1.1}\n"))
     sim.press_button(0)
-    first_leg, second_leg = [], []
+    before_corner, after_corner = [], []
     for _ in range(60):
         sim.advance(0.05)
         stance = sim.crowd.stances()[0]
         shins = [s.frame for s, _ in sim.crowd.solids((stance,))
                  if s.shape == "cylinder" and s.z0 == 0.0]
-        (first_leg if stance.y == 0.0 else second_leg).append(shins)
-    assert len(second_leg) > 10  # round the corner
-    assert max(f.x for shins in first_leg for f in shins) <= -0.42 + 1e-9
-    assert min(f.y for shins in second_leg for f in shins) >= -1e-9
+        (before_corner if stance.y == 0.0 else after_corner).append(shins)
+    assert len(after_corner) > 10
+    assert max(f.x for shins in before_corner for f in shins) <= -0.42 + 1e-9
+    assert min(f.y for shins in after_corner for f in shins) >= -1e-9
     assert sim.contacts == []
 
 
