@@ -110,7 +110,6 @@ class WalkerMotion:
                 used = min(left, self.wait_left)
                 self.wait_left -= used
                 left -= used
-                self.stepped = 0.0
                 continue
             if self._gives_way(robot, robot_radius):
                 self.stepped = 0.0
