@@ -72,6 +72,28 @@ def test_ticks_run_with_the_heap_frozen_and_every_ending_unfreezes_it(config):
     assert gc.get_freeze_count() == 0
 
 
+def test_an_earlier_runs_garbage_is_freed_before_the_next_run_freezes_the_heap(config):
+    """A bench worker runs mission after mission in one process: each run's tree, map and
+    robot, held in reference cycles, are freed before the next run's first tick, not
+    frozen with it for good (96 MB a run, until the fault suite's workers ran out of
+    memory)."""
+    import weakref
+
+    first, _ = run(config, Drive(), time_limit=0.3)
+    first.run()
+    earlier = weakref.ref(first.tree.root)
+    del first
+    freed = []
+    gc.disable()  # only the runner's own collection may free the cycles
+    try:
+        second, _ = run(config, Drive(), time_limit=0.3,
+                        after_tick=lambda *_: freed.append(earlier() is None))
+        second.run()
+    finally:
+        gc.enable()
+    assert freed and all(freed)
+
+
 def test_ctrl_c_stops_the_robot(config):
     runner, sim = run(config, Drive(raise_after=5, error=KeyboardInterrupt))
     outcome = runner.run()

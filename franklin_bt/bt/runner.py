@@ -38,6 +38,8 @@ class RunOutcome:
 
 
 class MissionRunner:
+    runs_started = 0  # in this process: the first has no earlier run's garbage to free
+
     def __init__(self, tree: Tree, robot: Turtlebot, config: Config, *,
                  time_limit: float | None = None, realtime: bool = False,
                  log_paths: tuple[Path, ...] = (), log_sinks: tuple[IO[str], ...] = (),
@@ -112,7 +114,12 @@ class MissionRunner:
                 self._wait_for_the_warm_up()
             # What exists now (modules, the tree, numba's compiler) lives as long as the run:
             # out of the collector's full passes, which otherwise scan it all inside a
-            # tick (up to 90 ms on the lab's missions). Collectable again at the end.
+            # tick (up to 90 ms on the lab's missions). Collectable again at the end. An
+            # earlier run's garbage in this process (a bench worker's) is collected first,
+            # before any tick: frozen, it would never be freed.
+            if MissionRunner.runs_started:
+                gc.collect()
+            MissionRunner.runs_started += 1
             gc.freeze()
             while True:
                 now = self.clock.now()
