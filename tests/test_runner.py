@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gc
 import json
+import weakref
 
 import pytest
 from py_trees.common import Status
@@ -75,10 +76,7 @@ def test_ticks_run_with_the_heap_frozen_and_every_ending_unfreezes_it(config):
 def test_an_earlier_runs_garbage_is_freed_before_the_next_run_freezes_the_heap(config):
     """A bench worker runs mission after mission in one process: each run's tree, map and
     robot, held in reference cycles, are freed before the next run's first tick, not
-    frozen with it for good (96 MB a run, until the fault suite's workers ran out of
-    memory)."""
-    import weakref
-
+    frozen with it for good (96 MB a run: the fault suite's 270 would fill the machine)."""
     first, _ = run(config, Drive(), time_limit=0.3)
     first.run()
     earlier = weakref.ref(first.tree.root)
