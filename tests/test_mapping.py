@@ -119,6 +119,18 @@ def test_an_obstacle_hidden_behind_a_nearer_one_is_not_cleared(config):
     assert [lm.colour for lm in beside.obstacles] == ["red"]
 
 
+def test_an_obstacle_behind_what_the_depth_layer_holds_is_not_cleared(config):
+    """A walker standing in front of a cylinder hides it from the colour camera: missing
+    it then is no evidence that it has gone (lab-day world #7 lost one so)."""
+    for leg, kept in (((0.8, 0.0), ["blue"]), ((0.8, 0.3), []), ((1.17, 0.0), [])):
+        m = WorldMap(config)
+        m.add_view(view(("blue", 1.2, 0.01)), Pose2D(0, 0, 0))
+        m.add_hazard(*leg)  # in front / 20 deg off the line of sight / at the face itself
+        for _ in range(config.mapping.clear_after + 2):
+            m.add_view(view(), Pose2D(0, 0, 0))
+        assert [lm.colour for lm in m.obstacles] == kept, leg
+
+
 def test_an_obstacle_behind_the_garage_is_not_cleared(config):
     """The garage's walls are as tall as a cylinder: missing one behind them is no
     evidence that it has gone (a garage ringed by obstacles lost its far ones)."""

@@ -296,6 +296,10 @@ mapping:
   occlusion_margin: {min: 0.0, max: 30.0, value: 3.0, unit: deg,
       why: "an obstacle within the angular width of a nearer one, plus this, counts as hidden and is
       not cleared for being missed"}
+  occluder_gap: {min: 0.0, max: 1.0, value: 0.1, unit: m,
+      why: "a depth-layer cell on an obstacle's line of sight hides it when it stands at least this
+      much nearer than the obstacle's face: nearer ones are its own face or the cloud's noise there
+      (3 cm RMS at 3 m), so a phantom on a wall can still be cleared"}
   obstacle_margin: {value: 0.05, unit: m,
       why: "clearance kept from obstacles beyond the robot radius: odometry drift plus tracking
       error; more makes 0.5 m gaps impassable"}

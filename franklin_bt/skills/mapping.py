@@ -367,9 +367,12 @@ class WorldMap:
                            (np.abs(local[:, 1]) <= footprint.half_y)))
 
     def _hidden(self, pose: Pose2D, landmark: Landmark) -> bool:
-        """Behind a nearer known obstacle: not seeing it then is no evidence it is gone."""
+        """Behind a nearer known obstacle, or behind the depth layer's cells (a person, a
+        chair, a box): not seeing it then is no evidence it is gone."""
         lx, ly = pose.inverse_transform(landmark.x, landmark.y)
         far, bearing = math.hypot(lx, ly), math.atan2(ly, lx)
+        if self._behind_cells(pose, far, bearing):
+            return True
         for other in self.obstacles:
             if other is landmark:
                 continue
@@ -384,6 +387,24 @@ class WorldMap:
             if abs(math.atan2(oy, ox) - bearing) < reach:
                 return True
         return False
+
+    def _behind_cells(self, pose: Pose2D, far: float, bearing: float) -> bool:
+        """A depth-layer cell stands on the line of sight to a landmark at range `far` and
+        `bearing`, at least `occluder_gap` nearer than its face, within the landmark's
+        angular half-width, the cell's and `occlusion_margin`."""
+        cells = self.layer.occupied_points()
+        if not len(cells):
+            return False
+        local = pose.inverse_transform_points(cells)
+        near = np.hypot(local[:, 0], local[:, 1])
+        front = (near > 0.0) & (near < far - self.obstacle_radius - self.m.occluder_gap)
+        if not np.any(front):
+            return False
+        near, local = near[front], local[front]
+        off = np.abs(np.angle(np.exp(1j * (np.arctan2(local[:, 1], local[:, 0]) - bearing))))
+        reach = math.asin(min(1.0, self.obstacle_radius / far)) + \
+            np.arctan2(0.5 * self.layer.res, near) + math.radians(self.m.occlusion_margin)
+        return bool(np.any(off < reach))
 
     def viewed_cells(self, grid: Grid) -> np.ndarray:
         """Which of the grid's cells the camera has looked at (the map pictures tint the
