@@ -21,7 +21,7 @@ import numpy as np
 from franklin_bt.core.camera_model import CameraModel
 from franklin_bt.core.config import Config
 from franklin_bt.core.garage_model import GarageShape, default_shape
-from franklin_bt.core.geometry import Pose2D, half_view_angle
+from franklin_bt.core.geometry import Pose2D, half_view_angle, wrap_angles
 from franklin_bt.skills.obstacle_layer import ObstacleLayer
 from franklin_bt.skills.perception import Detections
 from franklin_bt.skills.viewed_area import ViewedArea
@@ -371,8 +371,6 @@ class WorldMap:
         chair, a box): not seeing it then is no evidence it is gone."""
         lx, ly = pose.inverse_transform(landmark.x, landmark.y)
         far, bearing = math.hypot(lx, ly), math.atan2(ly, lx)
-        if self._behind_cells(pose, far, bearing):
-            return True
         for other in self.obstacles:
             if other is landmark:
                 continue
@@ -386,7 +384,7 @@ class WorldMap:
                 math.radians(self.m.occlusion_margin)
             if abs(math.atan2(oy, ox) - bearing) < reach:
                 return True
-        return False
+        return self._behind_cells(pose, far, bearing)
 
     def _behind_cells(self, pose: Pose2D, far: float, bearing: float) -> bool:
         """A depth-layer cell stands on the line of sight to a landmark at range `far` and
@@ -401,7 +399,7 @@ class WorldMap:
         if not np.any(front):
             return False
         near, local = near[front], local[front]
-        off = np.abs(np.angle(np.exp(1j * (np.arctan2(local[:, 1], local[:, 0]) - bearing))))
+        off = np.abs(wrap_angles(np.arctan2(local[:, 1], local[:, 0]) - bearing))
         reach = math.asin(min(1.0, self.obstacle_radius / far)) + \
             np.arctan2(0.5 * self.layer.res, near) + math.radians(self.m.occlusion_margin)
         return bool(np.any(off < reach))
