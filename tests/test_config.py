@@ -71,3 +71,4 @@ def test_the_results_configs_turn_on_the_rules_their_suites_measure():
     assert movers.forget_movers and not default.forget_movers
     assert memory.cell_memory == 10.0 and default.cell_memory == 0.0
     assert not memory.forget_movers
+    assert movers.cell_memory == 0.0  # rule 5's column was measured with rule 6 off

@@ -247,8 +247,8 @@ def test_a_leg_that_swept_by_leaves_the_floor_its_time_as_floor(make_sim, config
     assert np.any(legs) and np.all(layer.occupied_moving()[legs])
 
 
-def test_with_rule_5_off_nothing_is_forgotten_by_time(make_sim, config):
-    layer = _movers_layer(config, on=False)
+def test_with_rules_5_and_6_off_nothing_is_forgotten_by_time(make_sim, config):
+    layer = _movers_layer(config.with_values({"obstacle_layer.cell_memory": 0.0}), on=False)
     last_hit, empty = _walk_in(make_sim, layer, config)
     legs = np.count_nonzero(_person_cells(layer))
     assert legs >= 4 and not np.any(layer.occupied_moving())
